@@ -1,0 +1,1 @@
+# analysis/ reads only CSV files; it does not link the engine.

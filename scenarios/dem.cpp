@@ -1,0 +1,86 @@
+// dem SCENE --out DIR: runs any scene of listed grains (collision set-ups, boxes, ...) and writes
+// DIR/grains.csv and DIR/contacts.csv at the scene's output interval.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "guard.hpp"
+#include "output/csv_writer.hpp"
+#include "output/progress.hpp"
+#include "scene/engine_scene.hpp"
+#include "output/run_directory.hpp"
+
+namespace {
+
+void writeState(const gc::World& w, gc::CsvWriter& grains, gc::CsvWriter& contacts) {
+  const gc::GrainStore& g = w.grains();
+  for (std::size_t i = 0; i < g.bodyCount(); ++i) {
+    grains << w.time_s() << static_cast<long long>(i) << g.x_m[i] << g.y_m[i] << g.angle_rad[i]
+           << g.vx_m_s[i] << g.vy_m_s[i] << g.omega_rad_s[i];
+    grains.endRow();
+  }
+  for (const gc::ContactRecord& c : w.contacts()) {
+    contacts << w.time_s() << c.grain_i << c.grain_j << c.wall << c.overlap_m << c.fn_N << c.ft_N;
+    contacts.endRow();
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Runs a DEM scene of listed grains and writes grains.csv and contacts.csv."};
+  std::string scene_file, out_dir;
+  bool quiet = false;
+  app.add_option("scene", scene_file, "scene file (TOML, SI units)")->required()->check(CLI::ExistingFile);
+  app.add_option("--out", out_dir, "output folder (created if needed)")->required();
+  app.add_flag("--quiet", quiet, "no progress lines");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    const gc::EngineScene scene = gc::loadEngineScene(scene_file);
+    double dmin = 1e300;
+    for (const auto& g : scene.grains) dmin = std::min(dmin, g.diameter_m);
+    const gc::TimeStep dt = gc::sceneTimeStep(scene, dmin, gc::estimatedImpactSpeed(scene));
+    gc::prepareOutputDirectory(out_dir);
+    gc::World world = gc::buildWorld(scene, dt.dt_s);
+    std::printf("%s: %zu grains, %s\n%s\n", scene_file.c_str(), scene.grains.size(),
+                gc::describe(scene.world.contact).c_str(), dt.describe().c_str());
+
+    gc::writeManifest(out_dir, scene_file, scene.seed, dt);
+    gc::CsvWriter grains(out_dir + "/grains.csv", {"t_s", "id", "x_m", "y_m", "angle_rad", "vx_m_s",
+                                                   "vy_m_s", "omega_rad_s"});
+    gc::CsvWriter contacts(out_dir + "/contacts.csv",
+                           {"t_s", "i", "j", "wall", "overlap_m", "fn_N", "ft_N"});
+    gc::GuardLimits limits;
+    limits.dt_bound_s = dt.bound_s;
+    const long long total = static_cast<long long>(std::ceil(scene.duration_s / dt.dt_s - 1e-9));
+    const long long every = std::max(1LL, std::llround(scene.output_interval_s / dt.dt_s));
+    gc::Progress progress("dem", 5.0, !quiet);
+    world.prepare();
+    writeState(world, grains, contacts);
+    for (long long s = 1; s <= total; ++s) {
+      world.step();
+      if (s % 200 == 0) gc::checkWorld(world, limits);
+      if (s % every == 0 || s == total) {
+        gc::checkWorld(world, limits);
+        writeState(world, grains, contacts);
+      }
+      progress.update(world.time_s(), scene.duration_s);
+    }
+    grains.commit();
+    contacts.commit();
+    std::printf("wrote %s/grains.csv and %s/contacts.csv (%lld steps, %.2f s)\n", out_dir.c_str(),
+                out_dir.c_str(), total, progress.elapsed_s());
+  } catch (const gc::InstabilityError& e) {
+    std::fprintf(stderr, "error: %s\nThe outputs in %s are left as .part files: incomplete.\n", e.what(),
+                 out_dir.c_str());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}

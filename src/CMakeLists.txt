@@ -1,0 +1,12 @@
+# The engine library: grains, walls, broadphase, contact law, integrator, scenes, columns, output.
+# It knows nothing of scenarios/ or analysis/.
+add_library(gc_engine
+  material.cpp shapes.cpp grain_store.cpp pair_list.cpp broadphase.cpp walls.cpp
+  integrator.cpp time_step.cpp world.cpp guard.cpp
+  contact/contact_model.cpp
+  scene/table_reader.cpp scene/engine_scene.cpp
+  output/csv_writer.cpp output/progress.cpp output/run_directory.cpp
+)
+target_include_directories(gc_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gc_engine PUBLIC box2d::box2d toml11::toml11 Threads::Threads)
+target_compile_definitions(gc_engine PRIVATE GC_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,85 @@
+#include "csv_writer.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+
+namespace gc {
+
+CsvWriter::CsvWriter(std::string path, const std::vector<std::string>& columns)
+    : path_(std::move(path)), columns_(columns.size()) {
+  const std::string part = path_ + ".part";
+  file_ = std::fopen(part.c_str(), "w");
+  if (!file_) throw std::runtime_error("cannot write " + part + ": " + std::strerror(errno));
+  for (const auto& c : columns) *this << c;
+  endRow();
+}
+
+CsvWriter::~CsvWriter() {
+  if (file_) std::fclose(file_);  // left as .part: incomplete
+}
+
+void CsvWriter::separator() {
+  if (field_++ > 0) std::fputc(',', file_);
+}
+
+CsvWriter& CsvWriter::operator<<(double v) {
+  separator();
+  std::fprintf(file_, "%.17g", v);
+  return *this;
+}
+
+CsvWriter& CsvWriter::operator<<(long long v) {
+  separator();
+  std::fprintf(file_, "%lld", v);
+  return *this;
+}
+
+CsvWriter& CsvWriter::operator<<(const std::string& v) {
+  separator();
+  if (v.find_first_of(",\"\n") == std::string::npos) {
+    std::fputs(v.c_str(), file_);
+  } else {
+    std::fputc('"', file_);
+    for (char ch : v) {
+      if (ch == '"') std::fputc('"', file_);
+      std::fputc(ch, file_);
+    }
+    std::fputc('"', file_);
+  }
+  return *this;
+}
+
+CsvWriter& CsvWriter::empty() {
+  separator();
+  return *this;
+}
+
+void CsvWriter::endRow() {
+  if (field_ != columns_)
+    throw std::logic_error(path_ + ": a row of " + std::to_string(field_) + " fields for " +
+                           std::to_string(columns_) + " columns");
+  std::fputc('\n', file_);
+  field_ = 0;
+}
+
+void CsvWriter::commit() {
+  if (!file_) return;
+  const bool ok = std::fflush(file_) == 0 && !std::ferror(file_);
+  std::fclose(file_);
+  file_ = nullptr;
+  if (!ok) throw std::runtime_error("writing " + path_ + ".part failed");
+  std::filesystem::rename(path_ + ".part", path_);
+}
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  const std::string part = path + ".part";
+  std::FILE* f = std::fopen(part.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + part + ": " + std::strerror(errno));
+  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  if (std::fclose(f) != 0 || !ok) throw std::runtime_error("writing " + part + " failed");
+  std::filesystem::rename(part, path);
+}
+
+}  // namespace gc

@@ -1,0 +1,46 @@
+// CSV files that never look complete before they are: rows go to "<name>.part", and commit()
+// renames it to <name>. A run that stops early leaves only the .part file.
+#pragma once
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace gc {
+
+class CsvWriter {
+ public:
+  /// Opens <path>.part and writes the header; throws std::runtime_error if it cannot.
+  CsvWriter(std::string path, const std::vector<std::string>& columns);
+  ~CsvWriter();
+  CsvWriter(const CsvWriter&) = delete;
+  CsvWriter& operator=(const CsvWriter&) = delete;
+
+  /// Appends one field to the current row (17 significant digits: values round-trip exactly).
+  CsvWriter& operator<<(double v);
+  CsvWriter& operator<<(long long v);
+  CsvWriter& operator<<(int v) { return *this << static_cast<long long>(v); }
+  CsvWriter& operator<<(const std::string& v);
+  CsvWriter& operator<<(const char* v) { return *this << std::string(v); }
+  /// An empty field (a value that is undefined, e.g. I(t) before the front moves).
+  CsvWriter& empty();
+  /// Ends the row; throws if its field count differs from the header's.
+  void endRow();
+
+  /// Flushes, closes and renames <path>.part to <path>.
+  void commit();
+
+  const std::string& path() const { return path_; }
+
+ private:
+  void separator();
+  std::string path_;
+  std::FILE* file_ = nullptr;
+  std::size_t columns_ = 0;
+  std::size_t field_ = 0;
+};
+
+/// Writes `text` to <path>.part and renames it to <path>.
+void writeFileAtomically(const std::string& path, const std::string& text);
+
+}  // namespace gc

@@ -1,0 +1,64 @@
+// The engine part of every scene file: simulation settings, materials, the contact law, walls and
+// (for collision set-ups) grains listed one by one. Every key is SI and documented in
+// scenarios/scenes/README.md with its default and allowed range.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "../time_step.hpp"
+#include "../walls.hpp"
+#include "../world.hpp"
+#include "table_reader.hpp"
+
+namespace gc {
+
+struct GrainSpec {
+  std::string shape = "circle";  // "circle" or "glued"
+  int spheres = 1;               // k of a glued grain N_k
+  double diameter_m = 0.9e-3;
+  double x_m = 0, y_m = 0, angle_rad = 0;
+  double vx_m_s = 0, vy_m_s = 0, omega_rad_s = 0;
+};
+
+GrainShape makeShape(const GrainSpec& g);
+
+struct EngineScene {
+  std::string file;
+  WorldSettings world;
+  double gravity_g0 = 1.0;
+  double duration_s = 0;
+  double output_interval_s = 0;
+  double steps_per_contact = 20;
+  double dt_s = 0;  // 0: derived from the contact time
+  bool force_dt = false;
+  double impact_speed_m_s = 0;  // 0: estimated from the grains' speeds and heights
+  std::uint64_t seed = 1;
+  std::vector<Wall> walls;
+  std::vector<GrainSpec> grains;
+};
+
+/// Reads [simulation], [material], [wall_material], [contact], [[wall]] and [[grain]] from `r`,
+/// validating every key. Other tables are left to the caller, who calls rejectUnknownKeys() on `r`.
+EngineScene readEngineScene(TableReader& r);
+
+/// A whole scene file of the `dem` executable (no other tables allowed).
+EngineScene loadEngineScene(const std::string& file);
+
+/// The contact law the scene's effects need: tangential history is dropped when no material has
+/// friction, rolling resistance when no material has a rolling coefficient.
+ContactModel effectiveContactModel(const ContactModel& asked, const Material& grain,
+                                   const Material& wall);
+
+/// The largest relative speed listed grains can reach: twice the fastest grain, plus the speed
+/// of a fall from the highest grain to the lowest floor.
+double estimatedImpactSpeed(const EngineScene& s);
+
+/// The time step of a scene: from its requested dt, or from the contact time at `impact_speed`.
+TimeStep sceneTimeStep(const EngineScene& s, double smallest_diameter_m, double impact_speed_m_s);
+
+/// Builds the world of a scene (grains and walls) with the given time step.
+World buildWorld(const EngineScene& s, double dt_s);
+
+}  // namespace gc

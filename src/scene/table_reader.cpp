@@ -1,0 +1,215 @@
+#include "table_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+namespace gc {
+
+namespace {
+
+const toml::value& emptyTable() {
+  static const toml::value empty = toml::table{};
+  return empty;
+}
+
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+bool Range::contains(double v) const {
+  if (!std::isfinite(v)) return false;
+  if (lo_open ? v <= lo : v < lo) return false;
+  if (hi_open ? v >= hi : v > hi) return false;
+  return true;
+}
+
+std::string Range::text() const {
+  std::string s = lo_open ? "(" : "[";
+  s += formatNumber(lo) + ", ";
+  s += hi >= 1e300 ? "inf" : formatNumber(hi);
+  s += (hi_open || hi >= 1e300) ? ")" : "]";
+  return s;
+}
+
+TableReader TableReader::open(const std::string& file) {
+  std::shared_ptr<const toml::value> root;
+  try {
+    root = std::make_shared<const toml::value>(toml::parse(file));
+  } catch (const toml::syntax_error& e) {
+    throw SceneError(file + ": not a valid TOML file:\n" + e.what());
+  } catch (const std::exception& e) {
+    throw SceneError(file + ": cannot be read: " + e.what());
+  }
+  TableReader r(*root, file, "");
+  r.root_ = root;
+  return r;
+}
+
+TableReader::TableReader(const toml::value& table, std::string file, std::string where)
+    : table_(&table), file_(std::move(file)), where_(std::move(where)) {}
+
+std::string TableReader::name(const std::string& key) const {
+  return file_ + ": " + (where_.empty() ? "" : "[" + where_ + "] ") + key;
+}
+
+void TableReader::fail(const std::string& key, const std::string& message) const {
+  throw SceneError(name(key) + " " + message);
+}
+
+bool TableReader::has(const std::string& key) const {
+  return table_->is_table() && table_->as_table().count(key) > 0;
+}
+
+const toml::value* TableReader::get(const std::string& key) {
+  known_.insert(key);
+  if (!has(key)) return nullptr;
+  return &table_->as_table().at(key);
+}
+
+TableReader TableReader::table(const std::string& key) {
+  const toml::value* v = get(key);
+  const std::string where = where_.empty() ? key : where_ + "." + key;
+  if (!v) {
+    TableReader r(emptyTable(), file_, where);
+    r.root_ = root_;
+    return r;
+  }
+  if (!v->is_table()) fail(key, "must be a table ([" + where + "])");
+  TableReader r(*v, file_, where);
+  r.root_ = root_;
+  return r;
+}
+
+std::vector<TableReader> TableReader::tables(const std::string& key) {
+  std::vector<TableReader> out;
+  const toml::value* v = get(key);
+  if (!v) return out;
+  if (!v->is_array()) fail(key, "must be an array of tables ([[" + key + "]])");
+  const auto& array = v->as_array();
+  for (std::size_t i = 0; i < array.size(); ++i) {
+    const std::string where = key + " #" + std::to_string(i + 1);
+    if (!array[i].is_table()) fail(key, "entry " + std::to_string(i + 1) + " must be a table");
+    TableReader r(array[i], file_, where);
+    r.root_ = root_;
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+double TableReader::number(const std::string& key, double fallback, Range range) {
+  const toml::value* v = get(key);
+  if (!v) return fallback;
+  double x = 0;
+  if (v->is_floating()) {
+    x = v->as_floating();
+  } else if (v->is_integer()) {
+    x = static_cast<double>(v->as_integer());
+  } else {
+    fail(key, "must be a number, allowed range " + range.text());
+  }
+  if (!range.contains(x))
+    fail(key, "= " + formatNumber(x) + " is outside the allowed range " + range.text());
+  return x;
+}
+
+long long TableReader::integer(const std::string& key, long long fallback, long long lo,
+                               long long hi) {
+  const toml::value* v = get(key);
+  if (!v) return fallback;
+  if (!v->is_integer())
+    fail(key, "must be a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  const long long x = v->as_integer();
+  if (x < lo || x > hi)
+    fail(key, "= " + std::to_string(x) + " is outside the allowed range [" + std::to_string(lo) +
+                  ", " + std::to_string(hi) + "]");
+  return x;
+}
+
+bool TableReader::flag(const std::string& key, bool fallback) {
+  const toml::value* v = get(key);
+  if (!v) return fallback;
+  if (!v->is_boolean()) fail(key, "must be true or false");
+  return v->as_boolean();
+}
+
+std::string TableReader::text(const std::string& key, const std::string& fallback) {
+  const toml::value* v = get(key);
+  if (!v) return fallback;
+  if (!v->is_string()) fail(key, "must be a string");
+  return v->as_string().str;
+}
+
+std::string TableReader::choice(const std::string& key, const std::string& fallback,
+                                const std::vector<std::string>& allowed) {
+  const std::string s = text(key, fallback);
+  if (std::find(allowed.begin(), allowed.end(), s) == allowed.end()) {
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + ("\"" + a + "\"");
+    fail(key, "= \"" + s + "\" is not one of " + list);
+  }
+  return s;
+}
+
+std::vector<double> TableReader::numbers(const std::string& key, const std::vector<double>& fallback,
+                                         Range range) {
+  const toml::value* v = get(key);
+  if (!v) return fallback;
+  if (!v->is_array()) fail(key, "must be an array of numbers in " + range.text());
+  std::vector<double> out;
+  for (const auto& item : v->as_array()) {
+    double x = 0;
+    if (item.is_floating()) {
+      x = item.as_floating();
+    } else if (item.is_integer()) {
+      x = static_cast<double>(item.as_integer());
+    } else {
+      fail(key, "must be an array of numbers in " + range.text());
+    }
+    if (!range.contains(x))
+      fail(key, "holds " + formatNumber(x) + ", outside the allowed range " + range.text());
+    out.push_back(x);
+  }
+  return out;
+}
+
+void TableReader::rejectUnknownKeys() const {
+  if (!table_->is_table()) return;
+  for (const auto& [key, value] : table_->as_table()) {
+    if (known_.count(key)) continue;
+    std::string best;
+    std::size_t best_d = 1000;
+    std::string list;
+    for (const auto& k : known_) {
+      list += (list.empty() ? "" : ", ") + k;
+      const std::size_t d = editDistance(key, k);
+      if (d < best_d) best_d = d, best = k;
+    }
+    std::string msg = "is not a known key";
+    if (best_d <= 3) msg += " (did you mean '" + best + "'?)";
+    msg += "; the keys of this table are: " + list;
+    fail(key, msg);
+  }
+}
+
+}  // namespace gc

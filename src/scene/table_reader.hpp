@@ -1,0 +1,73 @@
+// Reading one table of a TOML scene file with validation: every key has a default and an allowed
+// range, every error names the file, the table, the key and the range, and a key the reader never
+// asked for (a typo) is an error, not silently ignored.
+#pragma once
+
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <toml.hpp>
+
+namespace gc {
+
+/// A scene file that cannot be run as written. what() is the message for the user.
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// An interval of allowed values, printed as "(0, 1]" in errors.
+struct Range {
+  double lo, hi;
+  bool lo_open = false, hi_open = false;
+  static Range closed(double lo, double hi) { return {lo, hi, false, false}; }
+  static Range positive() { return {0, 1e300, true, false}; }
+  static Range nonNegative() { return {0, 1e300, false, false}; }
+  bool contains(double v) const;
+  std::string text() const;
+};
+
+class TableReader {
+ public:
+  /// Reads the whole file; throws SceneError on a syntax error (with toml11's line and column).
+  static TableReader open(const std::string& file);
+
+  TableReader(const toml::value& table, std::string file, std::string where);
+
+  bool has(const std::string& key) const;
+  /// A sub-table; an empty one when absent.
+  TableReader table(const std::string& key);
+  /// An array of tables ([[key]]); empty when absent.
+  std::vector<TableReader> tables(const std::string& key);
+
+  double number(const std::string& key, double fallback, Range range);
+  long long integer(const std::string& key, long long fallback, long long lo, long long hi);
+  bool flag(const std::string& key, bool fallback);
+  std::string text(const std::string& key, const std::string& fallback);
+  std::string choice(const std::string& key, const std::string& fallback,
+                     const std::vector<std::string>& allowed);
+  std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback,
+                              Range range);
+
+  /// Throws SceneError for any key of this table that was never read.
+  void rejectUnknownKeys() const;
+
+  const std::string& file() const { return file_; }
+  const std::string& where() const { return where_; }
+  /// "file: [table] key" for messages.
+  std::string name(const std::string& key) const;
+
+ private:
+  const toml::value* get(const std::string& key);
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+
+  std::shared_ptr<const toml::value> root_;  // keeps the parsed file alive
+  const toml::value* table_;
+  std::string file_;
+  std::string where_;
+  std::set<std::string> known_;
+};
+
+}  // namespace gc

@@ -1,0 +1,41 @@
+// Planar walls: the floor and the side walls (or gate) that hold a column until its release.
+//
+// A wall is a half-plane of infinite mass and radius: the contact with a circle of radius r has
+// R* = r and m* = the grain's mass (thesis section 4.3: walls of the grain material unless the
+// scene says otherwise). Walls are tested against every circle analytically; they are not in the
+// broadphase, and a removed wall costs nothing.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace gc {
+
+struct Wall {
+  std::string name;  // "floor", "left", "right", "gate", ... as the scene names it
+  double nx = 0, ny = 1;  // unit normal pointing into the region where grains live
+  double offset_m = 0;    // the wall is the line n . p = offset
+  bool active = true;
+};
+
+/// A floor y = y0 with grains above it.
+Wall floorWall(double y_m, std::string name = "floor");
+/// A vertical wall at x = x_w; grains live at x > x_w when `grains_on_positive_side`.
+Wall verticalWall(double x_m, bool grains_on_positive_side, std::string name);
+
+struct WallSet {
+  std::vector<Wall> walls;
+  // Per wall, per shape: contact history (allocated only when the law needs it).
+  std::vector<std::vector<double>> tangential_spring_m;
+  std::vector<std::vector<double>> rolling_torque_N_m;
+  // Per wall, per shape: forces of the last evaluation, valid where the shape touches the wall.
+  std::vector<std::vector<double>> fn_N, ft_N;
+
+  int add(const Wall& w);
+  /// Index of the wall named `name`, or -1.
+  int find(const std::string& name) const;
+  /// Makes sure every history array holds one slot per shape.
+  void resizeHistory(std::size_t shapes, bool tangential, bool rolling);
+};
+
+}  // namespace gc

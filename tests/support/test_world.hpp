@@ -1,0 +1,48 @@
+// Small helpers shared by the tests: the thesis's material and a world around it.
+#pragma once
+
+#include <algorithm>
+
+#include "time_step.hpp"
+#include "world.hpp"
+
+namespace gc::test {
+
+inline constexpr double kDiameter_m = 0.9e-3;  // thesis section 4.3
+
+inline Material thesisMaterial(double restitution, double friction) {
+  Material m;  // rho = 2500 kg/m^3, Y = 4e6 Pa, nu = 0.5 (thesis section 4.3)
+  m.restitution = restitution;
+  m.friction = friction;
+  return m;
+}
+
+inline WorldSettings settings(const Material& m, double gravity_m_s2, double dt_s,
+                              TangentialLaw tangential = TangentialLaw::None) {
+  WorldSettings s;
+  s.grain = m;
+  s.wall = m;
+  s.gravity_m_s2 = gravity_m_s2;
+  s.dt_s = dt_s;
+  s.length_unit_m = kDiameter_m;
+  s.contact.tangential = tangential;
+  return s;
+}
+
+/// Effective constants of two equal spheres of diameter d (m* = m/2, R* = d/4) or of a sphere and
+/// a wall (m* = m, R* = d/2).
+struct Effective {
+  double mstar_kg, Rstar_m, Ystar_Pa;
+};
+
+inline Effective sphereSphere(const Material& m, double d, MassModel model = MassModel::Sphere) {
+  const double mass = massProperties(circleGrain(d), m.density_kg_m3, model).mass_kg;
+  return {0.5 * mass, 0.25 * d, combine(m, m).Ystar_Pa};
+}
+
+inline Effective sphereWall(const Material& m, double d, MassModel model = MassModel::Sphere) {
+  const double mass = massProperties(circleGrain(d), m.density_kg_m3, model).mass_kg;
+  return {mass, 0.5 * d, combine(m, m).Ystar_Pa};
+}
+
+}  // namespace gc::test
