@@ -5,3 +5,5 @@ function(gc_scenario name)
 endfunction()
 
 gc_scenario(dem)
+gc_scenario(collapse)
+gc_scenario(gravity_study)

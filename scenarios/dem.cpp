@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "guard.hpp"
+#include "output/command_errors.hpp"
 #include "output/csv_writer.hpp"
 #include "output/progress.hpp"
 #include "scene/engine_scene.hpp"
@@ -39,7 +40,7 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", quiet, "no progress lines");
   CLI11_PARSE(app, argc, argv);
 
-  try {
+  return gc::runReportingErrors(out_dir, [&]() {
     const gc::EngineScene scene = gc::loadEngineScene(scene_file);
     double dmin = 1e300;
     for (const auto& g : scene.grains) dmin = std::min(dmin, g.diameter_m);
@@ -74,13 +75,5 @@ int main(int argc, char** argv) {
     contacts.commit();
     std::printf("wrote %s/grains.csv and %s/contacts.csv (%lld steps, %.2f s)\n", out_dir.c_str(),
                 out_dir.c_str(), total, progress.elapsed_s());
-  } catch (const gc::InstabilityError& e) {
-    std::fprintf(stderr, "error: %s\nThe outputs in %s are left as .part files: incomplete.\n", e.what(),
-                 out_dir.c_str());
-    return 3;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  }
-  return 0;
+  });
 }

@@ -5,8 +5,11 @@ add_library(gc_engine
   integrator.cpp time_step.cpp world.cpp guard.cpp
   contact/contact_model.cpp
   scene/table_reader.cpp scene/engine_scene.cpp
-  output/csv_writer.cpp output/progress.cpp output/run_directory.cpp
+  output/csv_writer.cpp output/progress.cpp output/run_directory.cpp output/figures.cpp output/command_errors.cpp
+  column/column_scene.cpp column/packing.cpp column/preparation.cpp column/column_world.cpp
+  column/deposit.cpp column/collapse_run.cpp column/study.cpp
 )
 target_include_directories(gc_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(gc_engine SYSTEM PUBLIC ${FCCP_INCLUDE_DIR})
 target_link_libraries(gc_engine PUBLIC box2d::box2d toml11::toml11 Threads::Threads)
 target_compile_definitions(gc_engine PRIVATE GC_VERSION="${PROJECT_VERSION}")

@@ -27,7 +27,7 @@ struct NormalHertz {
   }
 
   static NormalOutput force(const Params& p, const ContactInput& c) {
-    static const double k = 2.0 * std::sqrt(5.0 / 6.0);
+    constexpr double k = 1.8257418583505538;  // 2 sqrt(5/6)
     const double sqrt_rd = std::sqrt(c.Rstar_m * c.overlap_m);
     const double sn = 2.0 * p.Ystar_Pa * sqrt_rd;
     const double st = 8.0 * p.Gstar_Pa * sqrt_rd;

@@ -1,0 +1,60 @@
+// collapse SCENE --out DIR: one column collapse. Prepares (or loads) the packing, releases it,
+// measures it until the main deposit is at rest, and writes DIR/summary.csv, DIR/timeseries.csv,
+// DIR/packing.csv, DIR/snapshots/, pictures and DIR/manifest.txt.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+
+#include "column/collapse_run.hpp"
+#include "column/preparation.hpp"
+#include "guard.hpp"
+#include "output/command_errors.hpp"
+#include "output/run_directory.hpp"
+#include "scene/table_reader.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Runs one granular column collapse and writes its CSV files and pictures."};
+  std::string scene_file, out_dir, packing_file;
+  bool quiet = false, no_pictures = false;
+  app.add_option("scene", scene_file, "collapse scene file (TOML, SI units)")->required()->check(CLI::ExistingFile);
+  app.add_option("--out", out_dir, "output folder (created if needed)")->required();
+  app.add_option("--packing", packing_file, "start from this packing.csv instead of preparing one "
+                                            "(overrides [column] packing_file)");
+  app.add_flag("--quiet", quiet, "no progress lines");
+  app.add_flag("--no-pictures", no_pictures, "write CSV files only");
+  CLI11_PARSE(app, argc, argv);
+
+  return gc::runReportingErrors(out_dir, [&]() {
+    gc::ColumnScene scene = gc::loadColumnScene(scene_file);
+    if (!packing_file.empty()) scene.column.packing_file = packing_file;
+    if (quiet) scene.run.progress = false;
+    if (no_pictures) scene.run.pictures = false;
+    gc::prepareOutputDirectory(out_dir);
+
+    gc::Packing packing;
+    if (!scene.column.packing_file.empty()) {
+      packing = gc::loadPacking(scene.column.packing_file, scene.column);
+      std::printf("loaded %zu grains from %s\n", packing.grains.size(), scene.column.packing_file.c_str());
+    } else {
+      gc::PreparationReport prep;
+      packing = gc::prepareColumn(scene, &prep);
+      std::printf("prepared %zu grains: settled after %.3f s simulated (%lld steps, dt = %.3g s) in %.1f s\n",
+                  packing.grains.size(), prep.settle_time_s, prep.steps, prep.dt_s, prep.wall_s);
+    }
+    gc::savePacking(packing, out_dir + "/packing.csv");
+    std::printf("column: x0 = %.5g m, h0 = %.5g m, a = %.3f\n", packing.half_width_m, packing.height_m(),
+                packing.aspectRatio());
+
+    const gc::CollapseSummary s = gc::runCollapse(scene, packing, out_dir);
+    gc::writeManifest(out_dir, scene_file, scene.engine.seed, s.time_step,
+                      "packing = " + (scene.column.packing_file.empty() ? std::string("prepared")
+                                                                        : scene.column.packing_file));
+    std::printf("%s after %.3f s (tau = %.2f), %lld steps in %.1f s (%.3f us per grain-step)\n",
+                s.at_rest ? "at rest" : "NOT at rest (stopped at max_tau)", s.t_rest_s, s.tau_rest,
+                s.steps, s.wall_s, s.us_per_grain_step);
+    std::printf("h_inf/h0 = %.4f   h_inf/x0 = %.4f   x* = %.4f   Edis* = %.4f\n", s.h_inf_over_h0,
+                s.h_inf_over_x0, s.x_star, s.Edis_star);
+    std::printf("files: %s/summary.csv, timeseries.csv, packing.csv, snapshots/, height_runout.png\n",
+                out_dir.c_str());
+  });
+}

@@ -1,0 +1,100 @@
+// gravity_study SCENE --out DIR: the gravity article's study. Columns of several aspect ratios are
+// prepared once (at [column] prepare_gravity_g0 with the scene's friction) and each collapses at
+// every friction mu and gravity g/g0 of the grid, from the same initial state. One collapse per
+// core; finished runs are skipped, so an interrupted study resumes. DIR/summary.csv collects one
+// row per run.
+//
+// The grid is the [study] table of the scene; without one it is the thesis's Table 4.1, and with
+// --quick a small grid for a first look.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <thread>
+
+#include "column/study.hpp"
+#include "scene/table_reader.hpp"
+#include "units.hpp"
+
+namespace {
+
+// Thesis Table 4.1. Its a row lists 10 columns although the text says 11; the 10 listed are used.
+const std::vector<double> kThesisAspectRatios = {22.53, 14.63, 5.75, 4.55, 3.70, 3.08, 2.58, 2.20, 1.67, 1.50};
+const std::vector<double> kThesisFriction = {0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9, 0.95};
+const std::vector<double> kThesisGravity = {0.1, 0.2, 0.3, 0.4, 0.5, 1.0, 10.0};
+
+const std::vector<double> kQuickAspectRatios = {1.5, 3.0, 6.0};
+const std::vector<double> kQuickFriction = {0.5, 0.95};
+const std::vector<double> kQuickGravity = {0.1, 1.0, 10.0};
+
+std::string label(const char* prefix, double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%s%.2f", prefix, v);
+  return b;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Collapses prepared columns at every friction and gravity of a grid, in parallel."};
+  std::string scene_file, out_dir;
+  int threads = 0;
+  bool quick = false;
+  app.add_option("scene", scene_file, "collapse scene with an optional [study] table")->required()->check(CLI::ExistingFile);
+  app.add_option("--out", out_dir, "study folder (created if needed; finished runs are kept)")->required();
+  app.add_option("--threads", threads, "collapses at once (default: one per core)");
+  app.add_flag("--quick", quick, "a small grid (3 columns x 2 mu x 3 g) instead of Table 4.1");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    gc::TableReader r = gc::TableReader::open(scene_file);
+    const gc::ColumnScene base = gc::readColumnScene(r);
+    gc::TableReader study = r.table("study");
+    const gc::Range positive = gc::Range::positive();
+    const auto aspect = study.numbers("aspect_ratios", quick ? kQuickAspectRatios : kThesisAspectRatios, positive);
+    const auto friction = study.numbers("friction", quick ? kQuickFriction : kThesisFriction, gc::Range::nonNegative());
+    const auto gravity = study.numbers("gravity_g0", quick ? kQuickGravity : kThesisGravity, {0, 1000, true, false});
+    study.rejectUnknownKeys();
+    r.rejectUnknownKeys();
+    if (base.column.half_width_m > 0)
+      throw gc::SceneError(scene_file + ": [column] half_width_m is set, but a study makes its columns from "
+                                        "[study] aspect_ratios; remove half_width_m");
+    if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+
+    std::vector<gc::StudyColumn> columns;
+    std::vector<gc::StudyRun> runs;
+    for (double a : aspect) {
+      gc::StudyColumn c;
+      c.name = label("a", a);
+      c.scene = base;
+      c.scene.column.aspect_ratio = a;
+      c.packing_path = out_dir + "/packings/" + c.name + ".csv";
+      columns.push_back(c);
+      for (double mu : friction)
+        for (double g : gravity) {
+          gc::StudyRun run;
+          run.name = c.name + "_" + label("mu", mu) + "_" + label("g", g);
+          run.scene = c.scene;
+          // Walls of the grain material, as in the thesis (section 4.3).
+          run.scene.engine.world.grain.friction = mu;
+          run.scene.engine.world.wall.friction = mu;
+          run.scene.engine.world.contact = gc::effectiveContactModel(
+              base.engine.world.contact, run.scene.engine.world.grain, run.scene.engine.world.wall);
+          run.scene.engine.gravity_g0 = g;
+          run.scene.engine.world.gravity_m_s2 = g * gc::kG0_m_s2;
+          run.packing_path = c.packing_path;
+          runs.push_back(run);
+        }
+    }
+    std::printf("%zu columns x %zu mu x %zu g = %zu runs, %d at a time\n", aspect.size(), friction.size(),
+                gravity.size(), runs.size(), threads);
+    const gc::StudyReport rep = gc::runStudy(columns, runs, out_dir, threads);
+    std::printf("columns: %d prepared, %d reused; runs: %d ran, %d skipped (already done), %d failed\n",
+                rep.prepared, rep.columns_reused, rep.ran, rep.skipped, rep.failed);
+    for (const auto& f : rep.failures) std::fprintf(stderr, "failed: %s\n", f.c_str());
+    std::printf("summary: %s\n", rep.summary_csv.c_str());
+    return rep.failed > 0 ? 1 : 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
+}

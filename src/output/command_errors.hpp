@@ -1,0 +1,16 @@
+// How the scenario executables end: the exit code and message for each kind of failure.
+#pragma once
+
+#include <functional>
+#include <string>
+
+namespace gc {
+
+/// Exit codes of the executables.
+enum ExitCode { kExitOk = 0, kExitFailed = 1, kExitBadInput = 2, kExitUnstable = 3 };
+
+/// Runs `body`; prints an instability (naming step, time, grain, cause, and that the outputs in
+/// out_dir are incomplete) or any other error to stderr, and returns the exit code.
+int runReportingErrors(const std::string& out_dir, const std::function<void()>& body);
+
+}  // namespace gc

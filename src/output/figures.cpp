@@ -1,0 +1,64 @@
+#include "figures.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "csv_writer.hpp"
+
+namespace gc {
+
+bool runGnuplot(const std::string& png_path, const std::string& script) {
+  const std::string gp = png_path.substr(0, png_path.size() - 4) + ".gp";
+  std::ostringstream full;
+  full << "set terminal pngcairo size 1400,700 font 'sans,12'\n"
+       << "set output '" << png_path << ".part'\n"
+       << script;
+  writeFileAtomically(gp, full.str());
+  const std::string cmd = "gnuplot '" + gp + "' 2>'" + gp + ".log'";
+  if (std::system(cmd.c_str()) != 0) {
+    std::fprintf(stderr, "warning: gnuplot could not draw %s (see %s.log; is gnuplot-nox installed?)\n",
+                 png_path.c_str(), gp.c_str());
+    return false;
+  }
+  std::error_code ec;
+  std::filesystem::remove(gp + ".log", ec);
+  std::filesystem::rename(png_path + ".part", png_path);
+  // The script is kept pointing at the final name, for users who re-run it.
+  std::string text = full.str();
+  const std::string from = png_path + ".part'";
+  text.replace(text.find(from), from.size(), png_path + "'");
+  writeFileAtomically(gp, text);
+  return true;
+}
+
+bool plotGrains(const std::string& png_path, const std::vector<CircleSample>& circles,
+                const std::string& title, double max_speed) {
+  std::ostringstream s;
+  s << "set title '" << title << "'\n"
+    << "set size ratio -1\nset xlabel 'x (m)'\nset ylabel 'y (m)'\n"
+    << "set palette defined (0 '#2040ff', 0.35 '#20c0ff', 0.6 '#40e040', 0.8 '#ffd020', 1 '#ff2010')\n"
+    << "set cbrange [0:" << (max_speed > 0 ? max_speed : 1e-3) << "]\nset cblabel 'speed (m/s)'\n"
+    << "set style fill solid noborder\n$grains << EOD\n";
+  for (const CircleSample& c : circles)
+    s << c.x_m << ' ' << c.y_m << ' ' << c.radius_m << ' ' << c.speed_m_s << '\n';
+  s << "EOD\nplot $grains using 1:2:3:4 with circles lc palette notitle\n";
+  return runGnuplot(png_path, s.str());
+}
+
+bool plotHeightAndRunout(const std::string& png_path, const std::string& csv, const std::string& title) {
+  std::ostringstream s;
+  s << "set datafile separator ','\nset datafile columnheaders\n"
+    << "set multiplot layout 1,2 title '" << title << "'\n"
+    << "set xlabel 'tau = t / sqrt(2 h0 / g)'\nset grid\n"
+    << "set ylabel 'h* = h_m / h0'\nset yrange [0:1.05]\n"
+    << "plot '" << csv << "' using (column('tau')):(column('h_star')) with lines lw 2 title 'h*', "
+    << "1 - x**2 with lines dt 2 lc rgb 'gray' title 'free fall 1 - tau^2'\n"
+    << "set ylabel 'x* = (x_f - x0) / x0'\nset yrange [*:*]\n"
+    << "plot '" << csv << "' using (column('tau')):(column('x_star')) with lines lw 2 lc rgb '#c03020' title 'x*'\n"
+    << "unset multiplot\n";
+  return runGnuplot(png_path, s.str());
+}
+
+}  // namespace gc

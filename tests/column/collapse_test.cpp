@@ -1,0 +1,139 @@
+// A small column end to end: preparation, release, measurements, outputs; the same seed gives the
+// same result; a saved packing loads back identical; bad scenes are refused before running.
+#include <gtest/gtest.h>
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wstringop-truncation"
+#include <libfccp/csv.h>
+#pragma GCC diagnostic pop
+
+#include <cmath>
+#include <filesystem>
+
+#include "column/collapse_run.hpp"
+#include "column/preparation.hpp"
+#include "support/temp_files.hpp"
+
+namespace gc {
+namespace {
+
+const char* kSmallColumn = R"(
+[simulation]
+seed = 3
+[column]
+grains = 200
+aspect_ratio = 2.0
+[run]
+snapshot_tau = [0.0, 0.5]
+[output]
+pictures = false
+progress = false
+)";
+
+ColumnScene smallScene(const std::string& dir, const std::string& extra = "") {
+  return loadColumnScene(test::writeFile(dir + "/column.toml", kSmallColumn + extra));
+}
+
+std::vector<std::vector<double>> readSeries(const std::string& path) {
+  io::CSVReader<4> in(path);
+  in.read_header(io::ignore_extra_column, "tau", "Ep_star", "Edis_star", "h_star");
+  std::vector<std::vector<double>> rows;
+  double tau, ep, edis, h;
+  while (in.read_row(tau, ep, edis, h)) rows.push_back({tau, ep, edis, h});
+  return rows;
+}
+
+TEST(Collapse, SmallColumnEndToEnd) {
+  const std::string dir = test::tempDir();
+  const ColumnScene scene = smallScene(dir);
+  const Packing p = prepareColumn(scene);
+  ASSERT_EQ(p.grains.size(), 200u);
+  EXPECT_NEAR(p.aspectRatio(), 2.0, 0.5) << "the target a is met roughly; the measured one is reported";
+  const CollapseSummary s = runCollapse(scene, p, dir);
+  EXPECT_TRUE(s.at_rest) << s.end_reason;
+  EXPECT_LT(s.h_inf_m, s.h0_m);
+  EXPECT_GT(s.x_star, 0.0);
+  const auto rows = readSeries(dir + "/timeseries.csv");
+  ASSERT_GT(rows.size(), 20u);
+  EXPECT_NEAR(rows.front()[2], 0.0, 1e-12) << "Edis* starts at 0";
+  EXPECT_GT(rows.front()[1], 0.99) << "Ep* starts near 1 (the rest is elastic energy)";
+  EXPECT_LT(rows.back()[1], 0.8) << "Ep* decreases";
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    EXPECT_GE(rows[i][2], rows[i - 1][2] - 1e-6) << "Edis* decreased at tau = " << rows[i][0];
+    EXPECT_LE(rows[i][1], 1.0 + 1e-6) << "Ep* above its initial value at tau = " << rows[i][0];
+  }
+  for (const char* f : {"summary.csv", "timeseries.csv", "snapshots/grains_tau_0.00.csv",
+                        "snapshots/grains_tau_0.50.csv", "snapshots/grains_final.csv"})
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    EXPECT_NE(e.path().extension(), ".part") << "left incomplete: " << e.path();
+}
+
+TEST(Collapse, SameSeedGivesIdenticalResults) {
+  const std::string dir = test::tempDir();
+  const ColumnScene scene = smallScene(dir);
+  std::filesystem::create_directories(dir + "/one");
+  std::filesystem::create_directories(dir + "/two");
+  const CollapseSummary a = runCollapse(scene, prepareColumn(scene), dir + "/one");
+  const CollapseSummary b = runCollapse(scene, prepareColumn(scene), dir + "/two");
+  EXPECT_EQ(a.h_inf_m, b.h_inf_m);
+  EXPECT_EQ(a.x_inf_m, b.x_inf_m);
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(test::readFile(dir + "/one/timeseries.csv"), test::readFile(dir + "/two/timeseries.csv"));
+}
+
+TEST(Collapse, ASavedPackingLoadsBackToTheIdenticalState) {
+  const std::string dir = test::tempDir();
+  const ColumnScene scene = smallScene(dir);
+  const Packing p = prepareColumn(scene);
+  savePacking(p, dir + "/packing.csv");
+  const Packing q = loadPacking(dir + "/packing.csv", scene.column);
+  ASSERT_EQ(p.grains.size(), q.grains.size());
+  EXPECT_EQ(p.half_width_m, q.half_width_m);
+  for (std::size_t i = 0; i < p.grains.size(); ++i) {
+    EXPECT_EQ(p.grains[i].x_m, q.grains[i].x_m);
+    EXPECT_EQ(p.grains[i].y_m, q.grains[i].y_m);
+    EXPECT_EQ(p.grains[i].angle_rad, q.grains[i].angle_rad);
+    EXPECT_EQ(p.grains[i].diameter_m, q.grains[i].diameter_m);
+  }
+}
+
+TEST(Collapse, APackingThatDoesNotMatchTheSceneIsRefused) {
+  const std::string dir = test::tempDir();
+  const ColumnScene scene = smallScene(dir);
+  savePacking(prepareColumn(scene), dir + "/packing.csv");
+  ColumnSpec other = scene.column;
+  other.grains = 300;
+  try {
+    loadPacking(dir + "/packing.csv", other);
+    FAIL() << "accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("packing.csv"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("200 grains"), std::string::npos) << e.what();
+  }
+  other = scene.column;
+  other.diameter_m = 2e-3;
+  EXPECT_THROW(loadPacking(dir + "/packing.csv", other), SceneError);
+}
+
+TEST(Collapse, ColumnsThatCannotHoldTheirGrainsAreRefused) {
+  const std::string dir = test::tempDir();
+  try {
+    prepareColumn(loadColumnScene(test::writeFile(dir + "/tall.toml",
+                                                  "[column]\ngrains = 5000\nhalf_width_m = 2e-3\n")));
+    FAIL() << "accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot hold 5000 grains"), std::string::npos) << e.what();
+  }
+  try {
+    loadColumnScene(test::writeFile(dir + "/thin.toml", "[column]\nhalf_width_m = 1e-4\n"));
+    FAIL() << "accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("[column] half_width_m"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("smaller than one grain"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(loadColumnScene(test::writeFile(dir + "/typo.toml", "[column]\ngrain = 100\n")), SceneError);
+}
+
+}  // namespace
+}  // namespace gc
