@@ -65,16 +65,16 @@ void World::selectForceKernel() {
   using R0 = RollingNone;
   using R1 = RollingElasticPlastic;
   switch (code) {
-    case 0: force_kernel_ = &World::computeForces<H, T0, R0, false>; break;
-    case 1: force_kernel_ = &World::computeForces<H, T0, R0, true>; break;
-    case 3: force_kernel_ = &World::computeForces<H, T0, R1, true>; break;
-    case 5: force_kernel_ = &World::computeForces<H, T1, R0, true>; break;
-    case 7: force_kernel_ = &World::computeForces<H, T1, R1, true>; break;
-    case 8: force_kernel_ = &World::computeForces<K, T0, R0, false>; break;
-    case 9: force_kernel_ = &World::computeForces<K, T0, R0, true>; break;
-    case 11: force_kernel_ = &World::computeForces<K, T0, R1, true>; break;
-    case 13: force_kernel_ = &World::computeForces<K, T1, R0, true>; break;
-    case 15: force_kernel_ = &World::computeForces<K, T1, R1, true>; break;
+    case 0: force_kernel_ = &World::forceKernel<H, T0, R0, false>; break;
+    case 1: force_kernel_ = &World::forceKernel<H, T0, R0, true>; break;
+    case 3: force_kernel_ = &World::forceKernel<H, T0, R1, true>; break;
+    case 5: force_kernel_ = &World::forceKernel<H, T1, R0, true>; break;
+    case 7: force_kernel_ = &World::forceKernel<H, T1, R1, true>; break;
+    case 8: force_kernel_ = &World::forceKernel<K, T0, R0, false>; break;
+    case 9: force_kernel_ = &World::forceKernel<K, T0, R0, true>; break;
+    case 11: force_kernel_ = &World::forceKernel<K, T0, R1, true>; break;
+    case 13: force_kernel_ = &World::forceKernel<K, T1, R0, true>; break;
+    case 15: force_kernel_ = &World::forceKernel<K, T1, R1, true>; break;
     default: throw std::logic_error("no force kernel for this contact model");
   }
 }
@@ -91,19 +91,32 @@ void World::prepare() {
 
 void World::step() {
   if (!ready_) prepare();
-  const double dt = settings_.dt_s;
-  halfKick(grains_, dt, rotation_);
-  drift(grains_, dt, rotation_);
+  kickAndDrift();
+  updateContacts();
+  computeForces();
+  finalKick();
+}
+
+void World::kickAndDrift() {
+  halfKick(grains_, settings_.dt_s, rotation_);
+  drift(grains_, settings_.dt_s, rotation_);
+}
+
+void World::updateContacts() {
   grains_.updateShapePositions();
   broadphase_->update(grains_, pairs_);
-  (this->*force_kernel_)();
-  halfKick(grains_, dt, rotation_);
+}
+
+void World::computeForces() { (this->*force_kernel_)(); }
+
+void World::finalKick() {
+  halfKick(grains_, settings_.dt_s, rotation_);
   ++steps_;
-  time_s_ = steps_ * dt;  // a product, not a running sum: no drift of the clock over 10^6 steps
+  time_s_ = steps_ * settings_.dt_s;  // a product, not a running sum: no drift over 10^6 steps
 }
 
 template <class N, class T, class R, bool kRotation>
-void World::computeForces() {
+void World::forceKernel() {
   GrainStore& g = grains_;
   const std::size_t n = g.bodyCount();
   const double gravity = settings_.gravity_m_s2;
@@ -136,15 +149,18 @@ void World::pairForces(const typename N::Params& np) {
     const double d2 = dx * dx + dy * dy;
     if (d2 >= rsum * rsum) {
       // Not touching (fat AABBs still overlap): forget the history of this contact.
-      if (T::kHasHistory) p.tangential_spring_m[k] = 0;
-      if (R::kHasHistory) p.rolling_torque_N_m[k] = 0;
-      p.overlap_m[k] = 0;
-      p.fn_N[k] = 0;
-      p.ft_N[k] = 0;
+      if (p.overlap_m[k] != 0) {  // it touched at the last step: reset once
+        if (T::kHasHistory) p.tangential_spring_m[k] = 0;
+        if (R::kHasHistory) p.rolling_torque_N_m[k] = 0;
+        p.overlap_m[k] = 0;
+        p.fn_N[k] = 0;
+        p.ft_N[k] = 0;
+      }
       continue;
     }
     const double dist = std::sqrt(d2);
-    const double nx = dx / dist, ny = dy / dist;
+    const double inv_dist = 1.0 / dist;
+    const double nx = dx * inv_dist, ny = dy * inv_dist;
     const double tx = -ny, ty = nx;
     const double overlap = rsum - dist;
     const int a = g.shape_body[sa], b = g.shape_body[sb];
@@ -159,14 +175,13 @@ void World::pairForces(const typename N::Params& np) {
       rvx += -wa * ray + wb * rby;
       rvy += wa * rax - wb * rbx;
     }
-    const double ma = g.mass_kg[a], mb = g.mass_kg[b];
     ContactInput c;
     c.overlap_m = overlap;
     c.approach_m_s = rvx * nx + rvy * ny;
     c.slide_m_s = rvx * tx + rvy * ty;
     c.spin_rad_s = kRotation ? g.omega_rad_s[a] - g.omega_rad_s[b] : 0.0;
     c.Rstar_m = ra * rb / rsum;
-    c.mstar_kg = ma * mb / (ma + mb);
+    c.mstar_kg = 1.0 / (g.inv_mass_1_kg[a] + g.inv_mass_1_kg[b]);
     c.dt_s = dt;
     const NormalOutput no = N::force(np, c);
     const double ft = T::force(T::kHasHistory ? &p.tangential_spring_m[k] : nullptr, c, no, mu);
@@ -206,8 +221,8 @@ void World::wallForces(const typename N::Params& np, int w) {
     const double r = g.shape_radius_m[s];
     const double dist = wall.nx * g.shape_x_m[s] + wall.ny * g.shape_y_m[s] - wall.offset_m;
     if (dist >= r) {
-      if (T::kHasHistory) tspring[s] = 0;
-      if (R::kHasHistory) rspring[s] = 0;
+      if (T::kHasHistory && tspring[s] != 0) tspring[s] = 0;
+      if (R::kHasHistory && rspring[s] != 0) rspring[s] = 0;
       continue;
     }
     const double overlap = r - dist;

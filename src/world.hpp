@@ -49,8 +49,14 @@ class World {
   /// Activates or removes (inactive walls cost nothing) the wall named `name`; throws if unknown.
   void setWallActive(const std::string& name, bool active);
 
-  /// Advances one time step.
+  /// Advances one time step: the four phases below, in order.
   void step();
+
+  // The phases of a step, public so that benchmarks can time each one.
+  void kickAndDrift();    // v += dt/2 F/m, x += dt v (velocity Verlet, first half)
+  void updateContacts();  // shape positions and broadphase pairs
+  void computeForces();   // gravity, pair and wall contacts
+  void finalKick();       // v += dt/2 F/m (second half); advances the clock
 
   double time_s() const { return time_s_; }
   long long steps() const { return steps_; }
@@ -78,7 +84,7 @@ class World {
 
  private:
   template <class N, class T, class R, bool kRotation>
-  void computeForces();
+  void forceKernel();
   template <class N, class T, class R, bool kRotation>
   void pairForces(const typename N::Params& np);
   template <class N, class T, class R, bool kRotation>

@@ -11,3 +11,12 @@ target_include_directories(gc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gc_tests PRIVATE gc_engine GTest::gtest_main)
 target_compile_definitions(gc_tests PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(gc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Google Benchmark programs (not tests: run by hand, figures quoted in README.md).
+find_package(benchmark REQUIRED)
+file(GLOB GC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)
+foreach(src ${GC_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE gc_engine benchmark::benchmark)
+endforeach()

@@ -20,10 +20,11 @@ struct NormalHertz {
   struct Params {
     double Ystar_Pa, Gstar_Pa, beta;
     bool clamp;
+    double st_over_sn_sqrt;  // sqrt(St / Sn) = sqrt(4 G* / Y*): saves a square root per contact
   };
 
   static Params params(const PairMaterial& m, bool clamp, double /*hooke_velocity*/) {
-    return {m.Ystar_Pa, m.Gstar_Pa, m.beta, clamp};
+    return {m.Ystar_Pa, m.Gstar_Pa, m.beta, clamp, std::sqrt(4 * m.Gstar_Pa / m.Ystar_Pa)};
   }
 
   static NormalOutput force(const Params& p, const ContactInput& c) {
@@ -35,7 +36,7 @@ struct NormalHertz {
     const double gamma_n = -k * p.beta * std::sqrt(sn * c.mstar_kg);
     double fn = kn * c.overlap_m + gamma_n * c.approach_m_s;
     if (p.clamp) fn = std::max(fn, 0.0);
-    return {fn, sn, st, -k * p.beta * std::sqrt(st * c.mstar_kg)};
+    return {fn, sn, st, gamma_n * p.st_over_sn_sqrt};
   }
 
   /// Elastic energy stored in a contact: the integral of kn dn d(dn) = 8/15 Y* sqrt(R*) dn^(5/2).

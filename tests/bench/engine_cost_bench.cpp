@@ -1,0 +1,98 @@
+// Cost per grain-step of the engine on a settled column (thesis parameters, Hertz + tangential
+// history), split into its phases: broadphase (shape positions + b2BroadPhase + pair list),
+// forces, and integration (both velocity Verlet halves). Also the whole step just after release.
+//
+//   ./build/tests/engine_cost_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//
+// The counter `grain_step` is seconds per grain per step (printed in ns).
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+
+#include "column/column_world.hpp"
+#include "column/preparation.hpp"
+#include "scene/engine_scene.hpp"
+#include "units.hpp"
+
+namespace {
+
+using namespace gc;
+
+ColumnScene columnScene(int grains) {
+  ColumnScene s;
+  s.column.grains = grains;
+  s.column.aspect_ratio = 2.0;
+  s.run.progress = false;
+  s.run.pictures = false;
+  s.engine.file = "(benchmark)";
+  s.engine.world.gravity_m_s2 = kG0_m_s2;
+  return s;
+}
+
+// One settled packing per size, prepared once per process.
+const Packing& settled(int grains) {
+  static std::map<int, Packing> cache;
+  auto it = cache.find(grains);
+  if (it == cache.end()) it = cache.emplace(grains, prepareColumn(columnScene(grains))).first;
+  return it->second;
+}
+
+std::unique_ptr<World> settledWorld(int grains, bool released) {
+  const ColumnScene s = columnScene(grains);
+  const Packing& p = settled(grains);
+  const TimeStep dt = sceneTimeStep(s.engine, s.column.diameter_m, std::sqrt(2 * kG0_m_s2 * p.height_m()));
+  auto w = std::make_unique<World>(makeColumnWorld(s, p, dt.dt_s, kG0_m_s2, !released));
+  w->prepare();
+  if (released)
+    for (int i = 0; i < 200; ++i) w->step();  // flowing, not resting
+  return w;
+}
+
+void perGrain(benchmark::State& state, int grains) {
+  state.counters["grain_step"] = benchmark::Counter(
+      static_cast<double>(grains), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void BM_StepResting(benchmark::State& state) {
+  auto w = settledWorld(static_cast<int>(state.range(0)), false);
+  for (auto _ : state) w->step();
+  perGrain(state, static_cast<int>(state.range(0)));
+}
+
+void BM_StepJustReleased(benchmark::State& state) {
+  auto w = settledWorld(static_cast<int>(state.range(0)), true);
+  for (auto _ : state) w->step();
+  perGrain(state, static_cast<int>(state.range(0)));
+}
+
+void BM_Broadphase(benchmark::State& state) {
+  auto w = settledWorld(static_cast<int>(state.range(0)), false);
+  for (auto _ : state) w->updateContacts();
+  perGrain(state, static_cast<int>(state.range(0)));
+}
+
+void BM_Forces(benchmark::State& state) {
+  auto w = settledWorld(static_cast<int>(state.range(0)), false);
+  for (auto _ : state) w->computeForces();
+  perGrain(state, static_cast<int>(state.range(0)));
+}
+
+void BM_Integration(benchmark::State& state) {
+  auto w = settledWorld(static_cast<int>(state.range(0)), false);
+  for (auto _ : state) {
+    w->kickAndDrift();
+    w->finalKick();
+  }
+  perGrain(state, static_cast<int>(state.range(0)));
+}
+
+BENCHMARK(BM_StepResting)->Arg(2000)->Arg(5000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StepJustReleased)->Arg(2000)->Arg(5000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Broadphase)->Arg(2000)->Arg(5000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Forces)->Arg(2000)->Arg(5000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Integration)->Arg(2000)->Arg(5000)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
