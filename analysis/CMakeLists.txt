@@ -1,1 +1,12 @@
-# analysis/ reads only CSV files; it does not link the engine.
+# analysis/ reads only CSV files (fast-cpp-csv-parser) and fits with Eigen; it does not link the
+# engine, only the physics-free output helpers (CSV writer, gnuplot runner).
+find_path(BOOST_MATH_INCLUDE_DIR boost/math/distributions/students_t.hpp REQUIRED)  # libboost-dev
+add_library(gc_analysis power_law_fit.cpp regime_fit.cpp summary_table.cpp time_series.cpp reference.cpp
+                        scaling_plots.cpp)
+target_include_directories(gc_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(gc_analysis SYSTEM PUBLIC ${FCCP_INCLUDE_DIR} ${BOOST_MATH_INCLUDE_DIR})
+target_link_libraries(gc_analysis PUBLIC gc_output Eigen3::Eigen)
+
+add_executable(scaling scaling.cpp)
+target_link_libraries(scaling PRIVATE gc_analysis CLI11::CLI11)
+target_compile_definitions(scaling PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

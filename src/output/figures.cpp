@@ -12,7 +12,8 @@ namespace gc {
 bool runGnuplot(const std::string& png_path, const std::string& script) {
   const std::string gp = png_path.substr(0, png_path.size() - 4) + ".gp";
   std::ostringstream full;
-  full << "set terminal pngcairo size 1400,700 font 'sans,12'\n"
+  // noenhanced: run names and column names are shown as written (no _ subscripts).
+  full << "set terminal pngcairo size 1400,700 font 'sans,12' noenhanced\n"
        << "set output '" << png_path << ".part'\n"
        << script;
   writeFileAtomically(gp, full.str());
@@ -51,10 +52,10 @@ bool plotHeightAndRunout(const std::string& png_path, const std::string& csv, co
   std::ostringstream s;
   s << "set datafile separator ','\nset datafile columnheaders\n"
     << "set multiplot layout 1,2 title '" << title << "'\n"
-    << "set xlabel 'tau = t / sqrt(2 h0 / g)'\nset grid\n"
+    << "set xlabel 'τ = t / √(2 h0 / g)'\nset grid\n"
     << "set ylabel 'h* = h_m / h0'\nset yrange [0:1.05]\n"
     << "plot '" << csv << "' using (column('tau')):(column('h_star')) with lines lw 2 title 'h*', "
-    << "1 - x**2 with lines dt 2 lc rgb 'gray' title 'free fall 1 - tau^2'\n"
+    << "1 - x**2 with lines dt 2 lc rgb 'gray' title 'free fall 1 - τ²'\n"
     << "set ylabel 'x* = (x_f - x0) / x0'\nset yrange [*:*]\n"
     << "plot '" << csv << "' using (column('tau')):(column('x_star')) with lines lw 2 lc rgb '#c03020' title 'x*'\n"
     << "unset multiplot\n";

@@ -39,8 +39,9 @@ TEST(Broadphase, FindsEveryTouchingPairAsGrainsMove) {
       for (int b = a + 1; b < n; ++b) {
         if (g.shape_body[a] == g.shape_body[b]) continue;
         const double dist = std::hypot(g.shape_x_m[a] - g.shape_x_m[b], g.shape_y_m[a] - g.shape_y_m[b]);
-        if (dist < g.shape_radius_m[a] + g.shape_radius_m[b])
+        if (dist < g.shape_radius_m[a] + g.shape_radius_m[b]) {
           ASSERT_TRUE(listed.count({a, b})) << "touching pair " << a << "-" << b << " missing at step " << step;
+        }
       }
   }
   // Pairs are pruned: the list stays near the number of fat-AABB overlaps, not all pairs ever met.

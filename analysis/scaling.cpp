@@ -1,0 +1,232 @@
+// scaling SUMMARY.csv... --out DIR: the scaling laws of the deposits, from summary CSVs only.
+//
+// Writes DIR/points.csv (every run), DIR/fits.csv (power laws y = lambda a^beta per quantity and
+// group), DIR/regimes.csv (the break between the small-a regime and the power law),
+// DIR/linear_laws.csv (beta and lambda against mu), DIR/comparison.csv (our fits beside the
+// published values of data/reference/), DIR/timeseries_summary.csv and PNG plots, and prints a
+// short report.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "output/csv_writer.hpp"
+#include "power_law_fit.hpp"
+#include "reference.hpp"
+#include "regime_fit.hpp"
+#include "scaling_plots.hpp"
+#include "summary_table.hpp"
+#include "time_series.hpp"
+
+#ifndef GC_SOURCE_DIR
+#define GC_SOURCE_DIR "."
+#endif
+
+namespace {
+
+using namespace gc::analysis;
+
+struct Quantity {
+  std::string name, label;
+  double RunResult::*field;
+};
+
+const std::vector<Quantity> kQuantities = {
+    {"h_inf_over_h0", "h∞ / h0", &RunResult::h_inf_over_h0},
+    {"h_inf_over_x0", "h∞ / x0", &RunResult::h_inf_over_x0},
+    {"x_star", "x* = (x∞ - x0) / x0", &RunResult::x_star},
+};
+
+std::string groupName(const char* key, double v) {
+  char b[48];
+  std::snprintf(b, sizeof b, "%s=%.2f", key, v);
+  return b;
+}
+
+// Group name -> runs in it.
+std::map<std::string, std::vector<const RunResult*>> groups(const std::vector<RunResult>& runs) {
+  std::map<std::string, std::vector<const RunResult*>> g;
+  for (const RunResult& r : runs) {
+    g["all"].push_back(&r);
+    g[groupName("mu", r.mu)].push_back(&r);
+    g[groupName("g", r.g_over_g0)].push_back(&r);
+    g["shape=" + r.shape].push_back(&r);
+  }
+  return g;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Scaling laws of granular column collapses, from the summary CSVs of collapse runs."};
+  std::vector<std::string> files;
+  std::string out_dir, reference_dir = std::string(GC_SOURCE_DIR) + "/data/reference";
+  double a_min = 0, a_max = 1e300, tolerance = 0.05;
+  bool pictures = true;
+  app.add_option("summaries", files, "summary.csv files (collapse, gravity_study, shape_study)")->required()->check(CLI::ExistingFile);
+  app.add_option("--out", out_dir, "output folder")->required();
+  app.add_option("--a-min", a_min, "fit only runs with a >= this");
+  app.add_option("--a-max", a_max, "fit only runs with a <= this");
+  app.add_option("--reference", reference_dir, "folder of the published values")->check(CLI::ExistingDirectory);
+  app.add_option("--free-fall-tolerance", tolerance, "|dh* - tau^2| allowed in the free-fall phase");
+  app.add_flag("!--no-pictures", pictures, "CSV tables only");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    std::filesystem::create_directories(out_dir);
+    const std::vector<RunResult> runs = readSummaries(files);
+    std::printf("%zu runs from %zu summary file(s)\n", runs.size(), files.size());
+
+    gc::CsvWriter points(out_dir + "/points.csv", {"run", "shape", "a", "mu", "g_over_g0", "h_inf_over_h0",
+                                                   "h_inf_over_x0", "x_star", "at_rest"});
+    for (const RunResult& r : runs) {
+      points << r.run << r.shape << r.a << r.mu << r.g_over_g0 << r.h_inf_over_h0 << r.h_inf_over_x0
+             << r.x_star << (r.at_rest ? 1 : 0);
+      points.endRow();
+    }
+    points.commit();
+
+    // Power laws per quantity and group.
+    const auto by_group = groups(runs);
+    gc::CsvWriter fits(out_dir + "/fits.csv", {"quantity", "group", "n", "a_min", "a_max", "beta", "beta_se",
+                                               "beta_lo95", "beta_hi95", "lambda", "lambda_se", "lambda_lo95",
+                                               "lambda_hi95"});
+    std::map<std::pair<std::string, std::string>, PowerLawFit> fitted;
+    std::printf("\npower laws y = lambda a^beta (95%% intervals), a in [%g, %g]:\n", a_min, a_max);
+    for (const Quantity& q : kQuantities)
+      for (const auto& [group, members] : by_group) {
+        std::vector<double> a, y;
+        for (const RunResult* r : members) a.push_back(r->a), y.push_back(r->*q.field);
+        try {
+          const PowerLawFit f = fitPowerLaw(a, y, q.name + " [" + group + "]", a_min, a_max);
+          fitted[{q.name, group}] = f;
+          fits << q.name << group << f.n << f.a_min << f.a_max << f.beta << f.beta_se << f.beta_lo << f.beta_hi
+               << f.lambda << f.lambda_se << f.lambda_lo << f.lambda_hi;
+          fits.endRow();
+          std::printf("  %-14s %-14s n=%3d  beta = %+.3f +- %.3f [%+.3f, %+.3f]  lambda = %.3f [%.3f, %.3f]\n",
+                      q.name.c_str(), group.c_str(), f.n, f.beta, f.beta_se, f.beta_lo, f.beta_hi, f.lambda,
+                      f.lambda_lo, f.lambda_hi);
+        } catch (const FitError& e) {
+          if (group == "all") std::printf("  %s\n", e.what());
+        }
+      }
+    fits.commit();
+
+    // Two regimes over all runs.
+    gc::CsvWriter regimes(out_dir + "/regimes.csv", {"quantity", "group", "break_a", "break_a_se", "n_lower",
+                                                     "n_upper", "lower_coefficient", "beta", "beta_se", "lambda"});
+    std::printf("\ntwo regimes (all runs):\n");
+    for (const auto& [name, kind] : std::vector<std::pair<std::string, LowerRegime>>{
+             {"h_inf_over_h0", LowerRegime::Unity}, {"x_star", LowerRegime::Linear}}) {
+      std::vector<double> a, y;
+      const Quantity& q = *std::find_if(kQuantities.begin(), kQuantities.end(), [&](const Quantity& x) { return x.name == name; });
+      for (const RunResult& r : runs) a.push_back(r.a), y.push_back(r.*q.field);
+      try {
+        const RegimeFit f = fitTwoRegimes(a, y, kind, name);
+        regimes << name << "all" << f.break_a << f.break_a_se << f.n_lower << f.n_upper << f.lower_coefficient
+                << f.beta << f.beta_se << f.lambda;
+        regimes.endRow();
+        std::printf("  %-14s break at a = %.2f +- %.2f (%d below, %d above); above: beta = %+.3f +- %.3f\n",
+                    name.c_str(), f.break_a, f.break_a_se, f.n_lower, f.n_upper, f.beta, f.beta_se);
+      } catch (const FitError& e) {
+        std::printf("  %s\n", e.what());
+      }
+    }
+    regimes.commit();
+
+    // beta(mu) and log10 lambda(mu) from the per-mu fits of h_inf/h0 (gravity article).
+    std::vector<double> mus, betas, loglambdas;
+    for (const auto& [key, f] : fitted)
+      if (key.first == "h_inf_over_h0" && key.second.rfind("mu=", 0) == 0) {
+        mus.push_back(std::stod(key.second.substr(3)));
+        betas.push_back(f.beta);
+        loglambdas.push_back(std::log10(f.lambda));
+      }
+    gc::CsvWriter lines(out_dir + "/linear_laws.csv", {"law", "n", "slope", "slope_se", "intercept", "intercept_se"});
+    std::map<std::string, LineFit> line_fits;
+    if (mus.size() >= 3) {
+      for (const auto& [law, ys] : std::vector<std::pair<std::string, std::vector<double>>>{
+               {"beta_of_mu", betas}, {"log10_lambda_of_mu", loglambdas}}) {
+        const LineFit l = fitLine(mus, ys, law);
+        line_fits[law] = l;
+        lines << law << l.n << l.slope << l.slope_se << l.intercept << l.intercept_se;
+        lines.endRow();
+      }
+    } else {
+      std::printf("\nbeta(mu), lambda(mu): %zu values of mu; need 3 or more\n", mus.size());
+    }
+    lines.commit();
+
+    // Beside the published values.
+    gc::CsvWriter cmp(out_dir + "/comparison.csv", {"quantity", "group", "source", "published_beta",
+                                                    "published_beta_se", "our_beta", "our_beta_se", "difference",
+                                                    "difference_in_sigma", "note"});
+    std::printf("\nbeside the published values (difference in units of the combined standard error):\n");
+    for (const PublishedLaw& p : readPublishedScaling(reference_dir + "/published_scaling.csv")) {
+      auto it = fitted.find({p.quantity, p.group});
+      if (it == fitted.end()) continue;
+      const PowerLawFit& f = it->second;
+      const double sigma = std::sqrt(f.beta_se * f.beta_se + p.beta_se * p.beta_se);
+      const double diff = f.beta - p.beta;
+      cmp << p.quantity << p.group << p.source << p.beta << p.beta_se << f.beta << f.beta_se << diff
+          << (sigma > 0 ? diff / sigma : 0.0) << p.note;
+      cmp.endRow();
+      std::printf("  %-14s %-13s ours %+.3f +- %.3f   %-40s %+.3f%s   diff %+.3f = %+.1f sigma\n",
+                  p.quantity.c_str(), p.group.c_str(), f.beta, f.beta_se, p.source.c_str(), p.beta,
+                  p.beta_se > 0 ? (" +- " + std::to_string(p.beta_se).substr(0, 4)).c_str() : "        ", diff,
+                  sigma > 0 ? diff / sigma : 0.0);
+    }
+    for (const PublishedLine& p : readPublishedLines(reference_dir + "/published_linear_laws.csv")) {
+      auto it = line_fits.find(p.law);
+      if (it == line_fits.end()) continue;
+      const LineFit& l = it->second;
+      std::printf("  %-20s ours %.3f (+- %.3f) mu %+.3f (+- %.3f)   %s: %.2f mu %+.2f\n", p.law.c_str(), l.slope,
+                  l.slope_se, l.intercept, l.intercept_se, p.source.c_str(), p.slope, p.intercept);
+      cmp << p.law << "mu" << p.source << p.slope << 0.0 << l.slope << l.slope_se << l.slope - p.slope
+          << (l.slope_se > 0 ? (l.slope - p.slope) / l.slope_se : 0.0) << ("slope; " + p.note);
+      cmp.endRow();
+    }
+    cmp.commit();
+
+    // Time series: the free-fall phase and the final inertial number of every run that has one.
+    gc::CsvWriter tss(out_dir + "/timeseries_summary.csv", {"run", "a", "mu", "g_over_g0", "tau_free_fall",
+                                                            "free_fall_tolerance", "I_final"});
+    int with_series = 0;
+    for (const RunResult& r : runs) {
+      if (r.timeseries.empty()) continue;
+      const TimeSeries t = readTimeSeries(r.timeseries);
+      ++with_series;
+      tss << (r.run.empty() ? r.source : r.run) << r.a << r.mu << r.g_over_g0 << freeFallUntil(t, tolerance)
+          << tolerance;
+      const double i_final = finalInertialNumber(t);
+      if (std::isfinite(i_final)) tss << i_final; else tss.empty();
+      tss.endRow();
+    }
+    tss.commit();
+    std::printf("\n%d runs with time series: free fall and final I in %s/timeseries_summary.csv\n", with_series,
+                out_dir.c_str());
+
+    if (pictures) {
+      auto fit_of = [&](const std::string& q) {
+        auto it = fitted.find({q, "all"});
+        return it == fitted.end() ? PowerLawFit{} : it->second;
+      };
+      for (const Quantity& q : kQuantities) {
+        const PowerLawFit f = fit_of(q.name);
+        plotScaling(out_dir + "/" + q.name + ".png", out_dir + "/points.csv", q.name, q.label, f.lambda, f.beta);
+      }
+      plotHeightAgainstGravity(out_dir + "/height_vs_gravity.png", out_dir + "/points.csv");
+      plotTimeSeries(out_dir + "/energy.png", runs, {"Ep_star", "Ek_star", "Edis_star"}, "Ep*, Ek*, Edis* (of the initial total)", false, false);
+      plotTimeSeries(out_dir + "/inertial_number.png", runs, {"I"}, "I (gravity article Eq. 7)", true, false);
+      plotTimeSeries(out_dir + "/dh_star.png", runs, {"dh_star"}, "dh* = 1 - h*", true, true);
+    }
+    std::printf("tables and plots in %s/\n", out_dir.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,39 @@
+#include "summary_table.hpp"
+
+#include <filesystem>
+
+#include "csv_columns.hpp"
+
+namespace gc::analysis {
+
+std::vector<RunResult> readSummaries(const std::vector<std::string>& files) {
+  namespace fs = std::filesystem;
+  std::vector<RunResult> out;
+  const std::array<std::string, 9> names = {"a", "h_inf_over_h0", "h_inf_over_x0", "x_star", "mu",
+                                           "g_over_g0", "shape", "run", "at_rest"};
+  const std::array<bool, 9> required = {true, true, true, true, true, true, true, false, false};
+  for (const std::string& file : files) {
+    const fs::path dir = fs::path(file).parent_path();
+    for (const auto& row : readColumns<9>(file, names, required)) {
+      RunResult r;
+      r.source = file;
+      auto num = [&](int i) { return toNumber(row.fields[i], file, row.line, names[i]); };
+      r.a = num(0);
+      r.h_inf_over_h0 = num(1);
+      r.h_inf_over_x0 = num(2);
+      r.x_star = num(3);
+      r.mu = num(4);
+      r.g_over_g0 = num(5);
+      r.shape = row.fields[6];
+      r.run = row.fields[7];
+      r.at_rest = row.fields[8].empty() || num(8) != 0;
+      // gravity_study: runs/<run>/timeseries.csv beside the summary; collapse: timeseries.csv.
+      const fs::path ts = r.run.empty() ? dir / "timeseries.csv" : dir / "runs" / r.run / "timeseries.csv";
+      if (fs::exists(ts)) r.timeseries = ts.string();
+      out.push_back(r);
+    }
+  }
+  return out;
+}
+
+}  // namespace gc::analysis

@@ -1,0 +1,22 @@
+// The runs of one or more summary.csv files (from collapse, gravity_study or the shape study).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace gc::analysis {
+
+struct RunResult {
+  std::string source;      // the summary file
+  std::string run;         // the run's name ("" for a collapse summary)
+  std::string shape;
+  double a = 0, mu = 0, g_over_g0 = 0;
+  double h_inf_over_h0 = 0, h_inf_over_x0 = 0, x_star = 0;
+  bool at_rest = true;
+  std::string timeseries;  // its timeseries.csv, when that file exists
+};
+
+/// Reads every row; throws CsvError naming file, line and column on a bad field.
+std::vector<RunResult> readSummaries(const std::vector<std::string>& files);
+
+}  // namespace gc::analysis
