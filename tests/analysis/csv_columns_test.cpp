@@ -3,6 +3,7 @@
 
 #include "csv_columns.hpp"
 #include "summary_table.hpp"
+#include "support/expect_mentions.hpp"
 #include "support/temp_files.hpp"
 
 namespace gc::analysis {
@@ -20,10 +21,7 @@ std::string errorOf(const std::string& text) {
 
 const char* kHeader = "a,h_inf_over_h0,h_inf_over_x0,x_star,mu,g_over_g0,shape\n";
 
-void expectMentions(const std::string& m, std::initializer_list<const char*> parts) {
-  ASSERT_FALSE(m.empty()) << "accepted";
-  for (const char* p : parts) EXPECT_NE(m.find(p), std::string::npos) << m << "\n lacks: " << p;
-}
+using test::expectMentions;
 
 TEST(CsvColumns, AGoodFileReads) {
   const std::string path = test::writeFile(test::tempDir() + "/summary.csv",

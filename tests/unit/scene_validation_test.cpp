@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "scene/engine_scene.hpp"
+#include "support/expect_mentions.hpp"
 #include "support/temp_files.hpp"
 
 namespace gc {
@@ -20,10 +21,7 @@ std::string errorOf(const std::string& toml) {
 
 const char* kGrain = "\n[[grain]]\ndiameter_m = 1e-3\n";
 
-void expectMentions(const std::string& message, std::initializer_list<const char*> parts) {
-  ASSERT_FALSE(message.empty()) << "the scene was accepted";
-  for (const char* p : parts) EXPECT_NE(message.find(p), std::string::npos) << message << "\n lacks: " << p;
-}
+using test::expectMentions;
 
 TEST(SceneValidation, TypoedKeyIsRefusedWithASuggestion) {
   expectMentions(errorOf(std::string("[material]\nrestitutoin = 0.5\n") + kGrain),
