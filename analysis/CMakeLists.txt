@@ -10,3 +10,6 @@ target_link_libraries(gc_analysis PUBLIC gc_output Eigen3::Eigen)
 add_executable(scaling scaling.cpp)
 target_link_libraries(scaling PRIVATE gc_analysis CLI11::CLI11)
 target_compile_definitions(scaling PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(swe_vs_dem swe_vs_dem.cpp)
+target_link_libraries(swe_vs_dem PRIVATE gc_analysis CLI11::CLI11)

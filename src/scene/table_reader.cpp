@@ -198,12 +198,15 @@ void TableReader::rejectUnknownKeys() const {
   for (const auto& [key, value] : table_->as_table()) {
     if (known_.count(key)) continue;
     std::string best;
-    std::size_t best_d = 1000;
+    std::size_t best_d = 1000, best_prefix = 0;
     std::string list;
     for (const auto& k : known_) {
       list += (list.empty() ? "" : ", ") + k;
       const std::size_t d = editDistance(key, k);
-      if (d < best_d) best_d = d, best = k;
+      std::size_t prefix = 0;
+      while (prefix < key.size() && prefix < k.size() && key[prefix] == k[prefix]) ++prefix;
+      // The closest key; between equally close ones, the one sharing the longest start.
+      if (d < best_d || (d == best_d && prefix > best_prefix)) best_d = d, best = k, best_prefix = prefix;
     }
     std::string msg = "is not a known key";
     if (best_d <= 3) msg += " (did you mean '" + best + "'?)";

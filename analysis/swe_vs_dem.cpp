@@ -1,0 +1,86 @@
+// swe_vs_dem --dem DIR --swe DIR --out DIR: the shallow-water model beside the DEM for the same
+// column. Reads the DEM run's timeseries.csv, summary.csv and snapshots/grains_final.csv, and the
+// swe run's front.csv and profiles.csv; writes front_comparison.png (x* and h* against tau),
+// profile_comparison.png (the final deposits) and the profiles as CSV.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "csv_columns.hpp"
+#include "output/csv_writer.hpp"
+#include "output/figures.hpp"
+
+using namespace gc::analysis;
+
+int main(int argc, char** argv) {
+  CLI::App app{"Plots the shallow-water model beside a DEM collapse of the same column."};
+  std::string dem, swe, out;
+  app.add_option("--dem", dem, "a collapse output folder")->required()->check(CLI::ExistingDirectory);
+  app.add_option("--swe", swe, "a swe output folder")->required()->check(CLI::ExistingDirectory);
+  app.add_option("--out", out, "output folder")->required();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    std::filesystem::create_directories(out);
+    // The DEM deposit's top profile, folded about the axis (both walls: symmetric) in bins of d.
+    const auto summary = readColumns<3>(dem + "/summary.csv", {"d_m", "release", "x_inf_m"}, {true, true, true});
+    const double d = toNumber(summary[0].fields[0], dem + "/summary.csv", summary[0].line, "d_m");
+    const bool fold = summary[0].fields[1] == "both_walls";
+    // Grains beyond the main deposit's front (rolling away on the floor) are not the deposit.
+    const double dem_front = toNumber(summary[0].fields[2], dem + "/summary.csv", summary[0].line, "x_inf_m");
+    const auto swe_summary = readColumns<1>(swe + "/summary.csv", {"x_inf_m"}, {true});
+    const double swe_front = toNumber(swe_summary[0].fields[0], swe + "/summary.csv", swe_summary[0].line, "x_inf_m");
+    std::map<long, double> top;
+    const std::string grains = dem + "/snapshots/grains_final.csv";
+    for (const auto& row : readColumns<2>(grains, {"x_m", "y_m"}, {true, true})) {
+      double x = toNumber(row.fields[0], grains, row.line, "x_m");
+      const double y = toNumber(row.fields[1], grains, row.line, "y_m");
+      if (fold) x = std::fabs(x);
+      if (x > dem_front) continue;
+      const long bin = static_cast<long>(std::floor(x / d));
+      top[bin] = std::max(top[bin], y + 0.5 * d);
+    }
+    gc::CsvWriter dem_profile(out + "/dem_final_profile.csv", {"x_m", "h_m"});
+    for (const auto& [bin, h] : top) {
+      dem_profile << (bin + 0.5) * d << h;
+      dem_profile.endRow();
+    }
+    dem_profile.commit();
+    // The model's last profile.
+    const std::string prof = swe + "/profiles.csv";
+    const auto rows = readColumns<3>(prof, {"t_s", "x_m", "h_m"}, {true, true, true});
+    const double t_last = toNumber(rows.back().fields[0], prof, rows.back().line, "t_s");
+    gc::CsvWriter swe_profile(out + "/swe_final_profile.csv", {"x_m", "h_m"});
+    for (const auto& r : rows) {
+      if (toNumber(r.fields[0], prof, r.line, "t_s") != t_last) continue;
+      swe_profile << toNumber(r.fields[1], prof, r.line, "x_m") << toNumber(r.fields[2], prof, r.line, "h_m");
+      swe_profile.endRow();
+    }
+    swe_profile.commit();
+
+    std::ostringstream f;
+    f << "set datafile separator ','\nset datafile columnheaders\nset grid\nset multiplot layout 1,2\n"
+      << "set xlabel 'τ = t / √(2 h0 / g)'\nset ylabel 'x*'\nset key left top\n"
+      << "plot '" << dem << "/timeseries.csv' using (column('tau')):(column('x_star')) with lines lw 2 title 'DEM', '"
+      << swe << "/front.csv' using (column('tau')):(column('x_star')) with lines lw 2 title 'shallow water'\n"
+      << "set ylabel 'h*'\nset key right top\n"
+      << "plot '" << dem << "/timeseries.csv' using (column('tau')):(column('h_star')) with lines lw 2 title 'DEM', '"
+      << swe << "/front.csv' using (column('tau')):(column('h_star')) with lines lw 2 title 'shallow water'\n"
+      << "unset multiplot\n";
+    gc::runGnuplot(out + "/front_comparison.png", f.str());
+    std::ostringstream p;
+    p << "set datafile separator ','\nset datafile columnheaders\nset grid\nset xlabel 'x (m)'\n"
+      << "set ylabel 'h (m)'\nset xrange [0:" << 1.1 * std::max(dem_front, swe_front) << "]\n"
+      << "plot '" << out << "/dem_final_profile.csv' using 1:2 with steps lw 2 title 'DEM deposit (top)', '" << out
+      << "/swe_final_profile.csv' using 1:2 with lines lw 2 title 'shallow water, at rest'\n";
+    gc::runGnuplot(out + "/profile_comparison.png", p.str());
+    std::printf("wrote %s/front_comparison.png, profile_comparison.png and the profiles as CSV\n", out.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
