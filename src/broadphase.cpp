@@ -1,5 +1,6 @@
 #include "broadphase.hpp"
 
+#include <cmath>
 #include <cstdint>
 
 namespace gc {
@@ -27,9 +28,12 @@ b2AABB Broadphase::tightAabb(const GrainStore& g, int s) const {
   const float x = static_cast<float>(scale_.toBox2d(g.shape_x_m[s]));
   const float y = static_cast<float>(scale_.toBox2d(g.shape_y_m[s]));
   const float r = static_cast<float>(scale_.toBox2d(g.shape_radius_m[s]));
+  // A capsule's box holds its core segment grown by its radius.
+  const float ex = r + static_cast<float>(scale_.toBox2d(std::fabs(g.shape_hx_m[s])));
+  const float ey = r + static_cast<float>(scale_.toBox2d(std::fabs(g.shape_hy_m[s])));
   b2AABB box;
-  box.lowerBound.Set(x - r, y - r);
-  box.upperBound.Set(x + r, y + r);
+  box.lowerBound.Set(x - ex, y - ey);
+  box.upperBound.Set(x + ex, y + ey);
   return box;
 }
 

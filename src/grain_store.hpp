@@ -19,13 +19,28 @@ struct GrainStore {
   std::vector<double> mass_kg, inv_mass_1_kg, inv_inertia_1_kg_m2;
   std::vector<int> first_shape, shape_count;
 
-  // Circle shapes; shape_x_m/shape_y_m are their world positions, refreshed after each drift.
+  // Shapes (circles and capsules); shape_x_m/shape_y_m are their world centres, refreshed after
+  // each drift. A capsule's core segment is centre +- (shape_hx_m, shape_hy_m), its half vector;
+  // for a circle the half vector is zero.
   std::vector<int> shape_body;
   std::vector<double> shape_lx_m, shape_ly_m, shape_radius_m;
+  std::vector<double> shape_half_length_m, shape_axis_rad;  // capsules; 0 for circles
   std::vector<double> shape_x_m, shape_y_m;
+  std::vector<double> shape_hx_m, shape_hy_m;
 
-  /// True when some grain has a circle off its centre of mass (normal forces then make torques).
+  /// True when some grain has a shape off its centre of mass (normal forces then make torques).
   bool has_offset_shapes = false;
+  /// True when some shape is a capsule (the general contact kernel is then used).
+  bool has_capsules = false;
+
+  bool isCapsule(std::size_t shape) const { return shape_half_length_m[shape] > 0; }
+
+  /// The points a plane touches a shape at: a circle's centre, or a capsule's two core ends
+  /// (e = 0, 1). Wall contact slots are numbered wallSlot(s, e).
+  int endCount(std::size_t s) const { return isCapsule(s) ? 2 : 1; }
+  double endX(std::size_t s, int e) const { return shape_x_m[s] + (e == 0 ? -shape_hx_m[s] : shape_hx_m[s]); }
+  double endY(std::size_t s, int e) const { return shape_y_m[s] + (e == 0 ? -shape_hy_m[s] : shape_hy_m[s]); }
+  std::size_t wallSlot(std::size_t s, int e) const { return has_capsules ? 2 * s + e : s; }
 
   std::size_t bodyCount() const { return x_m.size(); }
   std::size_t shapeCount() const { return shape_body.size(); }

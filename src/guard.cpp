@@ -50,7 +50,8 @@ void checkWorld(const World& w, const GuardLimits& l) {
     if (!wall.active) continue;
     for (std::size_t s = 0; s < g.shapeCount(); ++s) {
       const double r = g.shape_radius_m[s];
-      const double overlap = r - (wall.nx * g.shape_x_m[s] + wall.ny * g.shape_y_m[s] - wall.offset_m);
+      double overlap = wallOverlap(wall, g, s, 0);
+      if (g.isCapsule(s)) overlap = std::max(overlap, wallOverlap(wall, g, s, 1));
       if (overlap > l.max_overlap_fraction * r) {
         std::ostringstream m;
         m << "it overlaps the wall '" << wall.name << "' by " << overlap / r << " of its radius (bound "

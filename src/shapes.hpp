@@ -24,10 +24,20 @@ struct Circle {
   double radius_m = 0;
 };
 
-/// A rigid grain: one or more circles. Circles of one grain never interact with each other.
+/// A capsule (a rectangle with two semicircular caps; a spherocylinder in the quasi-2D sphere
+/// model): its core segment, centred at (x, y) along `axis_rad` with half length h, and radius r.
+/// Length L = 2 h + 2 r, width d = 2 r, elongation L / d.
+struct Capsule {
+  double x_m = 0, y_m = 0, axis_rad = 0;
+  double half_length_m = 0;
+  double radius_m = 0;
+};
+
+/// A rigid grain: circles and capsules on one body. Parts of one grain never interact.
 struct GrainShape {
-  std::string name = "circle";  // "circle" or "N<k>"
+  std::string name = "circle";  // "circle", "N<k>" or "capsule"
   std::vector<Circle> circles;
+  std::vector<Capsule> capsules;
 };
 
 GrainShape circleGrain(double diameter_m);
@@ -39,8 +49,15 @@ struct MassProperties {
   double inertia_kg_m2 = 0;  // about the centre of mass, axis normal to the plane
 };
 
-/// Mass and moment of inertia of a grain of density rho: the sum over its circles, each a sphere
-/// (or a disk) with the parallel-axis term m_i |r_i|^2. Circles are assumed not to overlap.
+/// A capsule of width d and elongation L / d >= 1, along the body x axis (elongation 1 is a circle).
+GrainShape capsuleGrain(double elongation, double diameter_m);
+
+/// Mass and moment of inertia of a grain of density rho: the sum over its parts with the
+/// parallel-axis term m_i |r_i|^2 (parts are assumed not to overlap). A circle is a sphere (or a
+/// disk of thickness d); a capsule a spherocylinder (or a stadium of thickness d):
+///   sphere model: cylinder m_c (r^2/4 + Lc^2/12) plus two hemispheres m_h (83/320 r^2 + (Lc/2 + 3r/8)^2),
+///   disk model: rectangle m_r (Lc^2 + 4 r^2)/12 plus two half disks m_s (r^2/2 - (4r/3pi)^2 + (Lc/2 + 4r/3pi)^2),
+/// with Lc the core length; both reduce to the circle's values for Lc = 0.
 MassProperties massProperties(const GrainShape& shape, double density_kg_m3, MassModel model);
 
 /// Solid area of the grain in the plane (sum of pi r^2), the c0 A of the inertial number.

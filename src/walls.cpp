@@ -1,5 +1,7 @@
 #include "walls.hpp"
 
+#include "grain_store.hpp"
+
 #include <utility>
 
 namespace gc {
@@ -20,6 +22,10 @@ Wall verticalWall(double x_m, bool grains_on_positive_side, std::string name) {
   w.nx = grains_on_positive_side ? 1.0 : -1.0;
   w.offset_m = w.nx * x_m;
   return w;
+}
+
+double wallOverlap(const Wall& w, const GrainStore& g, std::size_t s, int e) {
+  return g.shape_radius_m[s] - (w.nx * g.endX(s, e) + w.ny * g.endY(s, e) - w.offset_m);
 }
 
 int WallSet::add(const Wall& w) {

@@ -23,6 +23,12 @@ Wall floorWall(double y_m, std::string name = "floor");
 /// A vertical wall at x = x_w; grains live at x > x_w when `grains_on_positive_side`.
 Wall verticalWall(double x_m, bool grains_on_positive_side, std::string name);
 
+struct GrainStore;
+
+/// Overlap of end e of shape s (grain_store.hpp: a circle's centre, a capsule's core ends) with
+/// the wall; > 0 when they touch.
+double wallOverlap(const Wall& w, const GrainStore& g, std::size_t s, int e);
+
 struct WallSet {
   std::vector<Wall> walls;
   // Per wall, per shape: contact history (allocated only when the law needs it).

@@ -84,7 +84,8 @@ void World::prepare() {
   grains_.updateShapePositions();
   broadphase_->addShapes(grains_);
   broadphase_->update(grains_, pairs_);
-  walls_.resizeHistory(grains_.shapeCount(), pairs_.keep_tangential, pairs_.keep_rolling);
+  walls_.resizeHistory(grains_.shapeCount() * (grains_.has_capsules ? 2 : 1), pairs_.keep_tangential,
+                       pairs_.keep_rolling);
   (this->*force_kernel_)();
   ready_ = true;
 }
@@ -135,10 +136,12 @@ void World::forceKernel() {
 
 template <class N, class T, class R, bool kRotation>
 void World::pairForces(const typename N::Params& np) {
+  if (grains_.has_capsules) {
+    pairForcesGeneral<N, T, R, kRotation>(np);
+    return;
+  }
   GrainStore& g = grains_;
   PairList& p = pairs_;
-  const double dt = settings_.dt_s;
-  const double mu = grain_pair_.friction, mu_r = grain_pair_.rolling_friction;
   const std::size_t count = p.size();
   for (std::size_t k = 0; k < count; ++k) {
     const int sa = p.shape_a[k], sb = p.shape_b[k];
@@ -148,59 +151,171 @@ void World::pairForces(const typename N::Params& np) {
     const double rsum = ra + rb;
     const double d2 = dx * dx + dy * dy;
     if (d2 >= rsum * rsum) {
-      // Not touching (fat AABBs still overlap): forget the history of this contact.
-      if (p.overlap_m[k] != 0) {  // it touched at the last step: reset once
-        if (T::kHasHistory) p.tangential_spring_m[k] = 0;
-        if (R::kHasHistory) p.rolling_torque_N_m[k] = 0;
-        p.overlap_m[k] = 0;
-        p.fn_N[k] = 0;
-        p.ft_N[k] = 0;
-      }
+      forgetPair<T, R>(k);
       continue;
     }
     const double dist = std::sqrt(d2);
     const double inv_dist = 1.0 / dist;
-    const double nx = dx * inv_dist, ny = dy * inv_dist;
-    const double tx = -ny, ty = nx;
-    const double overlap = rsum - dist;
-    const int a = g.shape_body[sa], b = g.shape_body[sb];
-    // Contact point: on the line of centres, in the middle of the overlap.
-    const double reach = ra - 0.5 * overlap;
-    const double cx = g.shape_x_m[sa] + nx * reach, cy = g.shape_y_m[sa] + ny * reach;
-    const double rax = cx - g.x_m[a], ray = cy - g.y_m[a];
-    const double rbx = cx - g.x_m[b], rby = cy - g.y_m[b];
-    double rvx = g.vx_m_s[a] - g.vx_m_s[b], rvy = g.vy_m_s[a] - g.vy_m_s[b];
-    if (kRotation) {
-      const double wa = g.omega_rad_s[a], wb = g.omega_rad_s[b];
-      rvx += -wa * ray + wb * rby;
-      rvy += wa * rax - wb * rbx;
+    applyContact<N, T, R, kRotation>(np, k, sa, sb, g.shape_x_m[sa], g.shape_y_m[sa], dx * inv_dist,
+                                     dy * inv_dist, rsum - dist);
+  }
+}
+
+template <class T, class R>
+void World::forgetPair(std::size_t k) {
+  PairList& p = pairs_;
+  // Not touching (fat AABBs still overlap): forget the history of this contact, once.
+  if (p.overlap_m[k] == 0) return;
+  if (T::kHasHistory) p.tangential_spring_m[k] = 0;
+  if (R::kHasHistory) p.rolling_torque_N_m[k] = 0;
+  p.overlap_m[k] = 0;
+  p.fn_N[k] = 0;
+  p.ft_N[k] = 0;
+}
+
+template <class N, class T, class R, bool kRotation>
+void World::applyContact(const typename N::Params& np, std::size_t k, int sa, int sb, double pax, double pay,
+                         double nx, double ny, double overlap) {
+  GrainStore& g = grains_;
+  PairList& p = pairs_;
+  const double ra = g.shape_radius_m[sa], rb = g.shape_radius_m[sb];
+  const double tx = -ny, ty = nx;
+  const int a = g.shape_body[sa], b = g.shape_body[sb];
+  // Contact point: along the normal from a's core point, in the middle of the overlap.
+  const double reach = ra - 0.5 * overlap;
+  const double cx = pax + nx * reach, cy = pay + ny * reach;
+  const double rax = cx - g.x_m[a], ray = cy - g.y_m[a];
+  const double rbx = cx - g.x_m[b], rby = cy - g.y_m[b];
+  double rvx = g.vx_m_s[a] - g.vx_m_s[b], rvy = g.vy_m_s[a] - g.vy_m_s[b];
+  if (kRotation) {
+    const double wa = g.omega_rad_s[a], wb = g.omega_rad_s[b];
+    rvx += -wa * ray + wb * rby;
+    rvy += wa * rax - wb * rbx;
+  }
+  ContactInput c;
+  c.overlap_m = overlap;
+  c.approach_m_s = rvx * nx + rvy * ny;
+  c.slide_m_s = rvx * tx + rvy * ty;
+  c.spin_rad_s = kRotation ? g.omega_rad_s[a] - g.omega_rad_s[b] : 0.0;
+  c.Rstar_m = ra * rb / (ra + rb);
+  c.mstar_kg = 1.0 / (g.inv_mass_1_kg[a] + g.inv_mass_1_kg[b]);
+  c.dt_s = settings_.dt_s;
+  const NormalOutput no = N::force(np, c);
+  const double ft = T::force(T::kHasHistory ? &p.tangential_spring_m[k] : nullptr, c, no, grain_pair_.friction);
+  const double mr = R::torque(R::kHasHistory ? &p.rolling_torque_N_m[k] : nullptr, c, no,
+                              grain_pair_.rolling_friction);
+  // Force on a; b gets the opposite.
+  const double fx = -no.fn_N * nx + ft * tx;
+  const double fy = -no.fn_N * ny + ft * ty;
+  g.fx_N[a] += fx;
+  g.fy_N[a] += fy;
+  g.fx_N[b] -= fx;
+  g.fy_N[b] -= fy;
+  if (kRotation) {
+    g.torque_N_m[a] += rax * fy - ray * fx + mr;
+    g.torque_N_m[b] -= rbx * fy - rby * fx + mr;
+  }
+  p.overlap_m[k] = overlap;
+  p.fn_N[k] = no.fn_N;
+  p.ft_N[k] = ft;
+}
+
+// Pairs of circles and capsules (contact/capsule_contact.hpp): one contact point, or up to three
+// weighted points for nearly parallel capsules. With several points each carries its share of
+// the normal force at its own place; the tangential spring of the pair acts at their
+// force-weighted centre, along the mean normal, capped by mu times the total normal force.
+template <class N, class T, class R, bool kRotation>
+void World::pairForcesGeneral(const typename N::Params& np) {
+  GrainStore& g = grains_;
+  PairList& p = pairs_;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const int sa = p.shape_a[k], sb = p.shape_b[k];
+    const ContactPoints cp = capsuleContact({g.shape_x_m[sa], g.shape_y_m[sa]}, {g.shape_hx_m[sa], g.shape_hy_m[sa]},
+                                            g.shape_radius_m[sa], {g.shape_x_m[sb], g.shape_y_m[sb]},
+                                            {g.shape_hx_m[sb], g.shape_hy_m[sb]}, g.shape_radius_m[sb]);
+    if (cp.count == 0) {
+      forgetPair<T, R>(k);
+    } else if (cp.count == 1 && cp.point[0].weight == 1.0) {
+      const ContactPoint& q = cp.point[0];
+      applyContact<N, T, R, kRotation>(np, k, sa, sb, q.on_a.x, q.on_a.y, q.normal.x, q.normal.y, q.overlap_m);
+    } else {
+      applyWeightedContacts<N, T, R, kRotation>(np, k, sa, sb, cp);
     }
-    ContactInput c;
-    c.overlap_m = overlap;
-    c.approach_m_s = rvx * nx + rvy * ny;
-    c.slide_m_s = rvx * tx + rvy * ty;
-    c.spin_rad_s = kRotation ? g.omega_rad_s[a] - g.omega_rad_s[b] : 0.0;
-    c.Rstar_m = ra * rb / rsum;
-    c.mstar_kg = 1.0 / (g.inv_mass_1_kg[a] + g.inv_mass_1_kg[b]);
-    c.dt_s = dt;
-    const NormalOutput no = N::force(np, c);
-    const double ft = T::force(T::kHasHistory ? &p.tangential_spring_m[k] : nullptr, c, no, mu);
-    const double mr = R::torque(R::kHasHistory ? &p.rolling_torque_N_m[k] : nullptr, c, no, mu_r);
-    // Force on a; b gets the opposite.
-    const double fx = -no.fn_N * nx + ft * tx;
-    const double fy = -no.fn_N * ny + ft * ty;
+  }
+}
+
+template <class N, class T, class R, bool kRotation>
+void World::applyWeightedContacts(const typename N::Params& np, std::size_t k, int sa, int sb,
+                                  const ContactPoints& cp) {
+  GrainStore& g = grains_;
+  PairList& p = pairs_;
+  const double ra = g.shape_radius_m[sa], rb = g.shape_radius_m[sb];
+  const int a = g.shape_body[sa], b = g.shape_body[sb];
+  ContactInput c;
+  c.Rstar_m = ra * rb / (ra + rb);
+  c.mstar_kg = 1.0 / (g.inv_mass_1_kg[a] + g.inv_mass_1_kg[b]);
+  c.dt_s = settings_.dt_s;
+  c.spin_rad_s = kRotation ? g.omega_rad_s[a] - g.omega_rad_s[b] : 0.0;
+  auto relativeVelocity = [&](double cx, double cy, double* vx, double* vy) {
+    *vx = g.vx_m_s[a] - g.vx_m_s[b];
+    *vy = g.vy_m_s[a] - g.vy_m_s[b];
+    if (kRotation) {
+      *vx += -g.omega_rad_s[a] * (cy - g.y_m[a]) + g.omega_rad_s[b] * (cy - g.y_m[b]);
+      *vy += g.omega_rad_s[a] * (cx - g.x_m[a]) - g.omega_rad_s[b] * (cx - g.x_m[b]);
+    }
+  };
+  auto push = [&](double cx, double cy, double fx, double fy) {
     g.fx_N[a] += fx;
     g.fy_N[a] += fy;
     g.fx_N[b] -= fx;
     g.fy_N[b] -= fy;
     if (kRotation) {
-      g.torque_N_m[a] += rax * fy - ray * fx + mr;
-      g.torque_N_m[b] -= rbx * fy - rby * fx + mr;
+      g.torque_N_m[a] += (cx - g.x_m[a]) * fy - (cy - g.y_m[a]) * fx;
+      g.torque_N_m[b] -= (cx - g.x_m[b]) * fy - (cy - g.y_m[b]) * fx;
     }
-    p.overlap_m[k] = overlap;
-    p.fn_N[k] = no.fn_N;
-    p.ft_N[k] = ft;
+  };
+  double fn_total = 0, fn_weight = 0, ex = 0, ey = 0, mx = 0, my = 0, deepest = 0, dx = 0, dy = 0;
+  NormalOutput stiffest{};
+  for (int i = 0; i < cp.count; ++i) {
+    const ContactPoint& q = cp.point[i];
+    const double reach = ra - 0.5 * q.overlap_m;
+    const double px = q.on_a.x + q.normal.x * reach, py = q.on_a.y + q.normal.y * reach;
+    double vx, vy;
+    relativeVelocity(px, py, &vx, &vy);
+    c.overlap_m = q.overlap_m;
+    c.approach_m_s = vx * q.normal.x + vy * q.normal.y;
+    const NormalOutput no = N::force(np, c);
+    const double fn = q.weight * no.fn_N;
+    push(px, py, -fn * q.normal.x, -fn * q.normal.y);
+    fn_total += fn;
+    fn_weight += std::fabs(fn);
+    ex += std::fabs(fn) * px;
+    ey += std::fabs(fn) * py;
+    mx += q.weight * q.normal.x;
+    my += q.weight * q.normal.y;
+    if (q.overlap_m > deepest) deepest = q.overlap_m, stiffest = no, dx = px, dy = py;
   }
+  // The tangential part acts at the force-weighted centre of the points, along the mean normal.
+  const double cx = fn_weight > 0 ? ex / fn_weight : dx, cy = fn_weight > 0 ? ey / fn_weight : dy;
+  const double norm = std::sqrt(mx * mx + my * my);
+  const double nx = mx / norm, ny = my / norm, tx = -ny, ty = nx;
+  double vx, vy;
+  relativeVelocity(cx, cy, &vx, &vy);
+  c.overlap_m = deepest;
+  c.slide_m_s = vx * tx + vy * ty;
+  NormalOutput total = stiffest;
+  total.fn_N = fn_total;
+  const double ft = T::force(T::kHasHistory ? &p.tangential_spring_m[k] : nullptr, c, total, grain_pair_.friction);
+  const double mr = R::torque(R::kHasHistory ? &p.rolling_torque_N_m[k] : nullptr, c, total,
+                              grain_pair_.rolling_friction);
+  push(cx, cy, ft * tx, ft * ty);
+  if (kRotation) {
+    g.torque_N_m[a] += mr;
+    g.torque_N_m[b] -= mr;
+  }
+  p.overlap_m[k] = deepest;
+  p.fn_N[k] = fn_total;
+  p.ft_N[k] = ft;
 }
 
 template <class N, class T, class R, bool kRotation>
@@ -216,20 +331,21 @@ void World::wallForces(const typename N::Params& np, int w) {
   // Contact normal from the grain into the wall.
   const double nx = -wall.nx, ny = -wall.ny;
   const double tx = -ny, ty = nx;
-  const std::size_t count = g.shapeCount();
-  for (std::size_t s = 0; s < count; ++s) {
+  // One contact per circle, at its centre; a capsule touches a plane with its end caps (the closest
+  // points of a segment to a line are its ends), so it has two, each with its own history slot.
+  auto touch = [&](std::size_t s, std::size_t slot, double px, double py) {
     const double r = g.shape_radius_m[s];
-    const double dist = wall.nx * g.shape_x_m[s] + wall.ny * g.shape_y_m[s] - wall.offset_m;
+    const double dist = wall.nx * px + wall.ny * py - wall.offset_m;
     if (dist >= r) {
-      if (T::kHasHistory && tspring[s] != 0) tspring[s] = 0;
-      if (R::kHasHistory && rspring[s] != 0) rspring[s] = 0;
-      continue;
+      if (T::kHasHistory && tspring[slot] != 0) tspring[slot] = 0;
+      if (R::kHasHistory && rspring[slot] != 0) rspring[slot] = 0;
+      return;
     }
     const double overlap = r - dist;
     const int a = g.shape_body[s];
     const double reach = r - 0.5 * overlap;
-    const double rax = g.shape_x_m[s] + nx * reach - g.x_m[a];
-    const double ray = g.shape_y_m[s] + ny * reach - g.y_m[a];
+    const double rax = px + nx * reach - g.x_m[a];
+    const double ray = py + ny * reach - g.y_m[a];
     double rvx = g.vx_m_s[a], rvy = g.vy_m_s[a];
     if (kRotation) {
       rvx += -g.omega_rad_s[a] * ray;
@@ -244,15 +360,24 @@ void World::wallForces(const typename N::Params& np, int w) {
     c.mstar_kg = g.mass_kg[a];
     c.dt_s = dt;
     const NormalOutput no = N::force(np, c);
-    const double ft = T::force(T::kHasHistory ? tspring + s : nullptr, c, no, mu);
-    const double mr = R::torque(R::kHasHistory ? rspring + s : nullptr, c, no, mu_r);
+    const double ft = T::force(T::kHasHistory ? tspring + slot : nullptr, c, no, mu);
+    const double mr = R::torque(R::kHasHistory ? rspring + slot : nullptr, c, no, mu_r);
     const double fx = -no.fn_N * nx + ft * tx;
     const double fy = -no.fn_N * ny + ft * ty;
     g.fx_N[a] += fx;
     g.fy_N[a] += fy;
     if (kRotation) g.torque_N_m[a] += rax * fy - ray * fx + mr;
-    fn_out[s] = no.fn_N;
-    ft_out[s] = ft;
+    fn_out[slot] = no.fn_N;
+    ft_out[slot] = ft;
+  };
+  const std::size_t count = g.shapeCount();
+  if (!g.has_capsules) {
+    for (std::size_t s = 0; s < count; ++s) touch(s, s, g.shape_x_m[s], g.shape_y_m[s]);
+    return;
+  }
+  for (std::size_t s = 0; s < count; ++s) {
+    touch(s, 2 * s, g.shape_x_m[s] - g.shape_hx_m[s], g.shape_y_m[s] - g.shape_hy_m[s]);
+    if (g.isCapsule(s)) touch(s, 2 * s + 1, g.shape_x_m[s] + g.shape_hx_m[s], g.shape_y_m[s] + g.shape_hy_m[s]);
   }
 }
 
@@ -293,12 +418,11 @@ double springEnergy(const typename N::Params& gp, const typename N::Params& wp, 
   }
   for (const Wall& w : walls.walls) {
     if (!w.active) continue;
-    for (std::size_t s = 0; s < g.shapeCount(); ++s) {
-      const double overlap =
-          g.shape_radius_m[s] - (w.nx * g.shape_x_m[s] + w.ny * g.shape_y_m[s] - w.offset_m);
-      if (overlap > 0)
-        e += N::energy(wp, overlap, g.shape_radius_m[s], g.mass_kg[g.shape_body[s]]);
-    }
+    for (std::size_t s = 0; s < g.shapeCount(); ++s)
+      for (int end = 0; end < g.endCount(s); ++end) {
+        const double overlap = wallOverlap(w, g, s, end);
+        if (overlap > 0) e += N::energy(wp, overlap, g.shape_radius_m[s], g.mass_kg[g.shape_body[s]]);
+      }
   }
   return e;
 }
@@ -332,18 +456,18 @@ std::vector<ContactRecord> World::contacts() const {
   for (std::size_t wi = 0; wi < walls_.walls.size(); ++wi) {
     const Wall& w = walls_.walls[wi];
     if (!w.active) continue;
-    for (std::size_t s = 0; s < grains_.shapeCount(); ++s) {
-      const double overlap = grains_.shape_radius_m[s] -
-                             (w.nx * grains_.shape_x_m[s] + w.ny * grains_.shape_y_m[s] - w.offset_m);
-      if (overlap <= 0) continue;
-      ContactRecord r;
-      r.grain_i = grains_.shape_body[s];
-      r.wall = w.name;
-      r.overlap_m = overlap;
-      r.fn_N = walls_.fn_N[wi][s];
-      r.ft_N = walls_.ft_N[wi][s];
-      out.push_back(r);
-    }
+    for (std::size_t s = 0; s < grains_.shapeCount(); ++s)
+      for (int end = 0; end < grains_.endCount(s); ++end) {
+        const double overlap = wallOverlap(w, grains_, s, end);
+        if (overlap <= 0) continue;
+        ContactRecord r;
+        r.grain_i = grains_.shape_body[s];
+        r.wall = w.name;
+        r.overlap_m = overlap;
+        r.fn_N = walls_.fn_N[wi][grains_.wallSlot(s, end)];
+        r.ft_N = walls_.ft_N[wi][grains_.wallSlot(s, end)];
+        out.push_back(r);
+      }
   }
   return out;
 }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "broadphase.hpp"
+#include "contact/capsule_contact.hpp"
 #include "contact/contact_model.hpp"
 #include "grain_store.hpp"
 #include "material.hpp"
@@ -87,6 +88,16 @@ class World {
   void forceKernel();
   template <class N, class T, class R, bool kRotation>
   void pairForces(const typename N::Params& np);
+  template <class N, class T, class R, bool kRotation>
+  void pairForcesGeneral(const typename N::Params& np);
+  template <class T, class R>
+  void forgetPair(std::size_t k);
+  template <class N, class T, class R, bool kRotation>
+  void applyContact(const typename N::Params& np, std::size_t k, int sa, int sb, double pax, double pay,
+                    double nx, double ny, double overlap);
+  template <class N, class T, class R, bool kRotation>
+  void applyWeightedContacts(const typename N::Params& np, std::size_t k, int sa, int sb,
+                             const ContactPoints& cp);
   template <class N, class T, class R, bool kRotation>
   void wallForces(const typename N::Params& np, int wall);
   void selectForceKernel();

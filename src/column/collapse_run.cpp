@@ -18,7 +18,7 @@ namespace gc {
 
 const std::vector<std::string>& summaryColumns() {
   static const std::vector<std::string> c = {
-      "N", "shape", "spheres", "d_m", "polydispersity", "release", "x0_m", "h0_m", "a", "mu", "e",
+      "N", "shape", "spheres", "elongation", "d_m", "polydispersity", "release", "x0_m", "h0_m", "a", "mu", "e",
       "g_over_g0", "dt_s", "seed", "h_inf_m", "h_inf_over_h0", "h_inf_over_x0", "x_inf_m", "x_star",
       "t_rest_s", "tau_rest", "at_rest", "end_reason", "Ep_star_final", "Ek_star_final",
       "Edis_star_final", "deposit_grains", "steps", "wall_s", "us_per_grain_step"};
@@ -26,7 +26,7 @@ const std::vector<std::string>& summaryColumns() {
 }
 
 void writeSummaryRow(CsvWriter& w, const CollapseSummary& s) {
-  w << s.grains << s.shape << s.spheres << s.diameter_m << s.polydispersity << s.release << s.x0_m
+  w << s.grains << s.shape << s.spheres << s.elongation << s.diameter_m << s.polydispersity << s.release << s.x0_m
     << s.h0_m << s.a << s.mu << s.e << s.g_over_g0 << s.dt_s << static_cast<long long>(s.seed)
     << s.h_inf_m << s.h_inf_over_h0 << s.h_inf_over_x0 << s.x_inf_m << s.x_star << s.t_rest_s
     << s.tau_rest << (s.at_rest ? 1 : 0) << s.end_reason << s.Ep_star << s.Ek_star << s.Edis_star
@@ -68,12 +68,15 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
   const GrainStore& gs = world.grains();
   double mass = 0, solid_area = 0;
   for (std::size_t i = 0; i < gs.bodyCount(); ++i) mass += gs.mass_kg[i];
-  for (double r : gs.shape_radius_m) solid_area += kPi * r * r;
+  for (std::size_t s = 0; s < gs.shapeCount(); ++s)
+    solid_area += kPi * gs.shape_radius_m[s] * gs.shape_radius_m[s] +
+                  4 * gs.shape_half_length_m[s] * gs.shape_radius_m[s];
   // The initial total energy: the column starts at rest, with the elastic energy of its contacts.
   const double e0 = world.potentialEnergy_J() + world.elasticEnergy_J();
   // Grains closer than this count as connected when finding the main deposit (see deposit.hpp).
   const double cluster_gap = 0.05 * c.diameter_m;
-  const double d_eff = c.diameter_m * std::sqrt(static_cast<double>(c.spheres));  // PRE, Eq. 2
+  // PRE Eq. 2: d_eff = d sqrt(k) for N_k; a capsule of the same elongation is given the same.
+  const double d_eff = c.diameter_m * std::sqrt(c.lengthInDiameters());
   const bool symmetric = packing.release == Release::BothWalls;
 
   auto measure = [&]() {
@@ -131,8 +134,15 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
       w << world.time_s() << world.time_s() / t_unit << static_cast<long long>(i) << packing.grains[i].shape
         << gs.x_m[i] << gs.y_m[i] << gs.angle_rad[i] << gs.vx_m_s[i] << gs.vy_m_s[i] << gs.omega_rad_s[i] << v;
       w.endRow();
-      for (int s = gs.first_shape[i]; s < gs.first_shape[i] + gs.shape_count[i]; ++s)
-        circles.push_back({gs.shape_x_m[s], gs.shape_y_m[s], gs.shape_radius_m[s], v});
+      for (int s = gs.first_shape[i]; s < gs.first_shape[i] + gs.shape_count[i]; ++s) {
+        // A capsule is drawn as overlapping circles along its core, a quarter radius apart.
+        const double r = gs.shape_radius_m[s], h = gs.shape_half_length_m[s];
+        const int steps = h > 0 ? static_cast<int>(std::ceil(8 * h / r)) : 0;
+        for (int k = 0; k <= steps; ++k) {
+          const double f = steps > 0 ? 2.0 * k / steps - 1 : 0.0;
+          circles.push_back({gs.shape_x_m[s] + f * gs.shape_hx_m[s], gs.shape_y_m[s] + f * gs.shape_hy_m[s], r, v});
+        }
+      }
     }
     w.commit();
     if (run.pictures) {
@@ -197,8 +207,9 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
 
   CollapseSummary s;
   s.grains = static_cast<int>(packing.grains.size());
-  s.shape = c.shape == "glued" ? "N" + std::to_string(c.spheres) : "circle";
+  s.shape = c.shape == "glued" ? "N" + std::to_string(c.spheres) : c.shape;
   s.spheres = c.spheres;
+  s.elongation = c.lengthInDiameters();
   s.diameter_m = c.diameter_m;
   s.polydispersity = c.polydispersity;
   s.release = symmetric ? "both_walls" : "gate";

@@ -18,6 +18,7 @@ struct CollapseSummary {
   int grains = 0;
   std::string shape;
   int spheres = 1;
+  double elongation = 1;  // grain length / d: 1 circle, k for N_k, L / d for a capsule
   double diameter_m = 0, polydispersity = 0;
   std::string release;
   double x0_m = 0, h0_m = 0, a = 0;

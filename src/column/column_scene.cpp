@@ -23,8 +23,9 @@ ColumnScene readColumnScene(TableReader& r) {
   c.grains = static_cast<int>(t.integer("grains", c.grains, 1, 10000000));
   c.diameter_m = t.number("diameter_m", c.diameter_m, Range::positive());
   c.polydispersity = t.number("polydispersity", c.polydispersity, {0, 1, false, true});
-  c.shape = t.choice("shape", c.shape, {"circle", "glued"});
+  c.shape = t.choice("shape", c.shape, {"circle", "glued", "capsule"});
   c.spheres = static_cast<int>(t.integer("spheres", c.shape == "glued" ? 3 : 1, 1, 64));
+  c.elongation = t.number("elongation", c.elongation, Range::closed(1, 64));
   if (c.shape == "circle" && c.spheres != 1)
     throw SceneError(t.name("spheres") + " = " + std::to_string(c.spheres) +
                      " needs shape = \"glued\" (a circle is one sphere)");
@@ -39,10 +40,10 @@ ColumnScene readColumnScene(TableReader& r) {
   c.prepare_gravity_g0 = t.number("prepare_gravity_g0", c.prepare_gravity_g0, {0, 1000, true, false});
   c.max_aspect_ratio = t.number("max_aspect_ratio", c.max_aspect_ratio, Range::positive());
   t.rejectUnknownKeys();
-  if (c.half_width_m > 0 && c.half_width_m < c.diameter_m * (1 + c.polydispersity) * c.spheres)
+  const double grain_length = c.diameter_m * (1 + c.polydispersity) * c.lengthInDiameters();
+  if (c.half_width_m > 0 && c.half_width_m < grain_length)
     throw SceneError(t.name("half_width_m") + " = " + std::to_string(c.half_width_m) +
-                     " m is smaller than one grain (" +
-                     std::to_string(c.diameter_m * (1 + c.polydispersity) * c.spheres) + " m)");
+                     " m is smaller than one grain (" + std::to_string(grain_length) + " m)");
 
   RunSpec& u = s.run;
   TableReader run = r.table("run");

@@ -19,8 +19,13 @@ struct ColumnSpec {
   int grains = 1000;
   double diameter_m = 0.9e-3;      // mean diameter (thesis: 0.9 mm)
   double polydispersity = 0.0;     // diameters uniform in d (1 +- p), dimensionless
-  std::string shape = "circle";    // "circle" or "glued"
+  std::string shape = "circle";    // "circle", "glued" or "capsule"
   int spheres = 1;                 // k of N_k
+  double elongation = 3;           // L / d of a capsule
+  /// Length of a grain in diameters: 1 (circle), k (N_k) or L / d (capsule).
+  double lengthInDiameters() const {
+    return shape == "glued" ? spheres : shape == "capsule" ? elongation : 1.0;
+  }
   double half_width_m = 0;         // x0; 0 = derive it from aspect_ratio
   double aspect_ratio = 2.0;       // target a = h0/x0 when half_width_m = 0
   double packing_fraction = 0.82;  // solid area fraction used to estimate x0 from a target a

@@ -20,6 +20,7 @@ World makeColumnWorld(const ColumnScene& scene, const Packing& packing, double d
     GrainSpec spec;
     spec.shape = g.shape;
     spec.spheres = g.spheres;
+    spec.elongation = g.elongation;
     spec.diameter_m = g.diameter_m;
     world.addGrain(makeShape(spec), g.x_m, g.y_m, g.angle_rad);
   }

@@ -4,14 +4,18 @@
 #include <cmath>
 #include <numeric>
 
+#include "../geometry/segment_distance.hpp"
+
 namespace gc {
 
 double topNearAxis(const World& w, double axis_m, double half_band_m) {
   const GrainStore& g = w.grains();
   double top = 0;
+  // Every end of every shape (a circle's centre, a capsule's core ends): the top of a capsule is
+  // at one of its ends.
   for (std::size_t s = 0; s < g.shapeCount(); ++s)
-    if (std::fabs(g.shape_x_m[s] - axis_m) < half_band_m)
-      top = std::max(top, g.shape_y_m[s] + g.shape_radius_m[s]);
+    for (int e = 0; e < g.endCount(s); ++e)
+      if (std::fabs(g.endX(s, e) - axis_m) < half_band_m) top = std::max(top, g.endY(s, e) + g.shape_radius_m[s]);
   return top;
 }
 
@@ -26,9 +30,10 @@ int findRoot(std::vector<int>& parent, int i) {
 }
 
 bool withinGap(const GrainStore& g, int a, int b, double gap_m) {
-  const double dx = g.shape_x_m[a] - g.shape_x_m[b], dy = g.shape_y_m[a] - g.shape_y_m[b];
   const double reach = g.shape_radius_m[a] + g.shape_radius_m[b] + gap_m;
-  return dx * dx + dy * dy < reach * reach;
+  const SegmentClosest c = closestPoints({g.endX(a, 0), g.endY(a, 0)}, {g.endX(a, 1), g.endY(a, 1)},
+                                         {g.endX(b, 0), g.endY(b, 0)}, {g.endX(b, 1), g.endY(b, 1)});
+  return c.distance2 < reach * reach;
 }
 
 }  // namespace
@@ -60,8 +65,9 @@ Fronts clusterFronts(const World& w, const std::vector<int>& bodies) {
   Fronts f{1e300, -1e300};
   for (int b : bodies)
     for (int s = g.first_shape[b]; s < g.first_shape[b] + g.shape_count[b]; ++s) {
-      f.left_m = std::min(f.left_m, g.shape_x_m[s] - g.shape_radius_m[s]);
-      f.right_m = std::max(f.right_m, g.shape_x_m[s] + g.shape_radius_m[s]);
+      const double reach = std::fabs(g.shape_hx_m[s]) + g.shape_radius_m[s];
+      f.left_m = std::min(f.left_m, g.shape_x_m[s] - reach);
+      f.right_m = std::max(f.right_m, g.shape_x_m[s] + reach);
     }
   return f;
 }

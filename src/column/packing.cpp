@@ -20,17 +20,18 @@ double Packing::height_m() const {
   double top = 0;
   for (const PackedGrain& g : grains) {
     // The top of a glued grain: the highest of its spheres.
-    const double reach = 0.5 * (g.spheres - 1) * g.diameter_m * std::fabs(std::sin(g.angle_rad));
+    const double reach = 0.5 * (g.lengthInDiameters() - 1) * g.diameter_m * std::fabs(std::sin(g.angle_rad));
     top = std::max(top, g.y_m + reach + 0.5 * g.diameter_m);
   }
   return top;
 }
 
 void savePacking(const Packing& p, const std::string& path) {
-  CsvWriter w(path, {"id", "shape", "spheres", "diameter_m", "x_m", "y_m", "angle_rad", "x0_m", "release"});
+  CsvWriter w(path, {"id", "shape", "spheres", "elongation", "diameter_m", "x_m", "y_m", "angle_rad", "x0_m",
+                     "release"});
   for (std::size_t i = 0; i < p.grains.size(); ++i) {
     const PackedGrain& g = p.grains[i];
-    w << static_cast<long long>(i) << g.shape << g.spheres << g.diameter_m << g.x_m << g.y_m
+    w << static_cast<long long>(i) << g.shape << g.spheres << g.elongation << g.diameter_m << g.x_m << g.y_m
       << g.angle_rad << p.half_width_m << (p.release == Release::Gate ? "gate" : "both_walls");
     w.endRow();
   }
@@ -43,15 +44,15 @@ Packing loadPacking(const std::string& path, const ColumnSpec& expected) {
     throw SceneError("the packing file " + path + " does not match the scene: " + what);
   };
   try {
-    io::CSVReader<9, io::trim_chars<' '>, io::double_quote_escape<',', '"'>> in(path);
-    in.read_header(io::ignore_extra_column, "id", "shape", "spheres", "diameter_m", "x_m", "y_m",
+    io::CSVReader<10, io::trim_chars<' '>, io::double_quote_escape<',', '"'>> in(path);
+    in.read_header(io::ignore_extra_column, "id", "shape", "spheres", "elongation", "diameter_m", "x_m", "y_m",
                    "angle_rad", "x0_m", "release");
     // Numbers are read as text and converted by strtod: fast-cpp-csv-parser's own conversion is
     // not correctly rounded, and a packing must load back to the identical state.
-    std::string id, spheres, diameter, x, y, angle, x0, release;
+    std::string id, spheres, elongation, diameter, x, y, angle, x0, release;
     PackedGrain g;
     int line = 1;
-    while (in.read_row(id, g.shape, spheres, diameter, x, y, angle, x0, release)) {
+    while (in.read_row(id, g.shape, spheres, elongation, diameter, x, y, angle, x0, release)) {
       ++line;
       auto number = [&](const std::string& text, const char* column) {
         char* end = nullptr;
@@ -62,6 +63,7 @@ Packing loadPacking(const std::string& path, const ColumnSpec& expected) {
         return v;
       };
       g.spheres = static_cast<int>(number(spheres, "spheres"));
+      g.elongation = number(elongation, "elongation");
       g.diameter_m = number(diameter, "diameter_m");
       g.x_m = number(x, "x_m");
       g.y_m = number(y, "y_m");
@@ -84,9 +86,10 @@ Packing loadPacking(const std::string& path, const ColumnSpec& expected) {
   const double dhi = expected.diameter_m * (1 + expected.polydispersity) * (1 + 1e-12);
   for (std::size_t i = 0; i < p.grains.size(); ++i) {
     const PackedGrain& g = p.grains[i];
-    if (g.shape != expected.shape || g.spheres != expected.spheres)
-      mismatch("grain " + std::to_string(i) + " is " + g.shape + " of " + std::to_string(g.spheres) +
-               " spheres, the scene asks for " + expected.shape + " of " + std::to_string(expected.spheres));
+    if (g.shape != expected.shape || g.lengthInDiameters() != expected.lengthInDiameters())
+      mismatch("grain " + std::to_string(i) + " is " + g.shape + " of length " +
+               std::to_string(g.lengthInDiameters()) + " d, the scene asks for " + expected.shape +
+               " of length " + std::to_string(expected.lengthInDiameters()) + " d");
     if (g.diameter_m < dlo || g.diameter_m > dhi) {
       std::ostringstream s;
       s << "grain " << i << " has diameter " << g.diameter_m << " m, outside the scene's " << dlo << " ... "
@@ -94,7 +97,8 @@ Packing loadPacking(const std::string& path, const ColumnSpec& expected) {
       mismatch(s.str());
     }
     const double inner = p.release == Release::Gate ? 0.0 : -p.half_width_m;
-    if (g.x_m < inner - g.diameter_m * g.spheres || g.x_m > p.half_width_m + g.diameter_m * g.spheres)
+    const double length = g.diameter_m * g.lengthInDiameters();
+    if (g.x_m < inner - length || g.x_m > p.half_width_m + length)
       mismatch("grain " + std::to_string(i) + " lies outside the column walls");
   }
   return p;

@@ -16,7 +16,10 @@ namespace gc {
 struct PackedGrain {
   std::string shape = "circle";
   int spheres = 1;
+  double elongation = 1;  // L / d of a capsule
   double diameter_m = 0;
+  /// Length in diameters: k of N_k, L / d of a capsule, 1 for a circle.
+  double lengthInDiameters() const { return shape == "glued" ? spheres : shape == "capsule" ? elongation : 1.0; }
   double x_m = 0, y_m = 0, angle_rad = 0;
 };
 

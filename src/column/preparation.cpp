@@ -20,7 +20,9 @@ namespace {
 double meanSolidArea(const ColumnSpec& c) {
   // E[d^2] for d uniform in d0 (1 +- p) is d0^2 (1 + p^2 / 3).
   const double p = c.polydispersity;
-  return c.spheres * kPi / 4 * c.diameter_m * c.diameter_m * (1 + p * p / 3);
+  const double d2 = c.diameter_m * c.diameter_m * (1 + p * p / 3);
+  if (c.shape == "capsule") return (kPi / 4 + c.elongation - 1) * d2;  // two caps and the core rectangle
+  return c.spheres * kPi / 4 * d2;
 }
 
 double columnWidth(const ColumnSpec& c, double x0) { return c.release == Release::Gate ? x0 : 2 * x0; }
@@ -51,7 +53,7 @@ Packing prepareColumn(const ColumnScene& scene, PreparationReport* report) {
   }
   // Grains are placed one per cell of a square lattice, jittered at random inside their cell;
   // an elongated grain of length L gets an L x L cell, so any orientation fits.
-  const double cell = dmax * c.spheres * 1.02;
+  const double cell = dmax * c.lengthInDiameters() * 1.02;
   const int columns = static_cast<int>(std::floor(width / cell));
   if (columns < 1) {
     std::ostringstream s;
@@ -71,12 +73,13 @@ Packing prepareColumn(const ColumnScene& scene, PreparationReport* report) {
     PackedGrain g;
     g.shape = c.shape;
     g.spheres = c.spheres;
+    g.elongation = c.shape == "capsule" ? c.elongation : 1.0;
     g.diameter_m = c.diameter_m * (1 + c.polydispersity * (2 * unit(rng) - 1));
     const int row = i / columns, col = i % columns;
-    const double free = cell - g.diameter_m * g.spheres;
+    const double free = cell - g.diameter_m * g.lengthInDiameters();
     g.x_m = left + margin + (col + 0.5) * cell + free * (unit(rng) - 0.5);
     g.y_m = (row + 0.5) * cell + free * (unit(rng) - 0.5);
-    g.angle_rad = c.spheres > 1 ? kPi * unit(rng) : 0.0;
+    g.angle_rad = g.lengthInDiameters() > 1 ? kPi * unit(rng) : 0.0;  // random orientations
     pour.grains.push_back(g);
   }
 

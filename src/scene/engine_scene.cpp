@@ -26,6 +26,7 @@ Material readMaterial(TableReader t, const Material& base) {
 
 GrainShape makeShape(const GrainSpec& g) {
   if (g.shape == "glued") return gluedGrain(g.spheres, g.diameter_m);
+  if (g.shape == "capsule") return capsuleGrain(g.elongation, g.diameter_m);
   return circleGrain(g.diameter_m);
 }
 
@@ -82,8 +83,9 @@ EngineScene readEngineScene(TableReader& r) {
   const Range anywhere{-1e300, 1e300};
   for (TableReader& g : r.tables("grain")) {
     GrainSpec spec;
-    spec.shape = g.choice("shape", "circle", {"circle", "glued"});
+    spec.shape = g.choice("shape", "circle", {"circle", "glued", "capsule"});
     spec.spheres = static_cast<int>(g.integer("spheres", spec.shape == "glued" ? 3 : 1, 1, 64));
+    spec.elongation = g.number("elongation", 3.0, Range::closed(1, 64));
     spec.diameter_m = g.number("diameter_m", 0.9e-3, Range::positive());
     spec.x_m = g.number("x_m", 0, anywhere);
     spec.y_m = g.number("y_m", 0, anywhere);
@@ -117,7 +119,8 @@ double estimatedImpactSpeed(const EngineScene& s) {
   double vmax = 0, top = -1e300, floor_y = 1e300;
   for (const GrainSpec& g : s.grains) {
     vmax = std::max(vmax, std::hypot(g.vx_m_s, g.vy_m_s) +
-                              std::fabs(g.omega_rad_s) * 0.5 * g.diameter_m * g.spheres);
+                              std::fabs(g.omega_rad_s) * 0.5 * g.diameter_m *
+                                  std::max<double>(g.spheres, g.shape == "capsule" ? g.elongation : 1.0));
     top = std::max(top, g.y_m);
   }
   for (const Wall& w : s.walls)

@@ -15,8 +15,9 @@
 namespace gc {
 
 struct GrainSpec {
-  std::string shape = "circle";  // "circle" or "glued"
+  std::string shape = "circle";  // "circle", "glued" or "capsule"
   int spheres = 1;               // k of a glued grain N_k
+  double elongation = 3;         // L / d of a capsule
   double diameter_m = 0.9e-3;
   double x_m = 0, y_m = 0, angle_rad = 0;
   double vx_m_s = 0, vy_m_s = 0, omega_rad_s = 0;
