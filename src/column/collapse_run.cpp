@@ -207,7 +207,16 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
 
   CollapseSummary s;
   s.grains = static_cast<int>(packing.grains.size());
-  s.shape = c.shape == "glued" ? "N" + std::to_string(c.spheres) : c.shape;
+  // The grain type as the PRE article names it (N_k), capsules with their elongation ("capsule5").
+  if (c.shape == "glued") {
+    s.shape = "N" + std::to_string(c.spheres);
+  } else if (c.shape == "capsule") {
+    char name[32];
+    std::snprintf(name, sizeof name, "capsule%g", c.elongation);
+    s.shape = name;
+  } else {
+    s.shape = c.shape;
+  }
   s.spheres = c.spheres;
   s.elongation = c.lengthInDiameters();
   s.diameter_m = c.diameter_m;
