@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
     const long long every = std::max(1LL, std::llround(scene.output_interval_s / dt.dt_s));
     gc::Progress progress("dem", 5.0, !quiet);
     world.prepare();
+    limits.energy_ceiling_J = gc::energyCeiling(world, 0.01);
     writeState(world, grains, contacts);
     for (long long s = 1; s <= total; ++s) {
       world.step();

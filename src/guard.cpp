@@ -23,6 +23,20 @@ namespace {
 
 }  // namespace
 
+double totalEnergy_J(const World& w) {
+  return w.translationalKineticEnergy_J() + w.rotationalKineticEnergy_J() + w.potentialEnergy_J() +
+         w.elasticEnergy_J();
+}
+
+double energyCeiling(const World& w, double tolerance) {
+  const GrainStore& g = w.grains();
+  double lowest = 1e300, mass = 0;
+  for (std::size_t i = 0; i < g.bodyCount(); ++i) lowest = std::min(lowest, g.y_m[i]), mass += g.mass_kg[i];
+  const double total = totalEnergy_J(w);
+  const double releasable = total - mass * w.settings().gravity_m_s2 * (g.bodyCount() ? lowest : 0.0);
+  return total + tolerance * std::max(releasable, 1e-300);
+}
+
 void checkWorld(const World& w, const GuardLimits& l) {
   const GrainStore& g = w.grains();
   for (std::size_t i = 0; i < g.bodyCount(); ++i) {
@@ -34,6 +48,22 @@ void checkWorld(const World& w, const GuardLimits& l) {
       std::ostringstream s;
       s << "it left the domain at (" << g.x_m[i] << ", " << g.y_m[i] << ") m";
       stop(w, l, static_cast<int>(i), s.str());
+    }
+  }
+  if (l.energy_ceiling_J > 0) {
+    const double e = totalEnergy_J(w);
+    if (e > l.energy_ceiling_J) {
+      // The grain with the largest kinetic energy is where the energy went.
+      int fastest = 0;
+      double most = -1;
+      for (std::size_t i = 0; i < g.bodyCount(); ++i) {
+        const double k = g.mass_kg[i] * (g.vx_m_s[i] * g.vx_m_s[i] + g.vy_m_s[i] * g.vy_m_s[i]);
+        if (k > most) most = k, fastest = static_cast<int>(i);
+      }
+      std::ostringstream s;
+      s << "the total energy rose to " << e << " J, above the ceiling " << l.energy_ceiling_J
+        << " J set at the start (the system can only dissipate); it is the fastest grain";
+      stop(w, l, fastest, s.str());
     }
   }
   const PairList& p = w.pairs();

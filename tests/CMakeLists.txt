@@ -9,7 +9,8 @@ file(GLOB GC_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/column/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/shallow_water/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/elongated/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/elongated/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/hard_cases/*.cpp)
 add_executable(gc_tests ${GC_TEST_SOURCES})
 target_include_directories(gc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gc_tests PRIVATE gc_engine gc_analysis GTest::gtest_main)

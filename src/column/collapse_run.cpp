@@ -63,8 +63,9 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
   const TimeStep dt = sceneTimeStep(scene.engine, dmin, std::sqrt(2 * g * h0));
 
   World world = makeColumnWorld(scene, packing, dt.dt_s, g, /*walls_up=*/false);
-  const GuardLimits limits = columnGuardLimits(packing, dt.bound_s);
+  GuardLimits limits = columnGuardLimits(packing, dt.bound_s);
   world.prepare();
+  limits.energy_ceiling_J = energyCeiling(world, 0.01);
   const GrainStore& gs = world.grains();
   double mass = 0, solid_area = 0;
   for (std::size_t i = 0; i < gs.bodyCount(); ++i) mass += gs.mass_kg[i];

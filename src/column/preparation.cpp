@@ -98,6 +98,7 @@ Packing prepareColumn(const ColumnScene& scene, PreparationReport* report) {
   const auto start = std::chrono::steady_clock::now();
   Progress progress("prepare", 5.0, scene.run.progress);
   world.prepare();
+  limits.energy_ceiling_J = energyCeiling(world, 0.01);
   bool settled = false;
   while (world.time_s() < c.settle_max_time_s) {
     for (int s = 0; s < 100; ++s) world.step();
