@@ -13,6 +13,7 @@ add_library(gc_engine
   output/run_directory.cpp output/command_errors.cpp
   column/column_scene.cpp column/packing.cpp column/preparation.cpp column/column_world.cpp
   column/deposit.cpp column/collapse_run.cpp column/study.cpp
+  accuracy/restitution_probe.cpp accuracy/energy_drift_probe.cpp
   shallow_water/shallow_water.cpp shallow_water/dam_break_solutions.cpp shallow_water/swe_scene.cpp
 )
 target_include_directories(gc_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

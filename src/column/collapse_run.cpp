@@ -7,7 +7,14 @@
 #include <filesystem>
 #include <sstream>
 
+// fast-cpp-csv-parser copies file names with strncpy, which g++ 12 warns about in inlined code.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wstringop-truncation"
+#include <libfccp/csv.h>
+#pragma GCC diagnostic pop
+
 #include "../output/figures.hpp"
+#include "../scene/table_reader.hpp"
 #include "../output/progress.hpp"
 #include "../units.hpp"
 #include "column_world.hpp"
@@ -32,6 +39,23 @@ void writeSummaryRow(CsvWriter& w, const CollapseSummary& s) {
     << s.tau_rest << (s.at_rest ? 1 : 0) << s.end_reason << s.Ep_star << s.Ek_star << s.Edis_star
     << s.deposit_grains << s.steps << s.wall_s << s.us_per_grain_step;
   w.endRow();
+}
+
+CollapseSummary readSummary(const std::string& path) {
+  CollapseSummary s;
+  try {
+    io::CSVReader<12, io::trim_chars<' '>, io::double_quote_escape<',', '"'>> in(path);
+    in.read_header(io::ignore_extra_column, "N", "shape", "a", "dt_s", "h_inf_over_h0", "x_star", "Ep_star_final",
+                   "at_rest", "steps", "wall_s", "us_per_grain_step", "h0_m");
+    int at_rest = 0;
+    if (!in.read_row(s.grains, s.shape, s.a, s.dt_s, s.h_inf_over_h0, s.x_star, s.Ep_star, at_rest, s.steps,
+                     s.wall_s, s.us_per_grain_step, s.h0_m))
+      throw SceneError(path + ": no row");
+    s.at_rest = at_rest != 0;
+  } catch (const io::error::base& e) {
+    throw SceneError(path + ": " + e.what());
+  }
+  return s;
 }
 
 namespace {

@@ -41,6 +41,10 @@ struct CollapseSummary {
 const std::vector<std::string>& summaryColumns();
 void writeSummaryRow(CsvWriter& w, const CollapseSummary& s);
 
+/// Reads back the first row of a summary.csv written by runCollapse (the fields a study compares);
+/// throws SceneError naming the file on a malformed one.
+CollapseSummary readSummary(const std::string& path);
+
 /// Runs the collapse of `packing` with the physics of `scene`, writing into out_dir (which must
 /// exist). `label` names the run in progress lines.
 CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, const std::string& out_dir,

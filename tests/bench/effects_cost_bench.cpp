@@ -1,0 +1,77 @@
+// What each effect of the contact law costs: the step of a settled 2000-grain column (thesis
+// material, a = 2) with the effects switched on and off, one line each:
+//
+//   ./build/tests/effects_cost_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//
+// The counter `grain_step` is seconds per grain per step (printed in ns).
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "column/column_world.hpp"
+#include "column/preparation.hpp"
+#include "units.hpp"
+
+namespace {
+
+using namespace gc;
+
+constexpr int kGrains = 2000;
+
+enum Variant { kHertzHistory, kHertzNoFriction, kHertzHistoryRolling, kHookeHistory, kHertzClamped };
+
+const char* label(Variant v) {
+  switch (v) {
+    case kHertzHistory: return "hertz + tangential history (default)";
+    case kHertzNoFriction: return "hertz, no tangential force, no rotation";
+    case kHertzHistoryRolling: return "hertz + history + rolling resistance";
+    case kHookeHistory: return "hooke + history";
+    case kHertzClamped: return "hertz (Fn clamped) + history";
+  }
+  return "";
+}
+
+ColumnScene scene(Variant v) {
+  ColumnScene s;
+  s.column.grains = kGrains;
+  s.column.aspect_ratio = 2.0;
+  s.run.progress = false;
+  s.engine.file = "(benchmark)";
+  s.engine.world.gravity_m_s2 = kG0_m_s2;
+  ContactModel& m = s.engine.world.contact;
+  if (v == kHertzNoFriction) s.engine.world.grain.friction = s.engine.world.wall.friction = 0;
+  if (v == kHertzHistoryRolling) {
+    s.engine.world.grain.rolling_friction = s.engine.world.wall.rolling_friction = 0.1;
+    m.rolling = RollingLaw::ElasticPlastic;
+  }
+  if (v == kHookeHistory) m.normal = NormalLaw::Hooke;
+  if (v == kHertzClamped) m.clamp_normal_force = true;
+  m = effectiveContactModel(m, s.engine.world.grain, s.engine.world.wall);
+  return s;
+}
+
+void BM_ColumnStep(benchmark::State& state) {
+  const Variant v = static_cast<Variant>(state.range(0));
+  // One settled packing (default physics) for every variant: the same contacts, other laws.
+  static const Packing packing = prepareColumn(scene(kHertzHistory));
+  const ColumnScene s = scene(v);
+  const TimeStep dt = sceneTimeStep(s.engine, s.column.diameter_m, std::sqrt(2 * kG0_m_s2 * packing.height_m()));
+  World w = makeColumnWorld(s, packing, dt.dt_s, kG0_m_s2, true);
+  w.prepare();
+  for (auto _ : state) w.step();
+  state.SetLabel(label(v));
+  state.counters["grain_step"] = benchmark::Counter(
+      kGrains, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+BENCHMARK(BM_ColumnStep)
+    ->Arg(kHertzHistory)
+    ->Arg(kHertzNoFriction)
+    ->Arg(kHertzHistoryRolling)
+    ->Arg(kHookeHistory)
+    ->Arg(kHertzClamped)
+    ->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
