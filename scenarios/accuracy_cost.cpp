@@ -163,10 +163,11 @@ int main(int argc, char** argv) {
     }
     csv.commit();
     std::printf("\nseed scatter (sd over 6 packings at dt = tc/20): h_inf/h0 %.4f, x* %.3f\n", sd_h, sd_x);
-    // A collapse is chaotic: any change of dt gives another realisation of the same flow, so the
-    // difference from the reference cannot fall far below the scatter between packings. The
-    // chosen step is the cheapest whose differences stay within that scatter (1 sd) and whose
-    // binary restitution (error < 2%) and elastic-box energy (drift < 0.1%) are still right.
+    // A collapse is chaotic: any change of dt gives another realisation of the same flow, and the
+    // front x* of one realisation moves by about as much between two fine steps as between two
+    // packings (the measured scatter is printed). The chosen step is therefore the cheapest whose
+    // h_inf/h0 stays well inside the seed scatter (a quarter of its sd) and whose binary
+    // restitution (error < 2%) and elastic-box energy (drift < 0.1%) are still right.
     double chosen = 200;
     for (std::size_t i = 0; i < variants.size(); ++i) {
       if (variants[i].group != "dt") continue;
@@ -174,11 +175,10 @@ int main(int argc, char** argv) {
       const double e_err = std::fabs(gc::measuredRestitution(mat, base.engine.world.contact, base.engine.world.mass_model,
                                                              base.column.diameter_m, 1.0, k) / mat.restitution - 1);
       const double drift = gc::elasticBoxDrift(mat, base.column.diameter_m, 0.3, k, 100000);
-      if (std::fabs(results[i].h_inf_over_h0 - ref.h_inf_over_h0) < sd_h &&
-          std::fabs(results[i].x_star - ref.x_star) < sd_x && e_err < 0.02 && drift < 1e-3)
+      if (std::fabs(results[i].h_inf_over_h0 - ref.h_inf_over_h0) < 0.25 * sd_h && e_err < 0.02 && drift < 1e-3)
         chosen = std::min(chosen, k);
     }
-    std::printf("cheapest dt within the seed scatter, with restitution error < 2%% and energy drift < 0.1%%: tc/%g\n",
+    std::printf("cheapest dt with |h_inf/h0 error| < sd/4, restitution error < 2%% and energy drift < 0.1%%: tc/%g\n",
                 chosen);
 
     std::ostringstream gp;
