@@ -2,7 +2,8 @@
 // thesis parameters; 2000 circles at a about 2 in scenes/accuracy_reference.toml) collapses with
 // a very fine step (t_c/200, the reference) and with every variant: dt = t_c/5 ... t_c/100, Hooke
 // instead of Hertz, no tangential force, rolling resistance, the clamped normal force; N3 grains
-// against capsules of elongation 3 in the same box; and the same column from 5 other seeds, whose
+// against capsules of elongation 3 in the same box; resting grains frozen (the work-saving option);
+// and the same column from 5 other seeds, whose
 // scatter is the error budget that matters. For each: wall time, steps, h_inf/h0, x*, final Ep*,
 // their errors against the reference, and for each dt the restitution error of a binary collision
 // and the energy drift of an elastic box. Writes DIR/accuracy_cost.csv and DIR/pareto.png.
@@ -85,6 +86,9 @@ int main(int argc, char** argv) {
                           mat.rolling_friction = 0.1;
                         })});
     variants.push_back({"clamped Fn", "law", 20, "reference", law([](gc::ContactModel& m, gc::Material&) { m.clamp_normal_force = true; })});
+    // Work saving: resting grains frozen (freezing.hpp), woken when touched by a moving grain.
+    variants.push_back({"freeze resting grains", "saving", 20, "reference",
+                        [](gc::ColumnScene& s) { s.engine.world.freeze.enabled = true; }});
     for (int k = 1; k <= 5; ++k) variants.push_back({"seed" + std::to_string(k), "seed", 20, "seed" + std::to_string(k), none});
     variants.push_back({"N3", "shape", 20, "N3", none});
     variants.push_back({"capsule3", "shape", 20, "capsule3", none});

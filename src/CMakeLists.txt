@@ -7,7 +7,7 @@ target_include_directories(gc_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # It knows nothing of scenarios/ or analysis/.
 add_library(gc_engine
   material.cpp shapes.cpp grain_store.cpp pair_list.cpp broadphase.cpp walls.cpp
-  integrator.cpp time_step.cpp world.cpp guard.cpp
+  integrator.cpp time_step.cpp world.cpp guard.cpp freezing.cpp
   contact/contact_model.cpp contact/capsule_contact.cpp
   scene/table_reader.cpp scene/engine_scene.cpp
   output/run_directory.cpp output/command_errors.cpp

@@ -46,10 +46,11 @@ void Broadphase::addShapes(const GrainStore& grains) {
   }
 }
 
-void Broadphase::update(const GrainStore& grains, PairList& pairs) {
+void Broadphase::update(const GrainStore& grains, PairList& pairs, const char* frozen) {
   const int n = static_cast<int>(proxy_.size());
   int reinserted = 0;
   for (int s = 0; s < n; ++s) {
+    if (frozen && frozen[grains.shape_body[s]]) continue;
     const b2AABB box = tightAabb(grains, s);
     const b2Vec2 centre = box.GetCenter();
     const b2Vec2 displacement(centre.x - last_x_[s], centre.y - last_y_[s]);

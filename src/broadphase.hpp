@@ -27,8 +27,9 @@ class Broadphase {
   void addShapes(const GrainStore& grains);
 
   /// Moves every proxy to its shape's current AABB, lists new candidate pairs (never two shapes
-  /// of one body) and prunes pairs whose fat AABBs separated.
-  void update(const GrainStore& grains, PairList& pairs);
+  /// of one body) and prunes pairs whose fat AABBs separated. Shapes of bodies marked in `frozen`
+  /// (when not null) have not moved and are skipped.
+  void update(const GrainStore& grains, PairList& pairs, const char* frozen = nullptr);
 
   /// Number of proxies re-inserted by the last update (a measure of broadphase work).
   int lastReinsertions() const { return last_reinsertions_; }

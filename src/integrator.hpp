@@ -10,9 +10,10 @@
 
 namespace gc {
 
-/// v += dt/2 F/m (and omega += dt/2 torque/I when `rotation`).
-void halfKick(GrainStore& g, double dt_s, bool rotation);
-/// x += dt v (and angle += dt omega when `rotation`).
-void drift(GrainStore& g, double dt_s, bool rotation);
+/// v += dt/2 F/m (and omega += dt/2 torque/I when `rotation`); bodies with frozen[i] set (when
+/// `frozen` is not null) are left alone.
+void halfKick(GrainStore& g, double dt_s, bool rotation, const char* frozen = nullptr);
+/// x += dt v (and angle += dt omega when `rotation`), frozen bodies excepted.
+void drift(GrainStore& g, double dt_s, bool rotation, const char* frozen = nullptr);
 
 }  // namespace gc

@@ -16,7 +16,8 @@ World::World(const WorldSettings& settings)
     : settings_(settings),
       grain_pair_(combine(settings.grain, settings.grain)),
       wall_pair_(combine(settings.grain, settings.wall)),
-      broadphase_(std::make_unique<Broadphase>(LengthScale{settings.length_unit_m})) {
+      broadphase_(std::make_unique<Broadphase>(LengthScale{settings.length_unit_m})),
+      freezer_(settings.freeze) {
   pairs_.keep_tangential = settings.contact.tangential == TangentialLaw::History;
   pairs_.keep_rolling = settings.contact.rolling == RollingLaw::ElasticPlastic;
 }
@@ -99,19 +100,20 @@ void World::step() {
 }
 
 void World::kickAndDrift() {
-  halfKick(grains_, settings_.dt_s, rotation_);
-  drift(grains_, settings_.dt_s, rotation_);
+  halfKick(grains_, settings_.dt_s, rotation_, freezer_.frozen());
+  drift(grains_, settings_.dt_s, rotation_, freezer_.frozen());
 }
 
 void World::updateContacts() {
   grains_.updateShapePositions();
-  broadphase_->update(grains_, pairs_);
+  broadphase_->update(grains_, pairs_, freezer_.frozen());
 }
 
 void World::computeForces() { (this->*force_kernel_)(); }
 
 void World::finalKick() {
-  halfKick(grains_, settings_.dt_s, rotation_);
+  halfKick(grains_, settings_.dt_s, rotation_, freezer_.frozen());
+  freezer_.update(grains_, pairs_, steps_ + 1);
   ++steps_;
   time_s_ = steps_ * settings_.dt_s;  // a product, not a running sum: no drift over 10^6 steps
 }
@@ -142,9 +144,12 @@ void World::pairForces(const typename N::Params& np) {
   }
   GrainStore& g = grains_;
   PairList& p = pairs_;
+  const char* frozen = freezer_.frozen();
   const std::size_t count = p.size();
   for (std::size_t k = 0; k < count; ++k) {
     const int sa = p.shape_a[k], sb = p.shape_b[k];
+    // Two frozen grains: their contact keeps its last force and history.
+    if (frozen && frozen[g.shape_body[sa]] && frozen[g.shape_body[sb]]) continue;
     const double dx = g.shape_x_m[sb] - g.shape_x_m[sa];
     const double dy = g.shape_y_m[sb] - g.shape_y_m[sa];
     const double ra = g.shape_radius_m[sa], rb = g.shape_radius_m[sb];
@@ -228,8 +233,10 @@ template <class N, class T, class R, bool kRotation>
 void World::pairForcesGeneral(const typename N::Params& np) {
   GrainStore& g = grains_;
   PairList& p = pairs_;
+  const char* frozen = freezer_.frozen();
   for (std::size_t k = 0; k < p.size(); ++k) {
     const int sa = p.shape_a[k], sb = p.shape_b[k];
+    if (frozen && frozen[g.shape_body[sa]] && frozen[g.shape_body[sb]]) continue;
     const ContactPoints cp = capsuleContact({g.shape_x_m[sa], g.shape_y_m[sa]}, {g.shape_hx_m[sa], g.shape_hy_m[sa]},
                                             g.shape_radius_m[sa], {g.shape_x_m[sb], g.shape_y_m[sb]},
                                             {g.shape_hx_m[sb], g.shape_hy_m[sb]}, g.shape_radius_m[sb]);
@@ -371,11 +378,14 @@ void World::wallForces(const typename N::Params& np, int w) {
     ft_out[slot] = ft;
   };
   const std::size_t count = g.shapeCount();
+  const char* frozen = freezer_.frozen();
   if (!g.has_capsules) {
-    for (std::size_t s = 0; s < count; ++s) touch(s, s, g.shape_x_m[s], g.shape_y_m[s]);
+    for (std::size_t s = 0; s < count; ++s)
+      if (!frozen || !frozen[g.shape_body[s]]) touch(s, s, g.shape_x_m[s], g.shape_y_m[s]);
     return;
   }
   for (std::size_t s = 0; s < count; ++s) {
+    if (frozen && frozen[g.shape_body[s]]) continue;
     touch(s, 2 * s, g.shape_x_m[s] - g.shape_hx_m[s], g.shape_y_m[s] - g.shape_hy_m[s]);
     if (g.isCapsule(s)) touch(s, 2 * s + 1, g.shape_x_m[s] + g.shape_hx_m[s], g.shape_y_m[s] + g.shape_hy_m[s]);
   }

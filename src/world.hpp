@@ -14,6 +14,7 @@
 #include "broadphase.hpp"
 #include "contact/capsule_contact.hpp"
 #include "contact/contact_model.hpp"
+#include "freezing.hpp"
 #include "grain_store.hpp"
 #include "material.hpp"
 #include "pair_list.hpp"
@@ -30,6 +31,7 @@ struct WorldSettings {
   double gravity_m_s2 = 9.81;  // magnitude, pointing to -y
   double dt_s = 1e-6;
   double length_unit_m = 1e-3;  // the mean grain diameter: Box2D's length unit
+  FreezeSettings freeze;         // freezing resting grains (off by default), freezing.hpp
 };
 
 /// One touching contact, for output.
@@ -69,6 +71,8 @@ class World {
   const GrainStore& grains() const { return grains_; }
   const PairList& pairs() const { return pairs_; }
   const WallSet& walls() const { return walls_; }
+  /// Grains frozen at rest (0 when freezing is off).
+  int frozenCount() const { return freezer_.frozenCount(); }
 
   // Energies, SI. Potential energy is m g y of the centre of mass (y = 0 at the origin).
   double translationalKineticEnergy_J() const;
@@ -109,6 +113,7 @@ class World {
   PairList pairs_;
   std::unique_ptr<Broadphase> broadphase_;
   void (World::*force_kernel_)() = nullptr;
+  Freezer freezer_;
   bool rotation_ = false;
   bool ready_ = false;
   double time_s_ = 0;

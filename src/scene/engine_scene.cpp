@@ -43,6 +43,11 @@ EngineScene readEngineScene(TableReader& r) {
   s.impact_speed_m_s = sim.number("impact_speed_m_s", 0, Range::nonNegative());
   s.gravity_g0 = sim.number("gravity_g0", 1.0, Range::closed(0, 1000));
   s.seed = static_cast<std::uint64_t>(sim.integer("seed", 1, 0, (1LL << 62)));
+  FreezeSettings& fz = s.world.freeze;
+  fz.enabled = sim.flag("freeze_resting", false);
+  fz.speed_m_s = sim.number("freeze_speed_m_s", fz.speed_m_s, Range::positive());
+  fz.wake_speed_m_s = sim.number("freeze_wake_speed_m_s", fz.wake_speed_m_s, Range::positive());
+  fz.after_steps = static_cast<int>(sim.integer("freeze_after_steps", fz.after_steps, 10, 100000000));
   const std::string mass = sim.choice("mass_model", "sphere", {"sphere", "disk"});
   s.world.mass_model = mass == "disk" ? MassModel::Disk : MassModel::Sphere;
   sim.rejectUnknownKeys();

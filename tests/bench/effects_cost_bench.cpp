@@ -18,7 +18,7 @@ using namespace gc;
 
 constexpr int kGrains = 2000;
 
-enum Variant { kHertzHistory, kHertzNoFriction, kHertzHistoryRolling, kHookeHistory, kHertzClamped };
+enum Variant { kHertzHistory, kHertzNoFriction, kHertzHistoryRolling, kHookeHistory, kHertzClamped, kFrozen };
 
 const char* label(Variant v) {
   switch (v) {
@@ -27,6 +27,7 @@ const char* label(Variant v) {
     case kHertzHistoryRolling: return "hertz + history + rolling resistance";
     case kHookeHistory: return "hooke + history";
     case kHertzClamped: return "hertz (Fn clamped) + history";
+    case kFrozen: return "hertz + history, resting grains frozen";
   }
   return "";
 }
@@ -46,6 +47,7 @@ ColumnScene scene(Variant v) {
   }
   if (v == kHookeHistory) m.normal = NormalLaw::Hooke;
   if (v == kHertzClamped) m.clamp_normal_force = true;
+  if (v == kFrozen) s.engine.world.freeze.enabled = true;
   m = effectiveContactModel(m, s.engine.world.grain, s.engine.world.wall);
   return s;
 }
@@ -58,8 +60,12 @@ void BM_ColumnStep(benchmark::State& state) {
   const TimeStep dt = sceneTimeStep(s.engine, s.column.diameter_m, std::sqrt(2 * kG0_m_s2 * packing.height_m()));
   World w = makeColumnWorld(s, packing, dt.dt_s, kG0_m_s2, true);
   w.prepare();
+  // Let freezing take hold (a no-op for the other variants) before timing.
+  if (v == kFrozen)
+    for (int i = 0; i < 30000; ++i) w.step();
   for (auto _ : state) w.step();
   state.SetLabel(label(v));
+  state.counters["frozen"] = static_cast<double>(w.frozenCount()) / kGrains;
   state.counters["grain_step"] = benchmark::Counter(
       kGrains, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
@@ -70,6 +76,7 @@ BENCHMARK(BM_ColumnStep)
     ->Arg(kHertzHistoryRolling)
     ->Arg(kHookeHistory)
     ->Arg(kHertzClamped)
+    ->Arg(kFrozen)
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

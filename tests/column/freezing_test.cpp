@@ -1,0 +1,78 @@
+// Freezing resting grains: a settled column freezes and stays put; a falling grain wakes the
+// grains it hits, the energy never rises, and the column freezes again.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "column/column_world.hpp"
+#include "column/preparation.hpp"
+#include "guard.hpp"
+#include "units.hpp"
+
+namespace gc {
+namespace {
+
+ColumnScene smallColumn() {
+  ColumnScene s;
+  s.column.grains = 120;
+  s.column.aspect_ratio = 1.0;
+  s.run.progress = false;
+  s.engine.file = "(test)";
+  s.engine.world.gravity_m_s2 = kG0_m_s2;
+  s.engine.world.freeze.enabled = true;
+  s.engine.world.freeze.after_steps = 500;
+  return s;
+}
+
+TEST(Freezing, ASettledColumnFreezesAndStaysPut) {
+  const ColumnScene s = smallColumn();
+  const Packing p = prepareColumn(s);
+  const TimeStep dt = sceneTimeStep(s.engine, s.column.diameter_m, std::sqrt(2 * kG0_m_s2 * p.height_m()));
+  World w = makeColumnWorld(s, p, dt.dt_s, kG0_m_s2, true);
+  w.prepare();
+  for (int i = 0; i < 30000; ++i) w.step();
+  EXPECT_GT(w.frozenCount(), 0.8 * s.column.grains) << "most of a settled column rests";
+  const std::vector<double> x = w.grains().x_m, y = w.grains().y_m;
+  for (int i = 0; i < 50000; ++i) w.step();
+  double worst = 0;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    worst = std::max(worst, std::hypot(w.grains().x_m[i] - x[i], w.grains().y_m[i] - y[i]));
+  EXPECT_LT(worst, 1e-3 * s.column.diameter_m);
+}
+
+TEST(Freezing, AFallingGrainWakesWhatItHitsAndTheColumnRefreezes) {
+  const ColumnScene s = smallColumn();
+  const Packing p = prepareColumn(s);
+  const TimeStep dt = sceneTimeStep(s.engine, s.column.diameter_m, 1.0);
+  World w = makeColumnWorld(s, p, dt.dt_s, kG0_m_s2, true);
+  w.prepare();
+  for (int i = 0; i < 30000; ++i) w.step();
+  const int frozen_before = w.frozenCount();
+  ASSERT_GT(frozen_before, 0);
+  // A grain falling onto the top of the column at 0.5 m/s.
+  World& world = w;
+  world.addGrain(circleGrain(s.column.diameter_m), 0.0, p.height_m() + 2 * s.column.diameter_m, 0, 0, -0.5);
+  world.prepare();
+  GuardLimits limits;
+  limits.energy_ceiling_J = energyCeiling(world, 1e-3);
+  int fewest = frozen_before;
+  for (int i = 1; i <= 60000; ++i) {
+    world.step();
+    fewest = std::min(fewest, world.frozenCount());
+    if (i % 500 == 0) ASSERT_NO_THROW(checkWorld(world, limits));
+  }
+  EXPECT_LT(fewest, frozen_before) << "the impact woke grains";
+  EXPECT_GT(world.frozenCount(), fewest) << "and they froze again once at rest";
+}
+
+TEST(Freezing, OffByDefault) {
+  WorldSettings s;
+  EXPECT_FALSE(s.freeze.enabled);
+  World w(s);
+  w.addGrain(circleGrain(1e-3), 0, 0);
+  for (int i = 0; i < 100; ++i) w.step();
+  EXPECT_EQ(w.frozenCount(), 0);
+}
+
+}  // namespace
+}  // namespace gc
