@@ -7,18 +7,14 @@
 #include "column/column_world.hpp"
 #include "column/preparation.hpp"
 #include "guard.hpp"
+#include "support/test_column.hpp"
 #include "units.hpp"
 
 namespace gc {
 namespace {
 
 ColumnScene smallColumn() {
-  ColumnScene s;
-  s.column.grains = 120;
-  s.column.aspect_ratio = 1.0;
-  s.run.progress = false;
-  s.engine.file = "(test)";
-  s.engine.world.gravity_m_s2 = kG0_m_s2;
+  ColumnScene s = test::smallColumnScene(120, 1.0);
   s.engine.world.freeze.enabled = true;
   s.engine.world.freeze.after_steps = 500;
   return s;

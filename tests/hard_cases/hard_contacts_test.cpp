@@ -6,6 +6,7 @@
 #include "column/column_world.hpp"
 #include "column/preparation.hpp"
 #include "guard.hpp"
+#include "support/test_column.hpp"
 #include "support/test_world.hpp"
 #include "units.hpp"
 
@@ -87,12 +88,7 @@ TEST(HardContacts, AnImpactTenTimesFasterThanPlannedStaysStableAndElastic) {
 }
 
 TEST(HardContacts, ASettledColumnLeftForAMillionStepsStaysPut) {
-  ColumnScene s;
-  s.column.grains = 40;
-  s.column.aspect_ratio = 1.0;
-  s.run.progress = false;
-  s.engine.file = "(test)";
-  s.engine.world.gravity_m_s2 = kG0_m_s2;
+  const ColumnScene s = test::smallColumnScene(40, 1.0);
   const Packing p = prepareColumn(s);
   const TimeStep dt = sceneTimeStep(s.engine, s.column.diameter_m, std::sqrt(2 * kG0_m_s2 * p.height_m()));
   World w = makeColumnWorld(s, p, dt.dt_s, kG0_m_s2, /*walls_up=*/true);
