@@ -305,7 +305,8 @@ void World::applyWeightedContacts(const typename N::Params& np, std::size_t k, i
   // The tangential part acts at the force-weighted centre of the points, along the mean normal.
   const double cx = fn_weight > 0 ? ex / fn_weight : dx, cy = fn_weight > 0 ? ey / fn_weight : dy;
   const double norm = std::sqrt(mx * mx + my * my);
-  const double nx = mx / norm, ny = my / norm, tx = -ny, ty = nx;
+  const double nx = norm > 0 ? mx / norm : cp.point[0].normal.x, ny = norm > 0 ? my / norm : cp.point[0].normal.y;
+  const double tx = -ny, ty = nx;
   double vx, vy;
   relativeVelocity(cx, cy, &vx, &vy);
   c.overlap_m = deepest;

@@ -152,10 +152,8 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
     CsvWriter w(base + ".csv", {"t_s", "tau", "id", "shape", "x_m", "y_m", "angle_rad", "vx_m_s",
                                 "vy_m_s", "omega_rad_s", "speed_m_s"});
     std::vector<CircleSample> circles;
-    double vmax = 0;
     for (std::size_t i = 0; i < gs.bodyCount(); ++i) {
       const double v = std::hypot(gs.vx_m_s[i], gs.vy_m_s[i]);
-      vmax = std::max(vmax, v);
       w << world.time_s() << world.time_s() / t_unit << static_cast<long long>(i) << packing.grains[i].shape
         << gs.x_m[i] << gs.y_m[i] << gs.angle_rad[i] << gs.vx_m_s[i] << gs.vy_m_s[i] << gs.omega_rad_s[i] << v;
       w.endRow();
@@ -174,8 +172,9 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
       char title[160];
       std::snprintf(title, sizeof title, "%s  tau = %.2f  (t = %.4f s)", label.c_str(),
                     world.time_s() / t_unit, world.time_s());
-      // The colour scale of the free-fall speed of the column top, so pictures compare.
-      plotGrains(base + ".png", circles, title, std::max(vmax, 1e-9) > 0 ? std::sqrt(2 * g * h0) * 0.5 : 1);
+      // One colour scale for every picture of a run (half the free-fall speed of the column top),
+      // so that they compare; faster grains saturate at red.
+      plotGrains(base + ".png", circles, title, 0.5 * std::sqrt(2 * g * h0));
     }
   };
 

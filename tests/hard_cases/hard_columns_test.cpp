@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <functional>
+#include <ostream>
 #include <string>
 
 #pragma GCC diagnostic push
@@ -26,6 +27,9 @@ struct Case {
   std::function<void(ColumnScene&)> change;  // applied to the small column's scene
   bool expect_rest = true;
 };
+
+// Names the case in test listings (gtest would print its bytes otherwise).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 void gravity(ColumnScene& s, double g0) {
   s.engine.gravity_g0 = g0;
@@ -59,7 +63,9 @@ TEST_P(HardColumn, StaysStableAndComesToRest) {
   c.change(s);
   const Packing p = prepareColumn(s);
   const CollapseSummary sum = runCollapse(s, p, dir, c.name);
-  if (c.expect_rest) EXPECT_TRUE(sum.at_rest) << sum.end_reason;
+  if (c.expect_rest) {
+    EXPECT_TRUE(sum.at_rest) << sum.end_reason;
+  }
   EXPECT_LT(sum.h_inf_m, sum.h0_m);
   io::CSVReader<3> in(dir + "/timeseries.csv");
   in.read_header(io::ignore_extra_column, "tau", "Edis_star", "max_overlap_over_d");
