@@ -30,11 +30,16 @@ double totalEnergy_J(const World& w) {
 
 double energyCeiling(const World& w, double tolerance) {
   const GrainStore& g = w.grains();
+  // What the system can release: its energy above the lowest of its grains and floors.
   double lowest = 1e300, mass = 0;
   for (std::size_t i = 0; i < g.bodyCount(); ++i) lowest = std::min(lowest, g.y_m[i]), mass += g.mass_kg[i];
+  for (const Wall& wall : w.walls().walls)
+    if (wall.active && wall.ny > 0) lowest = std::min(lowest, wall.offset_m / wall.ny);
   const double total = totalEnergy_J(w);
-  const double releasable = total - mass * w.settings().gravity_m_s2 * (g.bodyCount() ? lowest : 0.0);
-  return total + tolerance * std::max(releasable, 1e-300);
+  const double releasable = g.bodyCount() ? total - mass * w.settings().gravity_m_s2 * lowest : 0.0;
+  // The round-off of the sums themselves (a grain falling freely conserves energy only to it).
+  const double roundoff = 1e-9 * std::fabs(total);
+  return total + tolerance * std::max(releasable, 0.0) + roundoff;
 }
 
 void checkWorld(const World& w, const GuardLimits& l) {

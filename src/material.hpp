@@ -7,6 +7,8 @@ namespace gc {
 
 /// Elastic and frictional properties of one material (thesis section 4.3).
 struct Material {
+  // Thesis section 4.3 (glass beads). The gravity article prints the density as "rho = 0.9mm", a
+  // typo (0.9 mm is the diameter); the physically meaningful value is the thesis's 2500 kg/m^3.
   double density_kg_m3 = 2500.0;
   double youngs_modulus_Pa = 4.0e6;
   double poisson_ratio = 0.5;     // dimensionless, [0, 0.5]

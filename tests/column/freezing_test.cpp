@@ -55,7 +55,9 @@ TEST(Freezing, AFallingGrainWakesWhatItHitsAndTheColumnRefreezes) {
   for (int i = 1; i <= 60000; ++i) {
     world.step();
     fewest = std::min(fewest, world.frozenCount());
-    if (i % 500 == 0) ASSERT_NO_THROW(checkWorld(world, limits));
+    if (i % 500 == 0) {
+      ASSERT_NO_THROW(checkWorld(world, limits));
+    }
   }
   EXPECT_LT(fewest, frozen_before) << "the impact woke grains";
   EXPECT_GT(world.frozenCount(), fewest) << "and they froze again once at rest";

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "guard.hpp"
 #include "support/test_world.hpp"
 
 namespace gc {
@@ -16,9 +17,14 @@ TEST(FreeFall, FollowsHeightMinusHalfGTSquaredToRoundOff) {
     World w(test::settings(test::thesisMaterial(0.5, 0.5), g, 1e-5, TangentialLaw::History));
     w.addGrain(circleGrain(test::kDiameter_m), 0, h0);
     const double t_fall = std::sqrt(2 * h0 / g);
+    // The energy guard must not mistake the round-off of a free fall for a gain of energy.
+    w.prepare();
+    GuardLimits limits;
+    limits.energy_ceiling_J = energyCeiling(w, 0.01);
     double worst = 0;
     while (w.time_s() < 0.9 * t_fall) {
       w.step();
+      ASSERT_NO_THROW(checkWorld(w, limits)) << "t = " << w.time_s();
       const double t = w.time_s();
       const double tau = t / t_fall;
       worst = std::max(worst, std::fabs(w.grains().y_m[0] / h0 - (1 - tau * tau)));

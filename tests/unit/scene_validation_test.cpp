@@ -69,7 +69,9 @@ TEST(SceneValidation, DtAboveTheStabilityBoundIsRefusedUnlessForced) {
 }
 
 TEST(SceneValidation, ShippedExampleScenesAreValid) {
-  for (const char* name : {"head_on_collision.toml", "sphere_on_floor.toml", "sliding_sphere.toml"}) {
+  for (const char* name : {"head_on_collision.toml", "sphere_on_floor.toml", "sliding_sphere.toml",
+                           "restitution_collision.toml", "free_fall.toml", "elastic_box.toml",
+                           "glued_grain_at_rest.toml"}) {
     EXPECT_NO_THROW(loadEngineScene(std::string(GC_SOURCE_DIR) + "/scenarios/scenes/" + name)) << name;
   }
 }
