@@ -11,11 +11,7 @@
 #include <utility>
 #include <vector>
 
-// fast-cpp-csv-parser copies file names with strncpy, which g++ 12 warns about in inlined code.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wstringop-truncation"
-#include <libfccp/csv.h>
-#pragma GCC diagnostic pop
+#include "output/csv_reader.hpp"
 
 namespace gc::analysis {
 
@@ -59,9 +55,8 @@ std::vector<CsvRow<N>> readColumns(const std::string& path, const std::array<std
 /// A field as a finite number; throws naming file, line and column otherwise.
 inline double toNumber(const std::string& text, const std::string& path, unsigned line,
                        const std::string& column) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v))
+  double v = 0;
+  if (!gc::parseFiniteNumber(text, &v))
     throw CsvError(path + ", line " + std::to_string(line) + ", column '" + column + "': '" + text +
                    "' is not a finite number");
   return v;

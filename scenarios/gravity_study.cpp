@@ -87,12 +87,7 @@ int main(int argc, char** argv) {
     }
     std::printf("%zu columns x %zu mu x %zu g = %zu runs, %d at a time\n", aspect.size(), friction.size(),
                 gravity.size(), runs.size(), threads);
-    const gc::StudyReport rep = gc::runStudy(columns, runs, out_dir, threads);
-    std::printf("columns: %d prepared, %d reused; runs: %d ran, %d skipped (already done), %d failed\n",
-                rep.prepared, rep.columns_reused, rep.ran, rep.skipped, rep.failed);
-    for (const auto& f : rep.failures) std::fprintf(stderr, "failed: %s\n", f.c_str());
-    std::printf("summary: %s\n", rep.summary_csv.c_str());
-    return rep.failed > 0 ? 1 : 0;
+    return gc::printStudyReport(gc::runStudy(columns, runs, out_dir, threads));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

@@ -2,6 +2,7 @@
 # pictures): shared by the engine and analysis/, which must not link the engine.
 add_library(gc_output output/csv_writer.cpp output/progress.cpp output/figures.cpp)
 target_include_directories(gc_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(gc_output SYSTEM PUBLIC ${FCCP_INCLUDE_DIR})
 
 # The engine library: grains, walls, broadphase, contact law, integrator, scenes, columns.
 # It knows nothing of scenarios/ or analysis/.

@@ -7,12 +7,8 @@
 #include <filesystem>
 #include <sstream>
 
-// fast-cpp-csv-parser copies file names with strncpy, which g++ 12 warns about in inlined code.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wstringop-truncation"
-#include <libfccp/csv.h>
-#pragma GCC diagnostic pop
 
+#include "../output/csv_reader.hpp"
 #include "../output/figures.hpp"
 #include "../scene/table_reader.hpp"
 #include "../output/progress.hpp"

@@ -1,16 +1,12 @@
 #include "packing.hpp"
 
-// fast-cpp-csv-parser copies file names with strncpy, which g++ 12 warns about in inlined code.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wstringop-truncation"
-#include <libfccp/csv.h>
-#pragma GCC diagnostic pop
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
 
+#include "../output/csv_reader.hpp"
 #include "../output/csv_writer.hpp"
 #include "../scene/table_reader.hpp"
 
@@ -47,17 +43,16 @@ Packing loadPacking(const std::string& path, const ColumnSpec& expected) {
     io::CSVReader<10, io::trim_chars<' '>, io::double_quote_escape<',', '"'>> in(path);
     in.read_header(io::ignore_extra_column, "id", "shape", "spheres", "elongation", "diameter_m", "x_m", "y_m",
                    "angle_rad", "x0_m", "release");
-    // Numbers are read as text and converted by strtod: fast-cpp-csv-parser's own conversion is
-    // not correctly rounded, and a packing must load back to the identical state.
+    // Numbers are read as text and converted by parseFiniteNumber: a packing must load back to
+    // the identical state.
     std::string id, spheres, elongation, diameter, x, y, angle, x0, release;
     PackedGrain g;
     int line = 1;
     while (in.read_row(id, g.shape, spheres, elongation, diameter, x, y, angle, x0, release)) {
       ++line;
       auto number = [&](const std::string& text, const char* column) {
-        char* end = nullptr;
-        const double v = std::strtod(text.c_str(), &end);
-        if (text.empty() || *end != '\0' || !std::isfinite(v))
+        double v = 0;
+        if (!parseFiniteNumber(text, &v))
           throw SceneError("the packing file " + path + ", line " + std::to_string(line) + ", column " +
                            column + ": '" + text + "' is not a number");
         return v;

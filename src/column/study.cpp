@@ -57,6 +57,14 @@ std::string readLines(const std::string& path, bool with_header) {
 
 }  // namespace
 
+int printStudyReport(const StudyReport& rep) {
+  std::printf("columns: %d prepared, %d reused; runs: %d ran, %d skipped (already done), %d failed\n",
+              rep.prepared, rep.columns_reused, rep.ran, rep.skipped, rep.failed);
+  for (const auto& f : rep.failures) std::fprintf(stderr, "failed: %s\n", f.c_str());
+  std::printf("summary: %s\n", rep.summary_csv.c_str());
+  return rep.failed > 0 ? 1 : 0;
+}
+
 StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<StudyRun>& runs,
                      const std::string& out_dir, int threads, bool verbose) {
   StudyReport report;

@@ -30,6 +30,10 @@ struct StudyReport {
   std::string summary_csv;
 };
 
+/// Prints what a study did (columns prepared and reused, runs done, skipped and failed, each
+/// failure) and returns the exit code of a study executable: 0, or 1 if a run failed.
+int printStudyReport(const StudyReport& report);
+
 /// Prepares the columns, then runs every run not yet done, `threads` at a time, and writes
 /// out_dir/summary.csv with one row per finished run (extra leading column: run).
 StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<StudyRun>& runs,

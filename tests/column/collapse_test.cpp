@@ -2,10 +2,7 @@
 // same result; a saved packing loads back identical; bad scenes are refused before running.
 #include <gtest/gtest.h>
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wstringop-truncation"
-#include <libfccp/csv.h>
-#pragma GCC diagnostic pop
+#include "output/csv_reader.hpp"
 
 #include <cmath>
 #include <filesystem>

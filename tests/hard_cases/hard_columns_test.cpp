@@ -10,10 +10,7 @@
 #include <ostream>
 #include <string>
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wstringop-truncation"
-#include <libfccp/csv.h>
-#pragma GCC diagnostic pop
+#include "output/csv_reader.hpp"
 
 #include "column/collapse_run.hpp"
 #include "column/preparation.hpp"
