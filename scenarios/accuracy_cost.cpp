@@ -7,13 +7,12 @@
 // scatter is the error budget that matters. For each: wall time, steps, h_inf/h0, x*, final Ep*,
 // their errors against the reference, and for each dt the restitution error of a binary collision
 // and the energy drift of an elastic box. Writes DIR/accuracy_cost.csv and DIR/pareto.png.
-#include <CLI/CLI.hpp>
+#include "study_command_line.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <functional>
 #include <sstream>
-#include <thread>
 
 #include "accuracy/energy_drift_probe.hpp"
 #include "accuracy/restitution_probe.hpp"
@@ -37,17 +36,16 @@ struct Variant {
 
 int main(int argc, char** argv) {
   CLI::App app{"Error against wall time of the collapse for time steps, contact laws and shapes."};
-  std::string scene_file, out_dir;
-  int threads = 0;
-  app.add_option("scene", scene_file, "the reference column's scene")->required()->check(CLI::ExistingFile);
-  app.add_option("--out", out_dir, "output folder (finished runs are kept and reused)")->required();
-  app.add_option("--threads", threads, "collapses at once (default: one per core)");
+  gc::StudyCommandLine cmd;
+  cmd.addTo(app, "the reference column's collapse scene", "");
   CLI11_PARSE(app, argc, argv);
+  const std::string& scene_file = cmd.scene_file;
+  const std::string& out_dir = cmd.out_dir;
+  const int threads = cmd.resolvedThreads();
   try {
     gc::ColumnScene base = gc::loadColumnScene(scene_file);
     base.run.pictures = false;
     base.run.snapshot_tau.clear();
-    if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
     // Columns: the reference packing, 5 other seeds, N3 and capsule3 in the box of N3.
     std::vector<gc::StudyColumn> columns;

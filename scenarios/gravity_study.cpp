@@ -6,10 +6,9 @@
 //
 // The grid is the [study] table of the scene; without one it is the thesis's Table 4.1, and with
 // --quick a small grid for a first look.
-#include <CLI/CLI.hpp>
+#include "study_command_line.hpp"
 
 #include <cstdio>
-#include <thread>
 
 #include "column/study.hpp"
 #include "scene/table_reader.hpp"
@@ -36,14 +35,13 @@ std::string label(const char* prefix, double v) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Collapses prepared columns at every friction and gravity of a grid, in parallel."};
-  std::string scene_file, out_dir;
-  int threads = 0;
-  bool quick = false;
-  app.add_option("scene", scene_file, "collapse scene with an optional [study] table")->required()->check(CLI::ExistingFile);
-  app.add_option("--out", out_dir, "study folder (created if needed; finished runs are kept)")->required();
-  app.add_option("--threads", threads, "collapses at once (default: one per core)");
-  app.add_flag("--quick", quick, "a small grid (3 columns x 2 mu x 3 g) instead of Table 4.1");
+  gc::StudyCommandLine cmd;
+  cmd.addTo(app, "collapse scene with an optional [study] table", "a small grid (3 columns x 2 mu x 3 g) instead of Table 4.1");
   CLI11_PARSE(app, argc, argv);
+  const std::string& scene_file = cmd.scene_file;
+  const std::string& out_dir = cmd.out_dir;
+  const bool quick = cmd.quick;
+  const int threads = cmd.resolvedThreads();
 
   try {
     gc::TableReader r = gc::TableReader::open(scene_file);
@@ -58,7 +56,6 @@ int main(int argc, char** argv) {
     if (base.column.half_width_m > 0)
       throw gc::SceneError(scene_file + ": [column] half_width_m is set, but a study makes its columns from "
                                         "[study] aspect_ratios; remove half_width_m");
-    if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
     std::vector<gc::StudyColumn> columns;
     std::vector<gc::StudyRun> runs;

@@ -6,10 +6,9 @@
 // N_k grains and capsules of the same elongation are poured into the same box: the same N and
 // the same x0 (the x0 that N_k grains need for the target a), so that they compare directly;
 // capsules, of larger area, then stand taller, and each run reports the a it measured.
-#include <CLI/CLI.hpp>
+#include "study_command_line.hpp"
 
 #include <cstdio>
-#include <thread>
 
 #include "column/preparation.hpp"
 #include "column/study.hpp"
@@ -49,14 +48,13 @@ void applyShape(const std::string& name, const std::string& where, gc::ColumnSpe
 
 int main(int argc, char** argv) {
   CLI::App app{"Collapses columns of circles, glued spheres N_k and capsules over a range of a, in parallel."};
-  std::string scene_file, out_dir;
-  int threads = 0;
-  bool quick = false;
-  app.add_option("scene", scene_file, "collapse scene with an optional [study] table")->required()->check(CLI::ExistingFile);
-  app.add_option("--out", out_dir, "study folder (created if needed; finished runs are kept)")->required();
-  app.add_option("--threads", threads, "collapses at once (default: one per core)");
-  app.add_flag("--quick", quick, "a small grid (N1, N3, capsule3 at a = 0.6, 2, 6)");
+  gc::StudyCommandLine cmd;
+  cmd.addTo(app, "collapse scene with an optional [study] table", "a small grid (N1, N3, capsule3 at a = 0.6, 2, 6)");
   CLI11_PARSE(app, argc, argv);
+  const std::string& scene_file = cmd.scene_file;
+  const std::string& out_dir = cmd.out_dir;
+  const bool quick = cmd.quick;
+  const int threads = cmd.resolvedThreads();
 
   try {
     gc::TableReader r = gc::TableReader::open(scene_file);
@@ -78,7 +76,6 @@ int main(int argc, char** argv) {
     }
     study.rejectUnknownKeys();
     r.rejectUnknownKeys();
-    if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
     std::vector<gc::StudyColumn> columns;
     std::vector<gc::StudyRun> runs;
