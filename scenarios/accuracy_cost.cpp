@@ -134,6 +134,15 @@ int main(int argc, char** argv) {
     std::printf("\n%-28s %8s %9s %8s %9s %8s %9s %9s %9s\n", "variant", "dt (us)", "wall (s)", "h/h0", "err", "x*",
                 "err", "e err", "drift");
     const gc::Material& mat = base.engine.world.grain;
+    // The probes of each time step, measured once: the table and the choice below both use them.
+    std::vector<double> restitution_error(variants.size(), -1), box_drift(variants.size(), -1);
+    for (std::size_t i = 0; i < variants.size(); ++i) {
+      if (variants[i].group != "dt") continue;
+      const double k = variants[i].steps_per_contact;
+      restitution_error[i] = std::fabs(gc::measuredRestitution(mat, base.engine.world.contact, base.engine.world.mass_model,
+                                                               base.column.diameter_m, 1.0, k) / mat.restitution - 1);
+      box_drift[i] = gc::elasticBoxDrift(mat, base.column.diameter_m, 0.3, k, 100000);
+    }
     for (std::size_t i = 0; i < variants.size(); ++i) {
       const Variant& v = variants[i];
       const gc::CollapseSummary& s = results[i];
@@ -146,11 +155,8 @@ int main(int argc, char** argv) {
       } else {
         csv.empty().empty().empty();  // another packing: the seed scatter is its comparison
       }
-      double e_err = -1, drift = -1;
+      const double e_err = restitution_error[i], drift = box_drift[i];
       if (v.group == "dt") {
-        e_err = std::fabs(gc::measuredRestitution(mat, base.engine.world.contact, base.engine.world.mass_model,
-                                                  base.column.diameter_m, 1.0, v.steps_per_contact) / mat.restitution - 1);
-        drift = gc::elasticBoxDrift(mat, base.column.diameter_m, 0.3, v.steps_per_contact, 100000);
         csv << e_err << drift;
       } else {
         csv.empty().empty();
@@ -173,12 +179,9 @@ int main(int argc, char** argv) {
     double chosen = 200;
     for (std::size_t i = 0; i < variants.size(); ++i) {
       if (variants[i].group != "dt") continue;
-      const double k = variants[i].steps_per_contact;
-      const double e_err = std::fabs(gc::measuredRestitution(mat, base.engine.world.contact, base.engine.world.mass_model,
-                                                             base.column.diameter_m, 1.0, k) / mat.restitution - 1);
-      const double drift = gc::elasticBoxDrift(mat, base.column.diameter_m, 0.3, k, 100000);
-      if (std::fabs(results[i].h_inf_over_h0 - ref.h_inf_over_h0) < 0.25 * sd_h && e_err < 0.02 && drift < 1e-3)
-        chosen = std::min(chosen, k);
+      if (std::fabs(results[i].h_inf_over_h0 - ref.h_inf_over_h0) < 0.25 * sd_h && restitution_error[i] < 0.02 &&
+          box_drift[i] < 1e-3)
+        chosen = std::min(chosen, variants[i].steps_per_contact);
     }
     std::printf("cheapest dt with |h_inf/h0 error| < sd/4, restitution error < 2%% and energy drift < 0.1%%: tc/%g\n",
                 chosen);
