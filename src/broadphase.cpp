@@ -41,6 +41,7 @@ void Broadphase::addShapes(const GrainStore& grains) {
   for (int s = static_cast<int>(proxy_.size()); s < static_cast<int>(grains.shapeCount()); ++s) {
     proxy_.push_back(tree_.CreateProxy(tightAabb(grains, s), toUserData(s)));
     moved_.push_back(1);
+    any_moved_ = true;
     last_x_.push_back(static_cast<float>(scale_.toBox2d(grains.shape_x_m[s])));
     last_y_.push_back(static_cast<float>(scale_.toBox2d(grains.shape_y_m[s])));
   }
@@ -61,17 +62,19 @@ void Broadphase::update(const GrainStore& grains, PairList& pairs, const char* f
     const b2Vec2 after = tree_.GetFatAABB(proxy_[s]).lowerBound;
     // The fat AABB changes only when the proxy was re-inserted.
     const bool moved = before.x != after.x || before.y != after.y;
-    moved_[s] = moved ? 1 : moved_[s];
-    reinserted += moved ? 1 : 0;
+    if (moved) {
+      moved_[s] = 1;
+      ++reinserted;
+    }
   }
+  any_moved_ |= reinserted > 0;
   last_reinsertions_ = reinserted;
 
   PairCollector collector{&grains, &pairs};
   tree_.UpdatePairs(&collector);
 
-  bool any_moved = false;
-  for (char m : moved_) any_moved |= (m != 0);
-  if (!any_moved) return;
+  // Only a re-inserted proxy changes its fat AABB, so only its pairs can have separated.
+  if (!any_moved_) return;
   for (std::size_t k = 0; k < pairs.size();) {
     const int a = pairs.shape_a[k], b = pairs.shape_b[k];
     if ((moved_[a] || moved_[b]) && !tree_.TestOverlap(proxy_[a], proxy_[b])) {
@@ -81,6 +84,7 @@ void Broadphase::update(const GrainStore& grains, PairList& pairs, const char* f
     }
   }
   std::fill(moved_.begin(), moved_.end(), 0);
+  any_moved_ = false;
 }
 
 }  // namespace gc

@@ -40,7 +40,8 @@ class Broadphase {
   LengthScale scale_;
   b2BroadPhase tree_;
   std::vector<int> proxy_;
-  std::vector<char> moved_;
+  std::vector<char> moved_;         // re-inserted (or new) since the last prune
+  bool any_moved_ = false;
   std::vector<float> last_x_, last_y_;  // Box2D units, for the displacement hint
   int last_reinsertions_ = 0;
 };
