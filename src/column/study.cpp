@@ -40,20 +40,6 @@ void parallelFor(int n, int threads, const std::function<void(int)>& task,
   for (auto& t : pool) t.join();
 }
 
-std::string readLines(const std::string& path, bool with_header) {
-  std::ifstream in(path);
-  std::string line, out;
-  bool first = true;
-  while (std::getline(in, line)) {
-    if (first && !with_header) {
-      first = false;
-      continue;
-    }
-    first = false;
-    out += line + "\n";
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -144,19 +130,14 @@ StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<
   report.failed = static_cast<int>(report.failures.size());
 
   // 3. One table of every finished run.
+  // Each run's summary is a header and one row: the header once, with a "run" column in front.
   std::string table;
-  bool header = true;
   for (const StudyRun& r : runs) {
-    const std::string path = out_dir + "/runs/" + r.name + "/summary.csv";
-    if (!fs::exists(path)) continue;
-    const std::string lines = readLines(path, header);
-    if (header) {
-      const auto eol = lines.find('\n');
-      table += "run," + lines.substr(0, eol + 1);
-      table += r.name + "," + lines.substr(eol + 1);
-      header = false;
-    } else {
-      table += r.name + "," + lines;
+    std::ifstream in(out_dir + "/runs/" + r.name + "/summary.csv");
+    std::string line;
+    for (bool header = true; std::getline(in, line); header = false) {
+      if (header && table.empty()) table = "run," + line + "\n";
+      if (!header) table += r.name + "," + line + "\n";
     }
   }
   report.summary_csv = out_dir + "/summary.csv";
