@@ -1,7 +1,7 @@
 # Thin executables over the engine library: parse a scene, build, run, write.
 function(gc_scenario name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE gc_engine CLI11::CLI11)
+  target_link_libraries(${name} PRIVATE gc_experiments CLI11::CLI11)
 endfunction()
 
 gc_scenario(dem)

@@ -14,11 +14,11 @@
 #include <functional>
 #include <sstream>
 
-#include "accuracy/energy_drift_probe.hpp"
-#include "accuracy/restitution_probe.hpp"
-#include "column/collapse_run.hpp"
-#include "column/preparation.hpp"
-#include "column/study.hpp"
+#include "experiments/accuracy/energy_drift_probe.hpp"
+#include "experiments/accuracy/restitution_probe.hpp"
+#include "experiments/column/collapse_run.hpp"
+#include "experiments/column/preparation.hpp"
+#include "experiments/study/study.hpp"
 #include "output/csv_writer.hpp"
 #include "output/figures.hpp"
 #include "scene/table_reader.hpp"

@@ -5,11 +5,11 @@
 
 #include <cstdio>
 
-#include "column/collapse_run.hpp"
-#include "column/preparation.hpp"
-#include "guard.hpp"
-#include "output/command_errors.hpp"
-#include "output/run_directory.hpp"
+#include "experiments/column/collapse_run.hpp"
+#include "experiments/column/preparation.hpp"
+#include "engine/guard.hpp"
+#include "experiments/command_errors.hpp"
+#include "experiments/run_directory.hpp"
 #include "scene/table_reader.hpp"
 
 int main(int argc, char** argv) {

@@ -7,12 +7,12 @@
 #include <filesystem>
 #include <iostream>
 
-#include "guard.hpp"
-#include "output/command_errors.hpp"
+#include "engine/guard.hpp"
+#include "experiments/command_errors.hpp"
 #include "output/csv_writer.hpp"
 #include "output/progress.hpp"
 #include "scene/engine_scene.hpp"
-#include "output/run_directory.hpp"
+#include "experiments/run_directory.hpp"
 
 namespace {
 

@@ -10,9 +10,9 @@
 
 #include <cstdio>
 
-#include "column/study.hpp"
+#include "experiments/study/study.hpp"
 #include "scene/table_reader.hpp"
-#include "units.hpp"
+#include "engine/units.hpp"
 
 namespace {
 

@@ -10,8 +10,8 @@
 
 #include <cstdio>
 
-#include "column/preparation.hpp"
-#include "column/study.hpp"
+#include "experiments/column/preparation.hpp"
+#include "experiments/study/study.hpp"
 #include "scene/table_reader.hpp"
 
 namespace {

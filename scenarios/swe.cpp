@@ -9,11 +9,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include "output/command_errors.hpp"
+#include "experiments/command_errors.hpp"
 #include "output/csv_writer.hpp"
-#include "output/run_directory.hpp"
-#include "shallow_water/swe_scene.hpp"
-#include "units.hpp"
+#include "experiments/run_directory.hpp"
+#include "experiments/shallow_water/swe_scene.hpp"
+#include "engine/units.hpp"
 
 namespace {
 

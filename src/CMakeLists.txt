@@ -1,23 +1,37 @@
-# Output helpers with no physics in them (CSV written atomically, progress lines, gnuplot
-# pictures): shared by the engine and analysis/, which must not link the engine.
+# Four libraries, one per layer; the arrows point one way:
+#   gc_experiments -> gc_scene -> gc_engine,  gc_experiments -> gc_output,  analysis/ -> gc_output only.
+
+# The DEM engine: grains, shapes, broadphase, contact laws, walls, integrator, time step, freezing,
+# guard, world. It knows nothing of columns, studies, scene files or output files.
+add_library(gc_engine
+  engine/material.cpp engine/shapes.cpp engine/grain_store.cpp engine/pair_list.cpp engine/broadphase.cpp
+  engine/walls.cpp engine/integrator.cpp engine/time_step.cpp engine/world.cpp engine/guard.cpp
+  engine/freezing.cpp engine/contact/contact_model.cpp engine/contact/capsule_contact.cpp
+)
+target_include_directories(gc_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gc_engine PUBLIC box2d::box2d)
+
+# Output with no physics in it (CSV written atomically and read back, number format, progress lines,
+# gnuplot pictures, the output schema): shared by the experiments and analysis/, which must not
+# link the engine.
 add_library(gc_output output/csv_writer.cpp output/progress.cpp output/figures.cpp)
 target_include_directories(gc_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(gc_output SYSTEM PUBLIC ${FCCP_INCLUDE_DIR})
 
-# The engine library: grains, walls, broadphase, contact law, integrator, scenes, columns.
-# It knows nothing of scenarios/ or analysis/.
-add_library(gc_engine
-  material.cpp shapes.cpp grain_store.cpp pair_list.cpp broadphase.cpp walls.cpp
-  integrator.cpp time_step.cpp world.cpp guard.cpp freezing.cpp
-  contact/contact_model.cpp contact/capsule_contact.cpp
-  scene/table_reader.cpp scene/engine_scene.cpp
-  output/run_directory.cpp output/command_errors.cpp
-  column/column_scene.cpp column/packing.cpp column/preparation.cpp column/column_world.cpp
-  column/deposit.cpp column/collapse_run.cpp column/study.cpp
-  accuracy/restitution_probe.cpp accuracy/energy_drift_probe.cpp
-  shallow_water/shallow_water.cpp shallow_water/dam_break_solutions.cpp shallow_water/swe_scene.cpp
+# Scene files (TOML, validated key by key) into engine settings and worlds.
+add_library(gc_scene scene/table_reader.cpp scene/engine_scene.cpp)
+target_link_libraries(gc_scene PUBLIC gc_engine toml11::toml11)
+
+# What a user runs, built on the engine and tested as a library: the column collapse, studies,
+# the accuracy probes and the shallow-water model of chapter 5.
+add_library(gc_experiments
+  experiments/run_directory.cpp experiments/command_errors.cpp
+  experiments/column/column_scene.cpp experiments/column/packing.cpp experiments/column/preparation.cpp
+  experiments/column/column_world.cpp experiments/column/deposit.cpp experiments/column/collapse_run.cpp
+  experiments/study/study.cpp
+  experiments/accuracy/restitution_probe.cpp experiments/accuracy/energy_drift_probe.cpp
+  experiments/shallow_water/shallow_water.cpp experiments/shallow_water/dam_break_solutions.cpp
+  experiments/shallow_water/swe_scene.cpp
 )
-target_include_directories(gc_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_include_directories(gc_engine SYSTEM PUBLIC ${FCCP_INCLUDE_DIR})
-target_link_libraries(gc_engine PUBLIC gc_output box2d::box2d toml11::toml11 Threads::Threads)
-target_compile_definitions(gc_engine PRIVATE GC_VERSION="${PROJECT_VERSION}")
+target_link_libraries(gc_experiments PUBLIC gc_scene gc_output Threads::Threads)
+target_compile_definitions(gc_experiments PRIVATE GC_VERSION="${PROJECT_VERSION}")

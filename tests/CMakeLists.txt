@@ -13,7 +13,7 @@ file(GLOB GC_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/hard_cases/*.cpp)
 add_executable(gc_tests ${GC_TEST_SOURCES})
 target_include_directories(gc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gc_tests PRIVATE gc_engine gc_analysis GTest::gtest_main)
+target_link_libraries(gc_tests PRIVATE gc_experiments gc_analysis GTest::gtest_main)
 target_compile_definitions(gc_tests PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(gc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
@@ -23,5 +23,5 @@ file(GLOB GC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*
 foreach(src ${GC_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE gc_engine benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE gc_experiments benchmark::benchmark)
 endforeach()

@@ -1,4 +1,4 @@
-#include "csv_writer.hpp"
+#include "output/csv_writer.hpp"
 
 #include <cerrno>
 #include <cstring>

@@ -1,11 +1,11 @@
-#include "figures.hpp"
+#include "output/figures.hpp"
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
-#include "csv_writer.hpp"
+#include "output/csv_writer.hpp"
 
 namespace gc {
 

@@ -1,10 +1,10 @@
-#include "engine_scene.hpp"
+#include "scene/engine_scene.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "../units.hpp"
+#include "engine/units.hpp"
 
 namespace gc {
 

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "../time_step.hpp"
-#include "../walls.hpp"
-#include "../world.hpp"
-#include "table_reader.hpp"
+#include "engine/time_step.hpp"
+#include "engine/walls.hpp"
+#include "engine/world.hpp"
+#include "scene/table_reader.hpp"
 
 namespace gc {
 

@@ -1,4 +1,4 @@
-#include "table_reader.hpp"
+#include "scene/table_reader.hpp"
 
 #include <algorithm>
 #include <cmath>

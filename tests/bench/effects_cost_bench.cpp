@@ -8,9 +8,9 @@
 
 #include <memory>
 
-#include "column/column_world.hpp"
-#include "column/preparation.hpp"
-#include "units.hpp"
+#include "experiments/column/column_world.hpp"
+#include "experiments/column/preparation.hpp"
+#include "engine/units.hpp"
 
 namespace {
 

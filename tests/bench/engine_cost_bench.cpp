@@ -10,10 +10,10 @@
 #include <map>
 #include <memory>
 
-#include "column/column_world.hpp"
-#include "column/preparation.hpp"
+#include "experiments/column/column_world.hpp"
+#include "experiments/column/preparation.hpp"
 #include "scene/engine_scene.hpp"
-#include "units.hpp"
+#include "engine/units.hpp"
 
 namespace {
 

@@ -9,9 +9,9 @@
 #include <map>
 #include <memory>
 
-#include "column/column_world.hpp"
-#include "column/preparation.hpp"
-#include "units.hpp"
+#include "experiments/column/column_world.hpp"
+#include "experiments/column/preparation.hpp"
+#include "engine/units.hpp"
 
 namespace {
 

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "column/collapse_run.hpp"
-#include "column/preparation.hpp"
+#include "experiments/column/collapse_run.hpp"
+#include "experiments/column/preparation.hpp"
 #include "support/temp_files.hpp"
 
 namespace gc {

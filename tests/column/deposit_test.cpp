@@ -2,7 +2,7 @@
 // its fronts, and the rest criteria.
 #include <gtest/gtest.h>
 
-#include "column/deposit.hpp"
+#include "experiments/column/deposit.hpp"
 #include "support/test_world.hpp"
 
 namespace gc {

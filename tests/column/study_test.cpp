@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <sstream>
 
-#include "column/study.hpp"
-#include "output/run_directory.hpp"
+#include "experiments/study/study.hpp"
+#include "experiments/run_directory.hpp"
 #include "support/temp_files.hpp"
 
 namespace gc {

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "contact/capsule_contact.hpp"
+#include "engine/contact/capsule_contact.hpp"
 #include "support/test_world.hpp"
-#include "units.hpp"
+#include "engine/units.hpp"
 
 namespace gc {
 namespace {

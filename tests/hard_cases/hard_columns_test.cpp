@@ -12,8 +12,8 @@
 
 #include "output/csv_reader.hpp"
 
-#include "column/collapse_run.hpp"
-#include "column/preparation.hpp"
+#include "experiments/column/collapse_run.hpp"
+#include "experiments/column/preparation.hpp"
 #include "support/temp_files.hpp"
 
 namespace gc {

@@ -3,12 +3,12 @@
 
 #include <cmath>
 
-#include "column/column_world.hpp"
-#include "column/preparation.hpp"
-#include "guard.hpp"
+#include "experiments/column/column_world.hpp"
+#include "experiments/column/preparation.hpp"
+#include "engine/guard.hpp"
 #include "support/test_column.hpp"
 #include "support/test_world.hpp"
-#include "units.hpp"
+#include "engine/units.hpp"
 
 namespace gc {
 namespace {

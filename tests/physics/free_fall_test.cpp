@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "guard.hpp"
+#include "engine/guard.hpp"
 #include "support/test_world.hpp"
 
 namespace gc {

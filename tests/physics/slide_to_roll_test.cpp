@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "support/test_world.hpp"
-#include "units.hpp"
+#include "engine/units.hpp"
 
 namespace gc {
 namespace {

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "shallow_water/dam_break_solutions.hpp"
-#include "shallow_water/shallow_water.hpp"
+#include "experiments/shallow_water/dam_break_solutions.hpp"
+#include "experiments/shallow_water/shallow_water.hpp"
 
 namespace gc::swe {
 namespace {

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "scene/table_reader.hpp"
-#include "shallow_water/swe_scene.hpp"
+#include "experiments/shallow_water/swe_scene.hpp"
 #include "support/expect_mentions.hpp"
 #include "support/temp_files.hpp"
 

@@ -1,8 +1,8 @@
 // A small column scene built in code (thesis material, Earth's gravity, no output).
 #pragma once
 
-#include "column/column_scene.hpp"
-#include "units.hpp"
+#include "experiments/column/column_scene.hpp"
+#include "engine/units.hpp"
 
 namespace gc::test {
 

@@ -3,8 +3,8 @@
 
 #include <algorithm>
 
-#include "time_step.hpp"
-#include "world.hpp"
+#include "engine/time_step.hpp"
+#include "engine/world.hpp"
 
 namespace gc::test {
 

@@ -6,7 +6,7 @@
 #include <random>
 #include <set>
 
-#include "broadphase.hpp"
+#include "engine/broadphase.hpp"
 
 namespace gc {
 namespace {

@@ -3,11 +3,11 @@
 
 #include <cmath>
 
-#include "contact/normal_hertz.hpp"
-#include "contact/normal_hooke.hpp"
-#include "contact/rolling_resistance.hpp"
-#include "contact/tangential_history.hpp"
-#include "material.hpp"
+#include "engine/contact/normal_hertz.hpp"
+#include "engine/contact/normal_hooke.hpp"
+#include "engine/contact/rolling_resistance.hpp"
+#include "engine/contact/tangential_history.hpp"
+#include "engine/material.hpp"
 
 namespace gc {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "geometry/segment_distance.hpp"
+#include "engine/geometry/segment_distance.hpp"
 
 namespace gc {
 namespace {

@@ -1,0 +1,49 @@
+// Candidate contact pairs from Box2D's b2BroadPhase (a dynamic AABB tree with fat AABBs).
+//
+// Measured (shared/design/measurements.md): MoveProxy for every shape each step plus UpdatePairs
+// costs about as little as a hand-made cell list, where stepping a full b2World costs 6x more.
+// UpdatePairs reports only pairs of proxies whose fat AABB was re-inserted, and re-reports pairs
+// that exist already, so the persistent PairList deduplicates, and pairs whose fat AABBs no longer
+// overlap are pruned here.
+#pragma once
+
+#include <box2d/b2_broad_phase.h>
+
+#include <vector>
+
+#include "engine/grain_store.hpp"
+#include "engine/pair_list.hpp"
+#include "engine/units.hpp"
+
+namespace gc {
+
+class Broadphase {
+ public:
+  explicit Broadphase(LengthScale scale) : scale_(scale) {}
+  Broadphase(const Broadphase&) = delete;
+  Broadphase& operator=(const Broadphase&) = delete;
+
+  /// Creates one proxy per shape of `grains` not yet known here.
+  void addShapes(const GrainStore& grains);
+
+  /// Moves every proxy to its shape's current AABB, lists new candidate pairs (never two shapes
+  /// of one body) and prunes pairs whose fat AABBs separated. Shapes of bodies marked in `frozen`
+  /// (when not null) have not moved and are skipped.
+  void update(const GrainStore& grains, PairList& pairs, const char* frozen = nullptr);
+
+  /// Number of proxies re-inserted by the last update (a measure of broadphase work).
+  int lastReinsertions() const { return last_reinsertions_; }
+
+ private:
+  b2AABB tightAabb(const GrainStore& g, int shape) const;
+
+  LengthScale scale_;
+  b2BroadPhase tree_;
+  std::vector<int> proxy_;
+  std::vector<char> moved_;         // re-inserted (or new) since the last prune
+  bool any_moved_ = false;
+  std::vector<float> last_x_, last_y_;  // Box2D units, for the displacement hint
+  int last_reinsertions_ = 0;
+};
+
+}  // namespace gc

@@ -1,0 +1,62 @@
+#include "engine/contact/capsule_contact.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gc {
+
+namespace {
+
+constexpr double kCos2Parallel = 0.96984631039295421;  // cos^2(10 degrees)
+
+// A contact point from a point of a's core to the closest point of b's core.
+void addPoint(ContactPoints& out, Vec2 on_a, Vec2 on_b, double rsum, double weight, Vec2 fallback_normal) {
+  const Vec2 g = on_b - on_a;
+  const double d = std::sqrt(dot(g, g));
+  const double overlap = rsum - d;
+  out.deepest_m = std::max(out.deepest_m, overlap);
+  if (overlap <= 0 || weight <= 0) return;
+  // Crossing cores (d = 0) have no line of centres; then the normal is that of a's core towards b.
+  const Vec2 n = d > 1e-12 * rsum ? (1.0 / d) * g : fallback_normal;
+  out.point[out.count++] = {on_a, n, overlap, weight};
+}
+
+}  // namespace
+
+ContactPoints capsuleContact(Vec2 ca, Vec2 ha, double ra, Vec2 cb, Vec2 hb, double rb) {
+  ContactPoints out;
+  out.deepest_m = -1e300;
+  const Vec2 a0 = ca - ha, a1 = ca + ha, b0 = cb - hb, b1 = cb + hb;
+  const double rsum = ra + rb;
+  const SegmentClosest c = closestPoints(a0, a1, b0, b1);
+  // Fallback normal for crossing cores: perpendicular to a's core, towards b's centre.
+  Vec2 fallback{-ha.y, ha.x};
+  const double fl = std::sqrt(dot(fallback, fallback));
+  fallback = fl > 0 ? (1.0 / fl) * fallback : Vec2{1, 0};
+  if (dot(fallback, cb - ca) < 0) fallback = -1.0 * fallback;
+
+  double w = 0;
+  const double la2 = dot(ha, ha), lb2 = dot(hb, hb);
+  if (la2 > 0 && lb2 > 0) {
+    const double cos2 = dot(ha, hb) * dot(ha, hb) / (la2 * lb2);
+    w = std::clamp((cos2 - kCos2Parallel) / (1 - kCos2Parallel), 0.0, 1.0);
+  }
+  if (w > 0) {
+    // The stretch of a whose projection falls on b.
+    const double s0 = dot(b0 - a0, a1 - a0) / (4 * la2), s1 = dot(b1 - a0, a1 - a0) / (4 * la2);
+    const double lo = std::max(0.0, std::min(s0, s1)), hi = std::min(1.0, std::max(s0, s1));
+    if (hi > lo) {
+      for (double s : {lo, hi}) {
+        const Vec2 p = a0 + s * (a1 - a0);
+        const Vec2 q = b0 + closestParameter(b0, b1, p) * (b1 - b0);
+        addPoint(out, p, q, rsum, 0.5 * w, fallback);
+      }
+    } else {
+      w = 0;  // end to end: no stretch, the closest points alone
+    }
+  }
+  addPoint(out, c.c1, c.c2, rsum, 1 - w, fallback);
+  return out;
+}
+
+}  // namespace gc

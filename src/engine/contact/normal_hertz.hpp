@@ -1,0 +1,48 @@
+// Hertz normal force with restitution-derived damping (thesis Eq. 4.10 with the Hertz stiffness of
+// section 4.2), in the form LIGGGHTS' `model hertz` uses:
+//   Sn = 2 Y* sqrt(R* dn),  St = 8 G* sqrt(R* dn),  kn = 4/3 Y* sqrt(R* dn),
+//   gamma_n = -2 sqrt(5/6) beta sqrt(Sn m*),  gamma_t = -2 sqrt(5/6) beta sqrt(St m*),
+//   Fn = kn dn + gamma_n vn,  kt = St.
+// By default Fn is not clamped (LIGGGHTS' limitForce is off by default): the damping may pull at
+// the end of a contact, and then the rebound ratio equals the input e at any impact speed.
+// With `clamp` (Fn >= 0) the effective restitution is higher (about 0.55 for e = 0.5).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/contact/contact_input.hpp"
+#include "engine/material.hpp"
+
+namespace gc {
+
+struct NormalHertz {
+  struct Params {
+    double Ystar_Pa, Gstar_Pa, beta;
+    bool clamp;
+    double st_over_sn_sqrt;  // sqrt(St / Sn) = sqrt(4 G* / Y*): saves a square root per contact
+  };
+
+  static Params params(const PairMaterial& m, bool clamp, double /*hooke_velocity*/) {
+    return {m.Ystar_Pa, m.Gstar_Pa, m.beta, clamp, std::sqrt(4 * m.Gstar_Pa / m.Ystar_Pa)};
+  }
+
+  static NormalOutput force(const Params& p, const ContactInput& c) {
+    constexpr double k = 1.8257418583505538;  // 2 sqrt(5/6)
+    const double sqrt_rd = std::sqrt(c.Rstar_m * c.overlap_m);
+    const double sn = 2.0 * p.Ystar_Pa * sqrt_rd;
+    const double st = 8.0 * p.Gstar_Pa * sqrt_rd;
+    const double kn = (4.0 / 3.0) * p.Ystar_Pa * sqrt_rd;
+    const double gamma_n = -k * p.beta * std::sqrt(sn * c.mstar_kg);
+    double fn = kn * c.overlap_m + gamma_n * c.approach_m_s;
+    if (p.clamp) fn = std::max(fn, 0.0);
+    return {fn, sn, st, gamma_n * p.st_over_sn_sqrt};
+  }
+
+  /// Elastic energy stored in a contact: the integral of kn dn d(dn) = 8/15 Y* sqrt(R*) dn^(5/2).
+  static double energy(const Params& p, double overlap_m, double Rstar_m, double /*mstar*/) {
+    return (8.0 / 15.0) * p.Ystar_Pa * std::sqrt(Rstar_m) * std::pow(overlap_m, 2.5);
+  }
+};
+
+}  // namespace gc

@@ -1,0 +1,58 @@
+#include "engine/freezing.hpp"
+
+#include <cmath>
+
+namespace gc {
+
+bool Freezer::resting(const GrainStore& g, std::size_t b) const {
+  const double v2 = g.vx_m_s[b] * g.vx_m_s[b] + g.vy_m_s[b] * g.vy_m_s[b];
+  const double spin = std::fabs(g.omega_rad_s[b]) * g.shape_radius_m[g.first_shape[b]];
+  return v2 < s_.speed_m_s * s_.speed_m_s && spin < s_.speed_m_s;
+}
+
+void Freezer::update(GrainStore& g, const PairList& p, long long step) {
+  if (!s_.enabled) return;
+  const std::size_t n = g.bodyCount();
+  if (frozen_.size() != n) {
+    frozen_.resize(n, 0);
+    still_.resize(n, 0);
+    disturbed_.resize(n, 0);
+  }
+  // Wake: a frozen grain touched by a fast one.
+  const double wake2 = s_.wake_speed_m_s * s_.wake_speed_m_s;
+  if (frozen_count_ > 0) {
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      if (p.overlap_m[k] <= 0) continue;
+      const int a = g.shape_body[p.shape_a[k]], b = g.shape_body[p.shape_b[k]];
+      if (frozen_[a] == frozen_[b]) continue;
+      const int awake = frozen_[a] ? b : a, sleeper = frozen_[a] ? a : b;
+      const double v2 = g.vx_m_s[awake] * g.vx_m_s[awake] + g.vy_m_s[awake] * g.vy_m_s[awake];
+      if (v2 > wake2) {
+        frozen_[sleeper] = 0;
+        still_[sleeper] = 0;
+        --frozen_count_;
+      }
+    }
+  }
+  if (step % kInterval != 0) return;
+  for (std::size_t b = 0; b < n; ++b) {
+    if (frozen_[b]) continue;
+    still_[b] = resting(g, b) ? still_[b] + kInterval : 0;
+  }
+  // A grain freezes only when every touching neighbour rests too.
+  std::fill(disturbed_.begin(), disturbed_.end(), 0);
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    if (p.overlap_m[k] <= 0) continue;
+    const int a = g.shape_body[p.shape_a[k]], b = g.shape_body[p.shape_b[k]];
+    if (!frozen_[b] && still_[b] < s_.after_steps) disturbed_[a] = 1;
+    if (!frozen_[a] && still_[a] < s_.after_steps) disturbed_[b] = 1;
+  }
+  for (std::size_t b = 0; b < n; ++b) {
+    if (frozen_[b] || disturbed_[b] || still_[b] < s_.after_steps) continue;
+    frozen_[b] = 1;
+    ++frozen_count_;
+    g.vx_m_s[b] = g.vy_m_s[b] = g.omega_rad_s[b] = 0;
+  }
+}
+
+}  // namespace gc

@@ -1,0 +1,48 @@
+// Freezing resting grains: Box2D's sleeping islands, done for soft contacts.
+//
+// A grain that has moved slower than `speed_m_s` for `after_steps` steps, and whose touching
+// neighbours are all resting too, is frozen: its velocity is set to zero and the step neither
+// integrates it nor computes its contacts with other frozen grains (their forces balance) or with
+// walls. A frozen grain wakes as soon as a grain touching it moves faster than `wake_speed_m_s`.
+// In a deposit whose core has stopped this saves most of the work; what it costs in accuracy is
+// measured by accuracy_cost (variant "freeze resting grains").
+#pragma once
+
+#include <vector>
+
+#include "engine/grain_store.hpp"
+#include "engine/pair_list.hpp"
+
+namespace gc {
+
+struct FreezeSettings {
+  bool enabled = false;
+  double speed_m_s = 1e-4;       // resting below this speed (translation, and omega times radius)
+  double wake_speed_m_s = 1e-3;  // a touching grain faster than this wakes a frozen one
+  int after_steps = 2000;        // resting this long before freezing
+};
+
+class Freezer {
+ public:
+  explicit Freezer(const FreezeSettings& s) : s_(s) {}
+
+  /// After a step: counts resting steps, freezes grains that qualify (every kInterval steps) and
+  /// wakes frozen grains touched by fast ones (every step).
+  void update(GrainStore& g, const PairList& pairs, long long step);
+
+  /// Per body: 1 while frozen; nullptr when freezing is off (the step then tests nothing).
+  const char* frozen() const { return s_.enabled && !frozen_.empty() ? frozen_.data() : nullptr; }
+  int frozenCount() const { return frozen_count_; }
+
+  static constexpr int kInterval = 10;
+
+ private:
+  bool resting(const GrainStore& g, std::size_t body) const;
+  FreezeSettings s_;
+  std::vector<char> frozen_;
+  std::vector<int> still_;        // resting steps (counted kInterval at a time)
+  std::vector<char> disturbed_;   // scratch: a touching neighbour moves
+  int frozen_count_ = 0;
+};
+
+}  // namespace gc

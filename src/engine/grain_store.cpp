@@ -1,0 +1,65 @@
+#include "engine/grain_store.hpp"
+
+#include <cmath>
+
+namespace gc {
+
+int GrainStore::addGrain(const GrainShape& shape, const MassProperties& mass, double x, double y,
+                         double angle) {
+  const int id = static_cast<int>(bodyCount());
+  x_m.push_back(x);
+  y_m.push_back(y);
+  angle_rad.push_back(angle);
+  vx_m_s.push_back(0);
+  vy_m_s.push_back(0);
+  omega_rad_s.push_back(0);
+  fx_N.push_back(0);
+  fy_N.push_back(0);
+  torque_N_m.push_back(0);
+  mass_kg.push_back(mass.mass_kg);
+  inv_mass_1_kg.push_back(1.0 / mass.mass_kg);
+  inv_inertia_1_kg_m2.push_back(1.0 / mass.inertia_kg_m2);
+  first_shape.push_back(static_cast<int>(shapeCount()));
+  shape_count.push_back(static_cast<int>(shape.circles.size() + shape.capsules.size()));
+  const double c = std::cos(angle), s = std::sin(angle);
+  auto addPart = [&](double lx, double ly, double radius, double half_length, double axis) {
+    shape_body.push_back(id);
+    shape_lx_m.push_back(lx);
+    shape_ly_m.push_back(ly);
+    shape_radius_m.push_back(radius);
+    shape_half_length_m.push_back(half_length);
+    shape_axis_rad.push_back(axis);
+    shape_x_m.push_back(x + c * lx - s * ly);
+    shape_y_m.push_back(y + s * lx + c * ly);
+    shape_hx_m.push_back(half_length * std::cos(angle + axis));
+    shape_hy_m.push_back(half_length * std::sin(angle + axis));
+    if (lx != 0 || ly != 0) has_offset_shapes = true;
+    if (half_length > 0) has_capsules = true;
+  };
+  for (const Circle& circle : shape.circles) addPart(circle.x_m, circle.y_m, circle.radius_m, 0.0, 0.0);
+  for (const Capsule& cap : shape.capsules)
+    addPart(cap.x_m, cap.y_m, cap.radius_m, cap.half_length_m, cap.axis_rad);
+  return id;
+}
+
+void GrainStore::updateShapePositions() {
+  if (!has_offset_shapes && !has_capsules) {
+    // One centred circle per body: shape i belongs to body i.
+    shape_x_m = x_m;
+    shape_y_m = y_m;
+    return;
+  }
+  const std::size_t n = shapeCount();
+  for (std::size_t i = 0; i < n; ++i) {
+    const int b = shape_body[i];
+    const double c = std::cos(angle_rad[b]), s = std::sin(angle_rad[b]);
+    shape_x_m[i] = x_m[b] + c * shape_lx_m[i] - s * shape_ly_m[i];
+    shape_y_m[i] = y_m[b] + s * shape_lx_m[i] + c * shape_ly_m[i];
+    if (shape_half_length_m[i] > 0) {
+      shape_hx_m[i] = shape_half_length_m[i] * std::cos(angle_rad[b] + shape_axis_rad[i]);
+      shape_hy_m[i] = shape_half_length_m[i] * std::sin(angle_rad[b] + shape_axis_rad[i]);
+    }
+  }
+}
+
+}  // namespace gc

@@ -1,0 +1,56 @@
+// The state of every grain, as flat arrays (structure of arrays) that the step walks in order.
+//
+// A grain is a rigid body (double precision: Box2D's float positions would freeze slow grains
+// high in a column, see shared/design/measurements.md) carrying one or more circle shapes.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "engine/shapes.hpp"
+
+namespace gc {
+
+struct GrainStore {
+  // Bodies (one per grain), SI units.
+  std::vector<double> x_m, y_m, angle_rad;
+  std::vector<double> vx_m_s, vy_m_s, omega_rad_s;
+  std::vector<double> fx_N, fy_N, torque_N_m;
+  std::vector<double> mass_kg, inv_mass_1_kg, inv_inertia_1_kg_m2;
+  std::vector<int> first_shape, shape_count;
+
+  // Shapes (circles and capsules); shape_x_m/shape_y_m are their world centres, refreshed after
+  // each drift. A capsule's core segment is centre +- (shape_hx_m, shape_hy_m), its half vector;
+  // for a circle the half vector is zero.
+  std::vector<int> shape_body;
+  std::vector<double> shape_lx_m, shape_ly_m, shape_radius_m;
+  std::vector<double> shape_half_length_m, shape_axis_rad;  // capsules; 0 for circles
+  std::vector<double> shape_x_m, shape_y_m;
+  std::vector<double> shape_hx_m, shape_hy_m;
+
+  /// True when some grain has a shape off its centre of mass (normal forces then make torques).
+  bool has_offset_shapes = false;
+  /// True when some shape is a capsule (the general contact kernel is then used).
+  bool has_capsules = false;
+
+  bool isCapsule(std::size_t shape) const { return shape_half_length_m[shape] > 0; }
+
+  /// The points a plane touches a shape at: a circle's centre, or a capsule's two core ends
+  /// (e = 0, 1). Wall contact slots are numbered wallSlot(s, e).
+  int endCount(std::size_t s) const { return isCapsule(s) ? 2 : 1; }
+  double endX(std::size_t s, int e) const { return shape_x_m[s] + (e == 0 ? -shape_hx_m[s] : shape_hx_m[s]); }
+  double endY(std::size_t s, int e) const { return shape_y_m[s] + (e == 0 ? -shape_hy_m[s] : shape_hy_m[s]); }
+  std::size_t wallSlot(std::size_t s, int e) const { return has_capsules ? 2 * s + e : s; }
+
+  std::size_t bodyCount() const { return x_m.size(); }
+  std::size_t shapeCount() const { return shape_body.size(); }
+
+  /// Adds a grain at rest at (x, y) with the given angle; returns its id.
+  int addGrain(const GrainShape& shape, const MassProperties& mass, double x_m, double y_m,
+               double angle_rad);
+
+  /// Recomputes the world positions of the shapes of every body from its position and angle.
+  void updateShapePositions();
+};
+
+}  // namespace gc

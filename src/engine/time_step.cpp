@@ -1,0 +1,90 @@
+#include "engine/time_step.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/contact/normal_hooke.hpp"
+#include "engine/units.hpp"
+
+namespace gc {
+
+namespace {
+
+// integral_0^1 dx / sqrt(1 - x^(5/2)) = 1.4716..., evaluated once with a midpoint rule after the
+// substitution x = 1 - u^2, which removes the singularity at x = 1.
+double hertzTimeIntegral() {
+  const int n = 200000;
+  double sum = 0;
+  for (int i = 0; i < n; ++i) {
+    const double u = (i + 0.5) / n;
+    const double x = 1 - u * u;
+    sum += 2 * u / std::sqrt(1 - std::pow(x, 2.5));
+  }
+  return sum / n;
+}
+
+double contactTime(const PairMaterial& pm, const ContactModel& model, double mstar, double rstar,
+                   double v) {
+  if (model.normal == NormalLaw::Hooke) {
+    const NormalHooke::Params p = NormalHooke::params(pm, false, model.hooke_velocity_m_s);
+    const double kn = NormalHooke::stiffness(p, rstar, mstar);
+    return kPi * std::sqrt(mstar / kn) / std::sqrt(1 - pm.beta * pm.beta);
+  }
+  return hertzContactTime_s(mstar, rstar, pm.Ystar_Pa, v);
+}
+
+}  // namespace
+
+double hertzMaxOverlap_m(double mstar, double rstar, double ystar, double v) {
+  return std::pow(15.0 * mstar * v * v / (16.0 * ystar * std::sqrt(rstar)), 0.4);
+}
+
+double hertzContactTime_s(double mstar, double rstar, double ystar, double v) {
+  static const double integral = hertzTimeIntegral();
+  return 2.0 * integral * hertzMaxOverlap_m(mstar, rstar, ystar, v) / v;
+}
+
+double rayleighTime_s(double radius, double density, double youngs, double poisson) {
+  const double shear = youngs / (2 * (1 + poisson));
+  return kPi * radius * std::sqrt(density / shear) / (0.1631 * poisson + 0.8766);
+}
+
+TimeStep chooseTimeStep(const TimeStepRequest& r) {
+  const GrainShape smallest = circleGrain(r.smallest_diameter_m);
+  const double m = massProperties(smallest, r.grain.density_kg_m3, r.mass_model).mass_kg;
+  const double radius = 0.5 * r.smallest_diameter_m;
+  const double v = std::max(r.impact_speed_m_s, 1e-3);
+  const double tc_grain = contactTime(combine(r.grain, r.grain), r.contact, 0.5 * m, 0.5 * radius, v);
+  const double tc_wall = contactTime(combine(r.grain, r.wall), r.contact, m, radius, v);
+  TimeStep t;
+  t.contact_time_s = std::min(tc_grain, tc_wall);
+  t.rayleigh_time_s =
+      rayleighTime_s(radius, r.grain.density_kg_m3, r.grain.youngs_modulus_Pa, r.grain.poisson_ratio);
+  t.bound_s = t.contact_time_s / kMinStepsPerContact;
+  if (r.dt_s > 0) {
+    if (r.dt_s > t.bound_s && !r.force_dt) {
+      std::ostringstream msg;
+      msg << "dt_s = " << r.dt_s << " s is above the stability bound " << t.bound_s
+          << " s (contact time " << t.contact_time_s << " s at an impact speed of " << v
+          << " m/s, divided by " << kMinStepsPerContact
+          << "); use a smaller dt_s, or set force_dt = true to run it anyway";
+      throw std::invalid_argument(msg.str());
+    }
+    t.dt_s = r.dt_s;
+  } else {
+    t.dt_s = t.contact_time_s / r.steps_per_contact;
+  }
+  return t;
+}
+
+std::string TimeStep::describe() const {
+  std::ostringstream s;
+  s << "dt = " << dt_s << " s (contact time " << contact_time_s << " s = " << contact_time_s / dt_s
+    << " steps; Rayleigh time " << rayleigh_time_s << " s = " << rayleigh_time_s / dt_s
+    << " steps; bound " << bound_s << " s)";
+  return s.str();
+}
+
+}  // namespace gc

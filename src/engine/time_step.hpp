@@ -1,0 +1,50 @@
+// The time step, from the contact time of the stiffest contact a scene can produce.
+#pragma once
+
+#include <string>
+
+#include "engine/contact/contact_model.hpp"
+#include "engine/material.hpp"
+#include "engine/shapes.hpp"
+
+namespace gc {
+
+/// Hertz contact duration of an undamped impact at relative speed v:
+/// t_c = 2 (delta_max / v) * integral_0^1 dx / sqrt(1 - x^(5/2)) = 2.868 (m*^2 / (R* Y*^2 v))^(1/5),
+/// the "2.87" of the literature.
+double hertzContactTime_s(double mstar_kg, double Rstar_m, double Ystar_Pa, double v_m_s);
+
+/// Largest overlap of that impact: (15 m* v^2 / (16 Y* sqrt(R*)))^(2/5).
+double hertzMaxOverlap_m(double mstar_kg, double Rstar_m, double Ystar_Pa, double v_m_s);
+
+/// Rayleigh time pi R sqrt(rho / G) / (0.1631 nu + 0.8766), G = Y / (2 (1 + nu)): the criterion
+/// LIGGGHTS' fix check/timestep/gran reports, printed for comparison.
+double rayleighTime_s(double radius_m, double density_kg_m3, double youngs_Pa, double poisson);
+
+struct TimeStepRequest {
+  Material grain, wall;
+  ContactModel contact;
+  MassModel mass_model = MassModel::Sphere;
+  double smallest_diameter_m = 0;
+  double impact_speed_m_s = 1;  // the largest relative speed the scene can produce
+  double steps_per_contact = 20;
+  double dt_s = 0;              // requested step; 0 = derive it
+  bool force_dt = false;        // accept a requested dt beyond the bound
+};
+
+struct TimeStep {
+  double dt_s = 0;
+  double contact_time_s = 0;  // shortest contact time (grain-grain or grain-wall)
+  double rayleigh_time_s = 0;
+  double bound_s = 0;         // coarsest dt accepted without force: contact_time / kMinStepsPerContact
+  std::string describe() const;
+};
+
+/// Fewer steps per contact than this is refused unless forced: below it the restitution error of a
+/// binary collision passes several percent (see accuracy_cost) and the integration drifts.
+inline constexpr double kMinStepsPerContact = 5.0;
+
+/// Throws std::invalid_argument (naming the bound) when a requested dt exceeds it without force_dt.
+TimeStep chooseTimeStep(const TimeStepRequest& r);
+
+}  // namespace gc

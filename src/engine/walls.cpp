@@ -1,0 +1,55 @@
+#include "engine/walls.hpp"
+
+#include "engine/grain_store.hpp"
+
+#include <utility>
+
+namespace gc {
+
+Wall floorWall(double y_m, std::string name) {
+  Wall w;
+  w.name = std::move(name);
+  w.nx = 0;
+  w.ny = 1;
+  w.offset_m = y_m;
+  return w;
+}
+
+Wall verticalWall(double x_m, bool grains_on_positive_side, std::string name) {
+  Wall w;
+  w.name = std::move(name);
+  w.ny = 0;
+  w.nx = grains_on_positive_side ? 1.0 : -1.0;
+  w.offset_m = w.nx * x_m;
+  return w;
+}
+
+double wallOverlap(const Wall& w, const GrainStore& g, std::size_t s, int e) {
+  return g.shape_radius_m[s] - (w.nx * g.endX(s, e) + w.ny * g.endY(s, e) - w.offset_m);
+}
+
+int WallSet::add(const Wall& w) {
+  walls.push_back(w);
+  tangential_spring_m.emplace_back();
+  rolling_torque_N_m.emplace_back();
+  fn_N.emplace_back();
+  ft_N.emplace_back();
+  return static_cast<int>(walls.size()) - 1;
+}
+
+int WallSet::find(const std::string& name) const {
+  for (std::size_t i = 0; i < walls.size(); ++i)
+    if (walls[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+void WallSet::resizeHistory(std::size_t shapes, bool tangential, bool rolling) {
+  for (std::size_t i = 0; i < walls.size(); ++i) {
+    if (tangential) tangential_spring_m[i].resize(shapes, 0.0);
+    if (rolling) rolling_torque_N_m[i].resize(shapes, 0.0);
+    fn_N[i].resize(shapes, 0.0);
+    ft_N[i].resize(shapes, 0.0);
+  }
+}
+
+}  // namespace gc

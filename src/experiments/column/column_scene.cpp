@@ -1,0 +1,70 @@
+#include "experiments/column/column_scene.hpp"
+
+namespace gc {
+
+ColumnScene loadColumnScene(const std::string& file) {
+  TableReader r = TableReader::open(file);
+  ColumnScene s = readColumnScene(r);
+  r.rejectUnknownKeys();
+  return s;
+}
+
+ColumnScene readColumnScene(TableReader& r) {
+  const std::string& file = r.file();
+  ColumnScene s;
+  s.engine = readEngineScene(r);
+  if (!s.engine.grains.empty())
+    throw SceneError(file + ": [[grain]] is for dem scenes; a column scene pours its grains from [column]");
+  if (!s.engine.walls.empty())
+    throw SceneError(file + ": [[wall]] is for dem scenes; a column scene makes its floor and walls");
+
+  ColumnSpec& c = s.column;
+  TableReader t = r.table("column");
+  c.grains = static_cast<int>(t.integer("grains", c.grains, 1, 10000000));
+  c.diameter_m = t.number("diameter_m", c.diameter_m, Range::positive());
+  c.polydispersity = t.number("polydispersity", c.polydispersity, {0, 1, false, true});
+  c.shape = t.choice("shape", c.shape, {"circle", "glued", "capsule"});
+  c.spheres = static_cast<int>(t.integer("spheres", c.shape == "glued" ? 3 : 1, 1, 64));
+  c.elongation = t.number("elongation", c.elongation, Range::closed(1, 64));
+  if (c.shape == "circle" && c.spheres != 1)
+    throw SceneError(t.name("spheres") + " = " + std::to_string(c.spheres) +
+                     " needs shape = \"glued\" (a circle is one sphere)");
+  c.half_width_m = t.number("half_width_m", 0, Range::nonNegative());
+  c.aspect_ratio = t.number("aspect_ratio", c.aspect_ratio, Range::positive());
+  c.packing_fraction = t.number("packing_fraction", c.packing_fraction, {0, 0.91, true, false});
+  c.release = t.choice("release", "both_walls", {"both_walls", "gate"}) == "gate" ? Release::Gate
+                                                                                 : Release::BothWalls;
+  c.packing_file = t.text("packing_file", "");
+  c.settle_energy = t.number("settle_energy", c.settle_energy, Range::positive());
+  c.settle_max_time_s = t.number("settle_max_time_s", c.settle_max_time_s, Range::positive());
+  c.prepare_gravity_g0 = t.number("prepare_gravity_g0", c.prepare_gravity_g0, {0, 1000, true, false});
+  c.max_aspect_ratio = t.number("max_aspect_ratio", c.max_aspect_ratio, Range::positive());
+  t.rejectUnknownKeys();
+  const double grain_length = c.diameter_m * (1 + c.polydispersity) * c.lengthInDiameters();
+  if (c.half_width_m > 0 && c.half_width_m < grain_length)
+    throw SceneError(t.name("half_width_m") + " = " + std::to_string(c.half_width_m) +
+                     " m is smaller than one grain (" + std::to_string(grain_length) + " m)");
+
+  RunSpec& u = s.run;
+  TableReader run = r.table("run");
+  u.max_tau = run.number("max_tau", u.max_tau, Range::positive());
+  u.output_interval_tau = run.number("output_interval_tau", u.output_interval_tau, Range::positive());
+  u.rest_energy = run.number("rest_energy", u.rest_energy, Range::positive());
+  u.rest_duration_tau = run.number("rest_duration_tau", u.rest_duration_tau, Range::nonNegative());
+  u.rest_top_tolerance_d = run.number("rest_top_tolerance_d", u.rest_top_tolerance_d, Range::nonNegative());
+  u.rest_front_tolerance_d = run.number("rest_front_tolerance_d", u.rest_front_tolerance_d, Range::nonNegative());
+  u.rest_shape_window_tau = run.number("rest_shape_window_tau", u.rest_shape_window_tau, Range::positive());
+  u.snapshot_tau = run.numbers("snapshot_tau", u.snapshot_tau, Range::nonNegative());
+  run.rejectUnknownKeys();
+
+  TableReader out = r.table("output");
+  u.pictures = out.flag("pictures", u.pictures);
+  u.progress = out.flag("progress", u.progress);
+  out.rejectUnknownKeys();
+
+  if (s.engine.gravity_g0 <= 0)
+    throw SceneError(file + ": [simulation] gravity_g0 must be > 0 for a column collapse");
+  return s;
+}
+
+}  // namespace gc

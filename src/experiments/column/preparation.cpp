@@ -1,0 +1,139 @@
+#include "experiments/column/preparation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/guard.hpp"
+#include "output/progress.hpp"
+#include "engine/units.hpp"
+#include "experiments/column/column_world.hpp"
+
+namespace gc {
+
+namespace {
+
+double meanSolidArea(const ColumnSpec& c) {
+  // E[d^2] for d uniform in d0 (1 +- p) is d0^2 (1 + p^2 / 3).
+  const double p = c.polydispersity;
+  const double d2 = c.diameter_m * c.diameter_m * (1 + p * p / 3);
+  if (c.shape == "capsule") return (kPi / 4 + c.elongation - 1) * d2;  // two caps and the core rectangle
+  return c.spheres * kPi / 4 * d2;
+}
+
+double columnWidth(const ColumnSpec& c, double x0) { return c.release == Release::Gate ? x0 : 2 * x0; }
+
+}  // namespace
+
+double columnHalfWidth(const ColumnSpec& c) {
+  if (c.half_width_m > 0) return c.half_width_m;
+  // Solid area N A_grain = phi * width * h0 with h0 = a x0.
+  const double solid = c.grains * meanSolidArea(c);
+  const double widths = c.release == Release::Gate ? 1.0 : 2.0;
+  return std::sqrt(solid / (widths * c.packing_fraction * c.aspect_ratio));
+}
+
+Packing prepareColumn(const ColumnScene& scene, PreparationReport* report) {
+  const ColumnSpec& c = scene.column;
+  const std::string& file = scene.engine.file;
+  const double x0 = columnHalfWidth(c);
+  const double width = columnWidth(c, x0);
+  const double dmax = c.diameter_m * (1 + c.polydispersity);
+  const double estimated_a = c.grains * meanSolidArea(c) / (c.packing_fraction * width) / x0;
+  if (estimated_a > c.max_aspect_ratio) {
+    std::ostringstream s;
+    s << file << ": [column] half_width_m = " << x0 << " m cannot hold " << c.grains
+      << " grains: they would stand as a column of aspect ratio about " << estimated_a
+      << ", above max_aspect_ratio = " << c.max_aspect_ratio << " (widen the column or pour fewer grains)";
+    throw SceneError(s.str());
+  }
+  // Grains are placed one per cell of a square lattice, jittered at random inside their cell;
+  // an elongated grain of length L gets an L x L cell, so any orientation fits.
+  const double cell = dmax * c.lengthInDiameters() * 1.02;
+  const int columns = static_cast<int>(std::floor(width / cell));
+  if (columns < 1) {
+    std::ostringstream s;
+    s << file << ": the column (x0 = " << x0 << " m, width " << width
+      << " m) is narrower than one grain cell (" << cell << " m)";
+    throw SceneError(s.str());
+  }
+  const double left = c.release == Release::Gate ? 0.0 : -x0;
+  const double margin = 0.5 * (width - columns * cell);
+  std::mt19937_64 rng(scene.engine.seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+
+  Packing pour;
+  pour.half_width_m = x0;
+  pour.release = c.release;
+  for (int i = 0; i < c.grains; ++i) {
+    PackedGrain g;
+    g.shape = c.shape;
+    g.spheres = c.spheres;
+    g.elongation = c.shape == "capsule" ? c.elongation : 1.0;
+    g.diameter_m = c.diameter_m * (1 + c.polydispersity * (2 * unit(rng) - 1));
+    const int row = i / columns, col = i % columns;
+    const double free = cell - g.diameter_m * g.lengthInDiameters();
+    g.x_m = left + margin + (col + 0.5) * cell + free * (unit(rng) - 0.5);
+    g.y_m = (row + 0.5) * cell + free * (unit(rng) - 0.5);
+    g.angle_rad = g.lengthInDiameters() > 1 ? kPi * unit(rng) : 0.0;  // random orientations
+    pour.grains.push_back(g);
+  }
+
+  const double g_prepare = c.prepare_gravity_g0 * kG0_m_s2;
+  const double pour_top = pour.height_m();
+  const TimeStep dt = sceneTimeStep(scene.engine, c.diameter_m * (1 - c.polydispersity),
+                                    std::sqrt(2 * g_prepare * pour_top));
+  World world = makeColumnWorld(scene, pour, dt.dt_s, g_prepare, /*walls_up=*/true);
+  GuardLimits limits = columnGuardLimits(pour, dt.bound_s);
+
+  double mass = 0;
+  for (double m : world.grains().mass_kg) mass += m;
+  const double threshold = c.settle_energy * mass * g_prepare * c.diameter_m;
+  // Settling cannot be over before the top grains had time to fall to the floor.
+  const double earliest = std::sqrt(2 * pour_top / g_prepare);
+  const auto start = std::chrono::steady_clock::now();
+  Progress progress("prepare", 5.0, scene.run.progress);
+  world.prepare();
+  limits.energy_ceiling_J = energyCeiling(world, 0.01);
+  bool settled = false;
+  while (world.time_s() < c.settle_max_time_s) {
+    for (int s = 0; s < 100; ++s) world.step();
+    if (world.steps() % 1000 == 0) checkWorld(world, limits);
+    const double ek = world.translationalKineticEnergy_J();
+    progress.update(world.time_s(), c.settle_max_time_s, "kinetic energy / threshold = " +
+                                                             std::to_string(ek / threshold));
+    if (world.time_s() > earliest && ek < threshold) {
+      settled = true;
+      break;
+    }
+  }
+  if (!settled) {
+    std::ostringstream s;
+    s << "the column did not settle within settle_max_time_s = " << c.settle_max_time_s
+      << " s (translational energy " << world.translationalKineticEnergy_J() << " J, threshold "
+      << threshold << " J); raise [column] settle_max_time_s or settle_energy";
+    throw std::runtime_error(s.str());
+  }
+  checkWorld(world, limits);
+
+  Packing packed = pour;
+  const GrainStore& gs = world.grains();
+  for (std::size_t i = 0; i < packed.grains.size(); ++i) {
+    packed.grains[i].x_m = gs.x_m[i];
+    packed.grains[i].y_m = gs.y_m[i];
+    packed.grains[i].angle_rad = gs.angle_rad[i];
+  }
+  if (report) {
+    report->settle_time_s = world.time_s();
+    report->steps = world.steps();
+    report->dt_s = dt.dt_s;
+    report->wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  return packed;
+}
+
+}  // namespace gc

@@ -1,0 +1,24 @@
+#include "experiments/command_errors.hpp"
+
+#include <cstdio>
+#include <exception>
+
+#include "engine/guard.hpp"
+
+namespace gc {
+
+int runReportingErrors(const std::string& out_dir, const std::function<void()>& body) {
+  try {
+    body();
+  } catch (const InstabilityError& e) {
+    std::fprintf(stderr, "error: %s\nThe outputs in %s are left as .part files: incomplete.\n", e.what(),
+                 out_dir.c_str());
+    return kExitUnstable;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  }
+  return kExitOk;
+}
+
+}  // namespace gc

@@ -1,0 +1,148 @@
+#include "experiments/study/study.hpp"
+
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <mutex>
+#include <thread>
+
+#include "output/csv_writer.hpp"
+#include "experiments/run_directory.hpp"
+#include "experiments/column/collapse_run.hpp"
+#include "experiments/column/packing.hpp"
+#include "experiments/column/preparation.hpp"
+
+namespace gc {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Runs task(i) for i in [0, n) on `threads` threads; each task's exception is caught and reported.
+void parallelFor(int n, int threads, const std::function<void(int)>& task,
+                 const std::function<void(int, const std::string&)>& failed) {
+  std::atomic<int> next{0};
+  auto worker = [&]() {
+    for (int i = next++; i < n; i = next++) {
+      try {
+        task(i);
+      } catch (const std::exception& e) {
+        failed(i, e.what());
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::max(1, std::min(threads, n)); ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+}
+
+
+}  // namespace
+
+int printStudyReport(const StudyReport& rep) {
+  std::printf("columns: %d prepared, %d reused; runs: %d ran, %d skipped (already done), %d failed\n",
+              rep.prepared, rep.columns_reused, rep.ran, rep.skipped, rep.failed);
+  for (const auto& f : rep.failures) std::fprintf(stderr, "failed: %s\n", f.c_str());
+  std::printf("summary: %s\n", rep.summary_csv.c_str());
+  return rep.failed > 0 ? 1 : 0;
+}
+
+StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<StudyRun>& runs,
+                     const std::string& out_dir, int threads, bool verbose) {
+  StudyReport report;
+  std::mutex lock;
+  prepareOutputDirectory(out_dir);
+  fs::create_directories(out_dir + "/runs");
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&]() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+
+  // 1. Columns: each prepared once, every collapse of it starts from the same packing.
+  parallelFor(
+      static_cast<int>(columns.size()), threads,
+      [&](int i) {
+        const StudyColumn& c = columns[i];
+        if (fs::exists(c.packing_path)) {
+          std::lock_guard<std::mutex> g(lock);
+          ++report.columns_reused;
+          return;
+        }
+        ColumnScene quiet = c.scene;
+        quiet.run.progress = false;
+        PreparationReport prep;
+        const Packing p = prepareColumn(quiet, &prep);
+        fs::create_directories(fs::path(c.packing_path).parent_path());
+        savePacking(p, c.packing_path);
+        std::lock_guard<std::mutex> g(lock);
+        ++report.prepared;
+        if (verbose)
+          std::printf("[%7.1f s] column %s prepared: a = %.3f, x0 = %.4g m, %.2f s simulated in %.1f s\n",
+                      elapsed(), c.name.c_str(), p.aspectRatio(), p.half_width_m, prep.settle_time_s,
+                      prep.wall_s);
+      },
+      [&](int i, const std::string& what) {
+        std::lock_guard<std::mutex> g(lock);
+        report.failures.push_back("column " + columns[i].name + ": " + what);
+      });
+
+  // 2. Collapses.
+  std::vector<int> todo;
+  for (int i = 0; i < static_cast<int>(runs.size()); ++i) {
+    if (fs::exists(out_dir + "/runs/" + runs[i].name + "/summary.csv")) {
+      ++report.skipped;
+    } else {
+      todo.push_back(i);
+    }
+  }
+  if (verbose && report.skipped > 0)
+    std::printf("%d of %zu runs already done: skipped\n", report.skipped, runs.size());
+  std::atomic<int> done{0};
+  parallelFor(
+      static_cast<int>(todo.size()), threads,
+      [&](int k) {
+        const StudyRun& r = runs[todo[k]];
+        ColumnScene scene = r.scene;
+        scene.run.progress = false;
+        const Packing packing = loadPacking(r.packing_path, scene.column);
+        const std::string dir = out_dir + "/runs/" + r.name;
+        prepareOutputDirectory(dir);
+        const CollapseSummary s = runCollapse(scene, packing, dir, r.name);
+        const int n = ++done;
+        std::lock_guard<std::mutex> g(lock);
+        ++report.ran;
+        if (verbose) {
+          const double left = elapsed() / n * (static_cast<double>(todo.size()) - n);
+          std::printf("[%7.1f s] %d/%zu %s: h_inf/h0 = %.4f, x* = %.3f, %s, %.1f s; about %.0f s left\n",
+                      elapsed(), n, todo.size(), r.name.c_str(), s.h_inf_over_h0, s.x_star,
+                      s.at_rest ? "at rest" : "max_tau", s.wall_s, left);
+          std::fflush(stdout);
+        }
+      },
+      [&](int k, const std::string& what) {
+        std::lock_guard<std::mutex> g(lock);
+        report.failures.push_back("run " + runs[todo[k]].name + ": " + what);
+      });
+  report.failed = static_cast<int>(report.failures.size());
+
+  // 3. One table of every finished run.
+  // Each run's summary is a header and one row: the header once, with a "run" column in front.
+  std::string table;
+  for (const StudyRun& r : runs) {
+    std::ifstream in(out_dir + "/runs/" + r.name + "/summary.csv");
+    std::string line;
+    for (bool header = true; std::getline(in, line); header = false) {
+      if (header && table.empty()) table = "run," + line + "\n";
+      if (!header) table += r.name + "," + line + "\n";
+    }
+  }
+  report.summary_csv = out_dir + "/summary.csv";
+  writeFileAtomically(report.summary_csv, table);
+  return report;
+}
+
+}  // namespace gc
