@@ -18,7 +18,7 @@ struct PairCollector {
     const int sa = fromUserData(a), sb = fromUserData(b);
     // Circles of one rigid grain never interact.
     if (grains->shape_body[sa] == grains->shape_body[sb]) return;
-    pairs->add(sa, sb);
+    pairs->add(sa, sb, pairKind(*grains, sa, sb));
   }
 };
 
@@ -68,7 +68,6 @@ void Broadphase::update(const GrainStore& grains, PairList& pairs, const char* f
     }
   }
   any_moved_ |= reinserted > 0;
-  last_reinsertions_ = reinserted;
 
   PairCollector collector{&grains, &pairs};
   tree_.UpdatePairs(&collector);

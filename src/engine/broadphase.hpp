@@ -31,9 +31,6 @@ class Broadphase {
   /// (when not null) have not moved and are skipped.
   void update(const GrainStore& grains, PairList& pairs, const char* frozen = nullptr);
 
-  /// Number of proxies re-inserted by the last update (a measure of broadphase work).
-  int lastReinsertions() const { return last_reinsertions_; }
-
  private:
   b2AABB tightAabb(const GrainStore& g, int shape) const;
 
@@ -43,7 +40,6 @@ class Broadphase {
   std::vector<char> moved_;         // re-inserted (or new) since the last prune
   bool any_moved_ = false;
   std::vector<float> last_x_, last_y_;  // Box2D units, for the displacement hint
-  int last_reinsertions_ = 0;
 };
 
 }  // namespace gc

@@ -1,38 +1,41 @@
 #include "engine/freezing.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace gc {
 
 bool Freezer::resting(const GrainStore& g, std::size_t b) const {
   const double v2 = g.vx_m_s[b] * g.vx_m_s[b] + g.vy_m_s[b] * g.vy_m_s[b];
-  const double spin = std::fabs(g.omega_rad_s[b]) * g.shape_radius_m[g.first_shape[b]];
-  return v2 < s_.speed_m_s * s_.speed_m_s && spin < s_.speed_m_s;
+  // The tip of an elongated grain moves k times faster than its circles' rims.
+  const double tip = std::fabs(g.omega_rad_s[b]) * g.reach_m[b];
+  return v2 < s_.speed_m_s * s_.speed_m_s && tip < s_.speed_m_s;
 }
 
-void Freezer::update(GrainStore& g, const PairList& p, long long step) {
+void Freezer::wake(const GrainStore& g, const PairList& p) {
+  if (!s_.enabled || frozen_count_ == 0) return;
+  const double wake2 = s_.wake_speed_m_s * s_.wake_speed_m_s;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    if (p.overlap_m[k] <= 0) continue;
+    const int a = g.shape_body[p.shape_a[k]], b = g.shape_body[p.shape_b[k]];
+    if (frozen_[a] == frozen_[b]) continue;
+    const int awake = frozen_[a] ? b : a, sleeper = frozen_[a] ? a : b;
+    const double v2 = g.vx_m_s[awake] * g.vx_m_s[awake] + g.vy_m_s[awake] * g.vy_m_s[awake];
+    if (v2 > wake2) {
+      frozen_[sleeper] = 0;
+      still_[sleeper] = 0;
+      --frozen_count_;
+    }
+  }
+}
+
+void Freezer::freeze(GrainStore& g, const PairList& p, long long step) {
   if (!s_.enabled) return;
   const std::size_t n = g.bodyCount();
   if (frozen_.size() != n) {
     frozen_.resize(n, 0);
     still_.resize(n, 0);
     disturbed_.resize(n, 0);
-  }
-  // Wake: a frozen grain touched by a fast one.
-  const double wake2 = s_.wake_speed_m_s * s_.wake_speed_m_s;
-  if (frozen_count_ > 0) {
-    for (std::size_t k = 0; k < p.size(); ++k) {
-      if (p.overlap_m[k] <= 0) continue;
-      const int a = g.shape_body[p.shape_a[k]], b = g.shape_body[p.shape_b[k]];
-      if (frozen_[a] == frozen_[b]) continue;
-      const int awake = frozen_[a] ? b : a, sleeper = frozen_[a] ? a : b;
-      const double v2 = g.vx_m_s[awake] * g.vx_m_s[awake] + g.vy_m_s[awake] * g.vy_m_s[awake];
-      if (v2 > wake2) {
-        frozen_[sleeper] = 0;
-        still_[sleeper] = 0;
-        --frozen_count_;
-      }
-    }
   }
   if (step % kInterval != 0) return;
   for (std::size_t b = 0; b < n; ++b) {

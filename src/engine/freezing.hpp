@@ -1,11 +1,15 @@
-// Freezing resting grains: Box2D's sleeping islands, done for soft contacts.
+// Freezing resting grains: a grain at rest among resting neighbours is taken out of the step
+// until something touches it (in the spirit of Box2D's sleeping bodies, done here per grain for
+// soft contacts, where a deposit never comes to an exact rest).
 //
-// A grain that has moved slower than `speed_m_s` for `after_steps` steps, and whose touching
-// neighbours are all resting too, is frozen: its velocity is set to zero and the step neither
-// integrates it nor computes its contacts with other frozen grains (their forces balance) or with
-// walls. A frozen grain wakes as soon as a grain touching it moves faster than `wake_speed_m_s`.
-// In a deposit whose core has stopped this saves most of the work; what it costs in accuracy is
-// measured by accuracy_cost (variant "freeze resting grains").
+// A grain that has moved slower than `speed_m_s` for `after_steps` steps (its centre, and its tip:
+// omega times its farthest point), and whose touching neighbours are all resting too, is frozen:
+// its velocity is set to zero and the step neither integrates it nor computes its contacts with
+// other frozen grains (their forces balance) or with walls. A frozen grain wakes as soon as a
+// grain touching it moves faster than `wake_speed_m_s`; the wake test runs before the forces are
+// computed, so a woken grain's first kick uses all its contacts. In a deposit whose core has
+// stopped this saves most of the work; what it costs in accuracy is measured by accuracy_cost
+// (variant "freeze resting grains").
 #pragma once
 
 #include <vector>
@@ -17,7 +21,7 @@ namespace gc {
 
 struct FreezeSettings {
   bool enabled = false;
-  double speed_m_s = 1e-4;       // resting below this speed (translation, and omega times radius)
+  double speed_m_s = 1e-4;       // resting below this speed (centre and tip)
   double wake_speed_m_s = 1e-3;  // a touching grain faster than this wakes a frozen one
   int after_steps = 2000;        // resting this long before freezing
 };
@@ -26,9 +30,10 @@ class Freezer {
  public:
   explicit Freezer(const FreezeSettings& s) : s_(s) {}
 
-  /// After a step: counts resting steps, freezes grains that qualify (every kInterval steps) and
-  /// wakes frozen grains touched by fast ones (every step).
-  void update(GrainStore& g, const PairList& pairs, long long step);
+  /// Before the forces of a step: wakes frozen grains touched by fast ones.
+  void wake(const GrainStore& g, const PairList& pairs);
+  /// After a step: counts resting steps and freezes grains that qualify (every kInterval steps).
+  void freeze(GrainStore& g, const PairList& pairs, long long step);
 
   /// Per body: 1 while frozen; nullptr when freezing is off (the step then tests nothing).
   const char* frozen() const { return s_.enabled && !frozen_.empty() ? frozen_.data() : nullptr; }

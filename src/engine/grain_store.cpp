@@ -1,5 +1,6 @@
 #include "engine/grain_store.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace gc {
@@ -22,6 +23,7 @@ int GrainStore::addGrain(const GrainShape& shape, const MassProperties& mass, do
   first_shape.push_back(static_cast<int>(shapeCount()));
   shape_count.push_back(static_cast<int>(shape.circles.size() + shape.capsules.size()));
   const double c = std::cos(angle), s = std::sin(angle);
+  double reach = 0;
   auto addPart = [&](double lx, double ly, double radius, double half_length, double axis) {
     shape_body.push_back(id);
     shape_lx_m.push_back(lx);
@@ -33,12 +35,14 @@ int GrainStore::addGrain(const GrainShape& shape, const MassProperties& mass, do
     shape_y_m.push_back(y + s * lx + c * ly);
     shape_hx_m.push_back(half_length * std::cos(angle + axis));
     shape_hy_m.push_back(half_length * std::sin(angle + axis));
+    reach = std::max(reach, std::hypot(lx, ly) + half_length + radius);
     if (lx != 0 || ly != 0) has_offset_shapes = true;
     if (half_length > 0) has_capsules = true;
   };
   for (const Circle& circle : shape.circles) addPart(circle.x_m, circle.y_m, circle.radius_m, 0.0, 0.0);
   for (const Capsule& cap : shape.capsules)
     addPart(cap.x_m, cap.y_m, cap.radius_m, cap.half_length_m, cap.axis_rad);
+  reach_m.push_back(reach);
   return id;
 }
 

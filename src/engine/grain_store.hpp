@@ -1,7 +1,8 @@
 // The state of every grain, as flat arrays (structure of arrays) that the step walks in order.
 //
 // A grain is a rigid body (double precision: Box2D's float positions would freeze slow grains
-// high in a column, see shared/design/measurements.md) carrying one or more circle shapes.
+// high in a column, see shared/design/measurements.md) carrying one or more shapes: circles and
+// capsules (shapes.hpp).
 #pragma once
 
 #include <cstddef>
@@ -18,6 +19,7 @@ struct GrainStore {
   std::vector<double> fx_N, fy_N, torque_N_m;
   std::vector<double> mass_kg, inv_mass_1_kg, inv_inertia_1_kg_m2;
   std::vector<int> first_shape, shape_count;
+  std::vector<double> reach_m;  // farthest point of the grain from its centre (a spinning grain's tip)
 
   // Shapes (circles and capsules); shape_x_m/shape_y_m are their world centres, refreshed after
   // each drift. A capsule's core segment is centre +- (shape_hx_m, shape_hy_m), its half vector;
@@ -32,6 +34,10 @@ struct GrainStore {
   bool has_offset_shapes = false;
   /// True when some shape is a capsule (the general contact kernel is then used).
   bool has_capsules = false;
+
+  /// Normal forces make torques (rotation must be integrated whatever the contact law): some
+  /// shape is off its body's centre or is not a circle.
+  bool normalForcesMakeTorque() const { return has_offset_shapes || has_capsules; }
 
   bool isCapsule(std::size_t shape) const { return shape_half_length_m[shape] > 0; }
 

@@ -1,17 +1,24 @@
 #include "engine/pair_list.hpp"
 
+#include <stdexcept>
 #include <utility>
 
 namespace gc {
 
-bool PairList::add(int a, int b) {
+void PairList::setHistorySize(int n) {
+  if (n == history_size_) return;
+  if (size() > 0) throw std::logic_error("PairList::setHistorySize after pairs were added");
+  history_size_ = n;
+}
+
+bool PairList::add(int a, int b, PairKind k) {
   if (a > b) std::swap(a, b);
   const auto [it, inserted] = index_.emplace(key(a, b), static_cast<std::uint32_t>(size()));
   if (!inserted) return false;
   shape_a.push_back(a);
   shape_b.push_back(b);
-  if (keep_tangential) tangential_spring_m.push_back(0);
-  if (keep_rolling) rolling_torque_N_m.push_back(0);
+  kind.push_back(k);
+  history.resize(history.size() + history_size_, 0.0);
   overlap_m.push_back(0);
   fn_N.push_back(0);
   ft_N.push_back(0);
@@ -24,8 +31,8 @@ void PairList::removeAt(std::size_t k) {
   if (k != last) {
     shape_a[k] = shape_a[last];
     shape_b[k] = shape_b[last];
-    if (keep_tangential) tangential_spring_m[k] = tangential_spring_m[last];
-    if (keep_rolling) rolling_torque_N_m[k] = rolling_torque_N_m[last];
+    kind[k] = kind[last];
+    for (int h = 0; h < history_size_; ++h) history[k * history_size_ + h] = history[last * history_size_ + h];
     overlap_m[k] = overlap_m[last];
     fn_N[k] = fn_N[last];
     ft_N[k] = ft_N[last];
@@ -33,8 +40,8 @@ void PairList::removeAt(std::size_t k) {
   }
   shape_a.pop_back();
   shape_b.pop_back();
-  if (keep_tangential) tangential_spring_m.pop_back();
-  if (keep_rolling) rolling_torque_N_m.pop_back();
+  kind.pop_back();
+  history.resize(history.size() - history_size_);
   overlap_m.pop_back();
   fn_N.pop_back();
   ft_N.pop_back();
@@ -43,8 +50,8 @@ void PairList::removeAt(std::size_t k) {
 void PairList::clear() {
   shape_a.clear();
   shape_b.clear();
-  tangential_spring_m.clear();
-  rolling_torque_N_m.clear();
+  kind.clear();
+  history.clear();
   overlap_m.clear();
   fn_N.clear();
   ft_N.clear();

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "engine/contact/normal_hooke.hpp"
+#include "engine/contact/contact_law.hpp"
 #include "engine/units.hpp"
 
 namespace gc {
@@ -25,16 +25,6 @@ double hertzTimeIntegral() {
   return sum / n;
 }
 
-double contactTime(const PairMaterial& pm, const ContactModel& model, double mstar, double rstar,
-                   double v) {
-  if (model.normal == NormalLaw::Hooke) {
-    const NormalHooke::Params p = NormalHooke::params(pm, false, model.hooke_velocity_m_s);
-    const double kn = NormalHooke::stiffness(p, rstar, mstar);
-    return kPi * std::sqrt(mstar / kn) / std::sqrt(1 - pm.beta * pm.beta);
-  }
-  return hertzContactTime_s(mstar, rstar, pm.Ystar_Pa, v);
-}
-
 }  // namespace
 
 double hertzMaxOverlap_m(double mstar, double rstar, double ystar, double v) {
@@ -44,6 +34,10 @@ double hertzMaxOverlap_m(double mstar, double rstar, double ystar, double v) {
 double hertzContactTime_s(double mstar, double rstar, double ystar, double v) {
   static const double integral = hertzTimeIntegral();
   return 2.0 * integral * hertzMaxOverlap_m(mstar, rstar, ystar, v) / v;
+}
+
+double NormalHertz::contactTime_s(const PairMaterial& m, const ContactModel&, double mstar, double rstar, double v) {
+  return hertzContactTime_s(mstar, rstar, m.Ystar_Pa, v);
 }
 
 double rayleighTime_s(double radius, double density, double youngs, double poisson) {
@@ -56,8 +50,8 @@ TimeStep chooseTimeStep(const TimeStepRequest& r) {
   const double m = massProperties(smallest, r.grain.density_kg_m3, r.mass_model).mass_kg;
   const double radius = 0.5 * r.smallest_diameter_m;
   const double v = std::max(r.impact_speed_m_s, 1e-3);
-  const double tc_grain = contactTime(combine(r.grain, r.grain), r.contact, 0.5 * m, 0.5 * radius, v);
-  const double tc_wall = contactTime(combine(r.grain, r.wall), r.contact, m, radius, v);
+  const double tc_grain = contactTime_s(r.contact, combine(r.grain, r.grain), 0.5 * m, 0.5 * radius, v);
+  const double tc_wall = contactTime_s(r.contact, combine(r.grain, r.wall), m, radius, v);
   TimeStep t;
   t.contact_time_s = std::min(tc_grain, tc_wall);
   t.rayleigh_time_s =

@@ -30,8 +30,8 @@ double wallOverlap(const Wall& w, const GrainStore& g, std::size_t s, int e) {
 
 int WallSet::add(const Wall& w) {
   walls.push_back(w);
-  tangential_spring_m.emplace_back();
-  rolling_torque_N_m.emplace_back();
+  history.emplace_back();
+  overlap_m.emplace_back();
   fn_N.emplace_back();
   ft_N.emplace_back();
   return static_cast<int>(walls.size()) - 1;
@@ -43,13 +43,19 @@ int WallSet::find(const std::string& name) const {
   return -1;
 }
 
-void WallSet::resizeHistory(std::size_t shapes, bool tangential, bool rolling) {
+void WallSet::resize(std::size_t slots, int history_size) {
+  history_size_ = history_size;
   for (std::size_t i = 0; i < walls.size(); ++i) {
-    if (tangential) tangential_spring_m[i].resize(shapes, 0.0);
-    if (rolling) rolling_torque_N_m[i].resize(shapes, 0.0);
-    fn_N[i].resize(shapes, 0.0);
-    ft_N[i].resize(shapes, 0.0);
+    history[i].resize(slots * history_size, 0.0);
+    overlap_m[i].resize(slots, 0.0);
+    fn_N[i].resize(slots, 0.0);
+    ft_N[i].resize(slots, 0.0);
   }
+}
+
+void WallSet::forget(int w) {
+  for (double& h : history[w]) h = 0;
+  for (double& o : overlap_m[w]) o = 0;
 }
 
 }  // namespace gc

@@ -2,8 +2,8 @@
 //
 // A wall is a half-plane of infinite mass and radius: the contact with a circle of radius r has
 // R* = r and m* = the grain's mass (thesis section 4.3: walls of the grain material unless the
-// scene says otherwise). Walls are tested against every circle analytically; they are not in the
-// broadphase, and a removed wall costs nothing.
+// scene says otherwise). Walls are tested against every shape end analytically
+// (narrow_phase.hpp); they are not in the broadphase, and a removed wall costs nothing.
 #pragma once
 
 #include <string>
@@ -29,19 +29,23 @@ struct GrainStore;
 /// the wall; > 0 when they touch.
 double wallOverlap(const Wall& w, const GrainStore& g, std::size_t s, int e);
 
+/// The walls and, per wall and per contact slot (GrainStore::wallSlot), the contact history
+/// (history_size doubles a slot) and the last evaluation (overlap 0: not touching).
 struct WallSet {
   std::vector<Wall> walls;
-  // Per wall, per shape: contact history (allocated only when the law needs it).
-  std::vector<std::vector<double>> tangential_spring_m;
-  std::vector<std::vector<double>> rolling_torque_N_m;
-  // Per wall, per shape: forces of the last evaluation, valid where the shape touches the wall.
-  std::vector<std::vector<double>> fn_N, ft_N;
+  std::vector<std::vector<double>> history;
+  std::vector<std::vector<double>> overlap_m, fn_N, ft_N;
 
   int add(const Wall& w);
   /// Index of the wall named `name`, or -1.
   int find(const std::string& name) const;
-  /// Makes sure every history array holds one slot per shape.
-  void resizeHistory(std::size_t shapes, bool tangential, bool rolling);
+  /// Makes sure every array holds `slots` slots; clears the history of wall w (a wall put back).
+  void resize(std::size_t slots, int history_size);
+  void forget(int w);
+  int historySize() const { return history_size_; }
+
+ private:
+  int history_size_ = 0;
 };
 
 }  // namespace gc

@@ -1,10 +1,10 @@
 // One DEM world: grains, walls, the broadphase and the contact law, stepped by velocity Verlet.
 //
 // One step: kick - drift - broadphase - forces - kick. The contact law is assembled at compile time
-// from the slots the scene asks for (normal x tangential x rolling, see contact/); the step picks
-// the matching instantiation once, so there is no virtual call per contact, and an effect the scene
-// does not ask for is not computed (no history arrays without friction, no angular integration
-// when nothing makes a torque).
+// from the slots the scene asks for (contact/contact_law.hpp); prepare() binds the one
+// instantiation the scene needs, so there is no virtual call per contact, and an effect the scene
+// does not ask for is not computed: no history without friction or rolling resistance, no angular
+// integration when neither the law nor the shapes make a torque.
 #pragma once
 
 #include <memory>
@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "engine/broadphase.hpp"
-#include "engine/contact/capsule_contact.hpp"
 #include "engine/contact/contact_model.hpp"
 #include "engine/freezing.hpp"
 #include "engine/grain_store.hpp"
@@ -40,6 +39,7 @@ struct ContactRecord {
   int grain_j = -1;     // -1 for a wall
   std::string wall;     // wall name when grain_j == -1
   double overlap_m = 0, fn_N = 0, ft_N = 0;
+  double x_m = 0, y_m = 0;  // where it acts (between the two grain centres, or at the wall)
 };
 
 class World {
@@ -58,14 +58,17 @@ class World {
   // The phases of a step, public so that benchmarks can time each one.
   void kickAndDrift();    // v += dt/2 F/m, x += dt v (velocity Verlet, first half)
   void updateContacts();  // shape positions and broadphase pairs
-  void computeForces();   // gravity, pair and wall contacts
+  void computeForces();   // gravity, pair and wall contacts (frozen grains touched by fast ones wake first)
   void finalKick();       // v += dt/2 F/m (second half); advances the clock
 
   double time_s() const { return time_s_; }
   long long steps() const { return steps_; }
   double dt_s() const { return settings_.dt_s; }
   const WorldSettings& settings() const { return settings_; }
+  /// Whether angular velocity is integrated (after prepare()).
   bool rotationActive() const { return rotation_; }
+  /// The instantiation prepare() bound: "hertz + tangential history + rolling none, rotation".
+  const std::string& kernelName() const { return kernel_name_; }
 
   GrainStore& grains() { return grains_; }
   const GrainStore& grains() const { return grains_; }
@@ -78,33 +81,24 @@ class World {
   double translationalKineticEnergy_J() const;
   double rotationalKineticEnergy_J() const;
   double potentialEnergy_J() const;
-  /// Energy stored in the normal springs of touching contacts (for energy-conservation checks).
+  /// Energy stored in the normal springs of touching contacts: sum over contacts of the normal
+  /// slot's energy, weighted as the force is (contact_assembler.hpp).
   double elasticEnergy_J() const;
 
   /// Touching contacts of the last force evaluation.
   std::vector<ContactRecord> contacts() const;
 
-  /// Computes forces for the current state (done automatically before the first step).
+  /// Binds the contact law and computes the forces of the current state without advancing any
+  /// contact history (done automatically before the first step).
   void prepare();
 
  private:
-  template <class N, class T, class R, bool kRotation>
+  template <class Law>
+  void bindLaw();
+  template <class Law, bool kRotation>
   void forceKernel();
-  template <class N, class T, class R, bool kRotation>
-  void pairForces(const typename N::Params& np);
-  template <class N, class T, class R, bool kRotation>
-  void pairForcesGeneral(const typename N::Params& np);
-  template <class T, class R>
-  void forgetPair(std::size_t k);
-  template <class N, class T, class R, bool kRotation>
-  void applyContact(const typename N::Params& np, std::size_t k, int sa, int sb, double pax, double pay,
-                    double nx, double ny, double overlap);
-  template <class N, class T, class R, bool kRotation>
-  void applyWeightedContacts(const typename N::Params& np, std::size_t k, int sa, int sb,
-                             const ContactPoints& cp);
-  template <class N, class T, class R, bool kRotation>
-  void wallForces(const typename N::Params& np, int wall);
-  void selectForceKernel();
+  template <class Law>
+  double elasticEnergyOf() const;
 
   WorldSettings settings_;
   PairMaterial grain_pair_, wall_pair_;
@@ -113,6 +107,8 @@ class World {
   PairList pairs_;
   std::unique_ptr<Broadphase> broadphase_;
   void (World::*force_kernel_)() = nullptr;
+  double (World::*elastic_energy_)() const = nullptr;
+  std::string kernel_name_;
   Freezer freezer_;
   bool rotation_ = false;
   bool ready_ = false;

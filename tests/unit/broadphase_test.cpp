@@ -50,17 +50,24 @@ TEST(Broadphase, FindsEveryTouchingPairAsGrainsMove) {
 
 TEST(PairList, RemovesByMovingTheLastPairAndKeepsHistoryAligned) {
   PairList p;
-  p.keep_tangential = true;
-  EXPECT_TRUE(p.add(5, 2));
-  EXPECT_FALSE(p.add(2, 5)) << "the same pair in the other order";
-  EXPECT_TRUE(p.add(1, 3));
-  p.tangential_spring_m[1] = 7.0;
+  p.setHistorySize(2);  // tangential and rolling springs
+  const PairKind cc = PairKind::CircleCircle;
+  EXPECT_TRUE(p.add(5, 2, cc));
+  EXPECT_FALSE(p.add(2, 5, cc)) << "the same pair in the other order";
+  EXPECT_TRUE(p.add(1, 3, PairKind::WithCapsule));
+  p.historyOf(1)[0] = 7.0;
+  p.historyOf(1)[1] = 8.0;
   p.removeAt(0);
   ASSERT_EQ(p.size(), 1u);
   EXPECT_EQ(p.shape_a[0], 1);
-  EXPECT_EQ(p.tangential_spring_m[0], 7.0);
-  EXPECT_TRUE(p.add(2, 5)) << "a removed pair can come back";
-  EXPECT_FALSE(p.add(1, 3));
+  EXPECT_EQ(p.kind[0], PairKind::WithCapsule);
+  EXPECT_EQ(p.historyOf(0)[0], 7.0);
+  EXPECT_EQ(p.historyOf(0)[1], 8.0);
+  EXPECT_EQ(p.history.size(), 2u);
+  EXPECT_TRUE(p.add(2, 5, cc)) << "a removed pair can come back";
+  EXPECT_EQ(p.historyOf(1)[0], 0.0) << "with no history";
+  EXPECT_FALSE(p.add(1, 3, cc));
+  EXPECT_THROW(p.setHistorySize(1), std::logic_error) << "the layout is fixed once pairs exist";
 }
 
 }  // namespace

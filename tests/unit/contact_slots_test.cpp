@@ -16,6 +16,13 @@ ContactInput input(double overlap, double approach, double slide = 0, double spi
   return {overlap, approach, slide, spin, 2e-4, 5e-7, 1e-6};
 }
 
+ContactModel model(bool clamp, double hooke_velocity_m_s = 1.0) {
+  ContactModel m;
+  m.clamp_normal_force = clamp;
+  m.hooke_velocity_m_s = hooke_velocity_m_s;
+  return m;
+}
+
 PairMaterial pm(double e, double mu) {
   Material m;
   m.restitution = e;
@@ -25,7 +32,7 @@ PairMaterial pm(double e, double mu) {
 
 TEST(NormalHertz, ElasticForceIsFourThirdsYStarSqrtRDeltaCubedHalves) {
   const PairMaterial p = pm(1.0, 0.5);
-  const NormalOutput o = NormalHertz::force(NormalHertz::params(p, false, 0), input(1e-6, 0.3));
+  const NormalOutput o = NormalHertz::force(NormalHertz::params(p, model(false)), input(1e-6, 0.3));
   EXPECT_NEAR(o.fn_N, 4.0 / 3.0 * p.Ystar_Pa * std::sqrt(2e-4) * std::pow(1e-6, 1.5), 1e-15);
   EXPECT_NEAR(o.kt_N_m, 8 * p.Gstar_Pa * std::sqrt(2e-4 * 1e-6), 1e-9);
   EXPECT_EQ(o.gamma_t_kg_s, 0.0) << "no damping for e = 1";
@@ -33,15 +40,15 @@ TEST(NormalHertz, ElasticForceIsFourThirdsYStarSqrtRDeltaCubedHalves) {
 
 TEST(NormalHertz, DampingOpposesApproachAndMayPullUnlessClamped) {
   const PairMaterial p = pm(0.5, 0.5);
-  const auto free = NormalHertz::params(p, false, 0);
+  const auto free = NormalHertz::params(p, model(false));
   const double elastic = NormalHertz::force(free, input(1e-7, 0.0)).fn_N;
   EXPECT_GT(NormalHertz::force(free, input(1e-7, 0.5)).fn_N, elastic);
   EXPECT_LT(NormalHertz::force(free, input(1e-7, -0.5)).fn_N, 0.0) << "separating fast: pull";
-  EXPECT_EQ(NormalHertz::force(NormalHertz::params(p, true, 0), input(1e-7, -0.5)).fn_N, 0.0);
+  EXPECT_EQ(NormalHertz::force(NormalHertz::params(p, model(true)), input(1e-7, -0.5)).fn_N, 0.0);
 }
 
 TEST(NormalHertz, ElasticEnergyIsTheIntegralOfTheForce) {
-  const auto p = NormalHertz::params(pm(1.0, 0.0), false, 0);
+  const auto p = NormalHertz::params(pm(1.0, 0.0), model(false));
   const double d = 3e-6, h = d / 100000;
   double work = 0;
   for (int i = 0; i < 100000; ++i) work += NormalHertz::force(p, input((i + 0.5) * h, 0)).fn_N * h;
@@ -52,18 +59,18 @@ TEST(NormalHooke, MatchesHertzLargestOverlapAtItsCharacteristicSpeed) {
   // Linear spring: delta_max = v sqrt(m*/kn); Hertz: (15 m* v^2 / (16 Y* sqrt(R*)))^(2/5).
   const PairMaterial p = pm(1.0, 0.0);
   const double v = 0.7, m = 5e-7, r = 2e-4;
-  const double kn = NormalHooke::stiffness(NormalHooke::params(p, false, v), r, m);
+  const double kn = NormalHooke::stiffness(NormalHooke::params(p, model(false, v)), r, m);
   const double hertz = std::pow(15 * m * v * v / (16 * p.Ystar_Pa * std::sqrt(r)), 0.4);
   // With kn = 16/15 sqrt(R*) Y* A^(1/5), A = 15 m* v^2 / (16 sqrt(R*) Y*), both are A^(2/5).
   EXPECT_NEAR(v * std::sqrt(m / kn) / hertz, 1.0, 1e-12);
-  const NormalOutput o = NormalHooke::force(NormalHooke::params(p, false, v), input(1e-6, 0));
+  const NormalOutput o = NormalHooke::force(NormalHooke::params(p, model(false, v)), input(1e-6, 0));
   EXPECT_NEAR(o.fn_N, kn * 1e-6, 1e-15);
   EXPECT_NEAR(o.kt_N_m, 2.0 / 7.0 * kn, 1e-12);
 }
 
 TEST(TangentialHistory, SticksElasticallyThenSlidesAtTheCoulombLimit) {
   const PairMaterial p = pm(1.0, 0.5);
-  const auto np = NormalHertz::params(p, false, 0);
+  const auto np = NormalHertz::params(p, model(false));
   double spring = 0;
   ContactInput c = input(1e-6, 0, 1e-3);
   const NormalOutput n = NormalHertz::force(np, c);
@@ -82,13 +89,8 @@ TEST(TangentialHistory, SticksElasticallyThenSlidesAtTheCoulombLimit) {
   EXPECT_NEAR(TangentialHistory::force(&spring, c, n, 0.5), -0.99 * 0.5 * n.fn_N, 1e-12 * n.fn_N);
 }
 
-TEST(TangentialNone, CostsNothingAndGivesNoForce) {
-  static_assert(!TangentialNone::kHasHistory && !TangentialNone::kMakesTorque);
-  EXPECT_EQ(TangentialNone::force(nullptr, input(1e-6, 0, 1), NormalOutput{1, 1, 1, 1}, 0.5), 0.0);
-}
-
 TEST(RollingElasticPlastic, SpringTorqueOpposesSpinAndSaturates) {
-  const auto np = NormalHertz::params(pm(0.5, 0.5), false, 0);
+  const auto np = NormalHertz::params(pm(0.5, 0.5), model(false));
   const ContactInput c = input(1e-6, 0, 0, 10.0);
   const NormalOutput n = NormalHertz::force(np, c);
   double spring = 0;

@@ -9,23 +9,22 @@ namespace {
 
 constexpr double kCos2Parallel = 0.96984631039295421;  // cos^2(10 degrees)
 
-// A contact point from a point of a's core to the closest point of b's core.
+// A contact point from a point of a's core to the closest point of b's core, with its blend weight
+// (renormalised by the caller).
 void addPoint(ContactPoints& out, Vec2 on_a, Vec2 on_b, double rsum, double weight, Vec2 fallback_normal) {
   const Vec2 g = on_b - on_a;
   const double d = std::sqrt(dot(g, g));
   const double overlap = rsum - d;
-  out.deepest_m = std::max(out.deepest_m, overlap);
   if (overlap <= 0 || weight <= 0) return;
   // Crossing cores (d = 0) have no line of centres; then the normal is that of a's core towards b.
   const Vec2 n = d > 1e-12 * rsum ? (1.0 / d) * g : fallback_normal;
-  out.point[out.count++] = {on_a, n, overlap, weight};
+  out.add({on_a, n, overlap, weight});
 }
 
 }  // namespace
 
 ContactPoints capsuleContact(Vec2 ca, Vec2 ha, double ra, Vec2 cb, Vec2 hb, double rb) {
   ContactPoints out;
-  out.deepest_m = -1e300;
   const Vec2 a0 = ca - ha, a1 = ca + ha, b0 = cb - hb, b1 = cb + hb;
   const double rsum = ra + rb;
   const SegmentClosest c = closestPoints(a0, a1, b0, b1);
@@ -56,6 +55,13 @@ ContactPoints capsuleContact(Vec2 ca, Vec2 ha, double ra, Vec2 cb, Vec2 hb, doub
     }
   }
   addPoint(out, c.c1, c.c2, rsum, 1 - w, fallback);
+  if (out.count == 1) {
+    out.point[0].weight = 1;
+  } else if (out.count > 1) {
+    double sum = 0;
+    for (int i = 0; i < out.count; ++i) sum += out.point[i].weight * out.point[i].overlap_m;
+    for (int i = 0; i < out.count; ++i) out.point[i].weight *= out.point[i].overlap_m / sum;
+  }
   return out;
 }
 

@@ -1,4 +1,4 @@
-// What every slot of a contact law sees of one contact.
+// What every slot of a contact law sees of one contact, and what the normal slot gives the others.
 #pragma once
 
 namespace gc {
@@ -16,8 +16,9 @@ struct ContactInput {
   double dt_s;
 };
 
-/// What the normal law gives the other slots: the normal force and the stiffnesses the
-/// tangential and rolling springs derive from it (as LIGGGHTS does).
+/// What the normal slot gives the other slots: the normal force and the stiffnesses the
+/// tangential and rolling springs derive from it (as LIGGGHTS does). For a contact of several
+/// weighted points (nearly parallel capsules) each field is the weighted sum over the points.
 struct NormalOutput {
   double fn_N;            // repulsive magnitude (may be < 0 at the end of a damped contact)
   double kn_tangent_N_m;  // dFn/d(overlap) of the elastic part, for rolling stiffness

@@ -1,33 +1,39 @@
-// Hertz normal force with restitution-derived damping (thesis Eq. 4.10 with the Hertz stiffness of
-// section 4.2), in the form LIGGGHTS' `model hertz` uses:
+// Normal slot: Hertz force with restitution-derived damping (thesis Eq. 4.10 with the Hertz
+// stiffness of section 4.2), in the form LIGGGHTS' `model hertz` uses:
 //   Sn = 2 Y* sqrt(R* dn),  St = 8 G* sqrt(R* dn),  kn = 4/3 Y* sqrt(R* dn),
 //   gamma_n = -2 sqrt(5/6) beta sqrt(Sn m*),  gamma_t = -2 sqrt(5/6) beta sqrt(St m*),
 //   Fn = kn dn + gamma_n vn,  kt = St.
 // By default Fn is not clamped (LIGGGHTS' limitForce is off by default): the damping may pull at
 // the end of a contact, and then the rebound ratio equals the input e at any impact speed.
 // With `clamp` (Fn >= 0) the effective restitution is higher (about 0.55 for e = 0.5).
+//
+// A normal slot describes itself: its force, its elastic energy and its contact time (which the
+// time-step chooser divides by steps_per_contact).
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 
 #include "engine/contact/contact_input.hpp"
+#include "engine/contact/contact_model.hpp"
 #include "engine/material.hpp"
 
 namespace gc {
 
 struct NormalHertz {
+  static constexpr const char* kName = "hertz";
+
   struct Params {
     double Ystar_Pa, Gstar_Pa, beta;
     bool clamp;
     double st_over_sn_sqrt;  // sqrt(St / Sn) = sqrt(4 G* / Y*): saves a square root per contact
   };
 
-  static Params params(const PairMaterial& m, bool clamp, double /*hooke_velocity*/) {
-    return {m.Ystar_Pa, m.Gstar_Pa, m.beta, clamp, std::sqrt(4 * m.Gstar_Pa / m.Ystar_Pa)};
+  static Params params(const PairMaterial& m, const ContactModel& model) {
+    return {m.Ystar_Pa, m.Gstar_Pa, m.beta, model.clamp_normal_force, std::sqrt(4 * m.Gstar_Pa / m.Ystar_Pa)};
   }
 
-  static NormalOutput force(const Params& p, const ContactInput& c) {
+  [[gnu::always_inline]] static NormalOutput force(const Params& p, const ContactInput& c) {
     constexpr double k = 1.8257418583505538;  // 2 sqrt(5/6)
     const double sqrt_rd = std::sqrt(c.Rstar_m * c.overlap_m);
     const double sn = 2.0 * p.Ystar_Pa * sqrt_rd;
@@ -43,6 +49,10 @@ struct NormalHertz {
   static double energy(const Params& p, double overlap_m, double Rstar_m, double /*mstar*/) {
     return (8.0 / 15.0) * p.Ystar_Pa * std::sqrt(Rstar_m) * std::pow(overlap_m, 2.5);
   }
+
+  /// Duration of an undamped impact at relative speed v (time_step.hpp: hertzContactTime_s).
+  static double contactTime_s(const PairMaterial& m, const ContactModel& model, double mstar_kg,
+                              double Rstar_m, double v_m_s);
 };
 
 }  // namespace gc

@@ -1,4 +1,4 @@
-// Linear spring-dashpot normal force, the alternative to Hertz (thesis section 4.2, "Hooke").
+// Normal slot: linear spring-dashpot, the alternative to Hertz (thesis section 4.2, "Hooke").
 //
 // As in LIGGGHTS' `model hooke`, the stiffness is that of a Hertz contact at a characteristic
 // impact speed V, so that both laws give the same largest overlap at V:
@@ -12,18 +12,21 @@
 #include <cmath>
 
 #include "engine/contact/contact_input.hpp"
+#include "engine/contact/contact_model.hpp"
 #include "engine/material.hpp"
 
 namespace gc {
 
 struct NormalHooke {
+  static constexpr const char* kName = "hooke";
+
   struct Params {
     double Ystar_Pa, beta, velocity_m_s;
     bool clamp;
   };
 
-  static Params params(const PairMaterial& m, bool clamp, double hooke_velocity_m_s) {
-    return {m.Ystar_Pa, m.beta, hooke_velocity_m_s, clamp};
+  static Params params(const PairMaterial& m, const ContactModel& model) {
+    return {m.Ystar_Pa, m.beta, model.hooke_velocity_m_s, model.clamp_normal_force};
   }
 
   static double stiffness(const Params& p, double Rstar_m, double mstar_kg) {
@@ -33,7 +36,7 @@ struct NormalHooke {
                     0.2);
   }
 
-  static NormalOutput force(const Params& p, const ContactInput& c) {
+  [[gnu::always_inline]] static NormalOutput force(const Params& p, const ContactInput& c) {
     const double kn = stiffness(p, c.Rstar_m, c.mstar_kg);
     const double kt = 2.0 / 7.0 * kn;
     double fn = kn * c.overlap_m - 2.0 * p.beta * std::sqrt(c.mstar_kg * kn) * c.approach_m_s;
@@ -43,6 +46,13 @@ struct NormalHooke {
 
   static double energy(const Params& p, double overlap_m, double Rstar_m, double mstar_kg) {
     return 0.5 * stiffness(p, Rstar_m, mstar_kg) * overlap_m * overlap_m;
+  }
+
+  /// Half period of the damped oscillator: pi sqrt(m* / kn) / sqrt(1 - beta^2), at any speed.
+  static double contactTime_s(const PairMaterial& m, const ContactModel& model, double mstar_kg,
+                              double Rstar_m, double /*v_m_s*/) {
+    const double kn = stiffness(params(m, model), Rstar_m, mstar_kg);
+    return 3.14159265358979323846 * std::sqrt(mstar_kg / kn) / std::sqrt(1 - m.beta * m.beta);
   }
 };
 

@@ -5,6 +5,9 @@
 // the direction of the trial force, and xi is set back so that the spring alone holds that force
 // (the LIGGGHTS rule). Friction needs compression: the cap uses max(Fn, 0), so the small pull of
 // the normal damping at the end of a contact makes no grip (LIGGGHTS uses |Fn| there).
+//
+// A slot describes itself: kHistory doubles of history per contact, and whether its force makes a
+// torque about a centred circle's centre (kTorque: it acts along t at the contact point).
 #pragma once
 
 #include <cmath>
@@ -14,27 +17,26 @@
 namespace gc {
 
 struct TangentialNone {
-  static constexpr bool kHasHistory = false;
-  static constexpr bool kMakesTorque = false;
-  static double force(double* /*spring*/, const ContactInput&, const NormalOutput&, double) {
-    return 0.0;
-  }
+  static constexpr const char* kName = "none";
+  static constexpr int kHistory = 0;
+  static constexpr bool kTorque = false;
+  [[gnu::always_inline]] static double force(double* /*history*/, const ContactInput&, const NormalOutput&, double) { return 0.0; }
 };
 
 struct TangentialHistory {
-  static constexpr bool kHasHistory = true;
-  static constexpr bool kMakesTorque = true;
-  /// Force on grain a along t; `spring_m` is this contact's history.
-  static double force(double* spring_m, const ContactInput& c, const NormalOutput& n,
-                      double friction) {
-    double xi = *spring_m + c.slide_m_s * c.dt_s;
+  static constexpr const char* kName = "history";
+  static constexpr int kHistory = 1;  // the tangential displacement xi of a relative to b, metres
+  static constexpr bool kTorque = true;
+  /// Force on grain a along t; `xi_m` is this contact's history.
+  [[gnu::always_inline]] static double force(double* xi_m, const ContactInput& c, const NormalOutput& n, double friction) {
+    double xi = *xi_m + c.slide_m_s * c.dt_s;
     double ft = -n.kt_N_m * xi - n.gamma_t_kg_s * c.slide_m_s;
     const double cap = friction * (n.fn_N > 0 ? n.fn_N : 0.0);
     if (std::fabs(ft) > cap) {
       ft = std::copysign(cap, ft);
       xi = -ft / n.kt_N_m;
     }
-    *spring_m = xi;
+    *xi_m = xi;
     return ft;
   }
 };

@@ -1,0 +1,147 @@
+// The one place where a contact becomes forces: lever arms -> relative velocity at the contact
+// point -> the law's slots -> force and torque on both bodies (or on the grain alone against a
+// wall, a body of infinite mass at rest). Grain-grain and grain-wall contacts, single points and
+// the weighted points of nearly parallel capsules all go through apply().
+//
+// Each point carries its weighted share of the normal force at its own place; the tangential and
+// rolling slots see the weighted sums of the normal slot's outputs (contact_input.hpp) and act at
+// the weighted centre of the points, along their mean normal. For one point this is the usual
+// single contact, computed with the same arithmetic.
+#pragma once
+
+#include <cmath>
+
+#include "engine/contact/contact_input.hpp"
+#include "engine/contact/contact_points.hpp"
+#include "engine/grain_store.hpp"
+
+namespace gc {
+
+struct ContactForce {
+  double fn_N = 0, ft_N = 0;
+};
+
+template <class Law, bool kRotation>
+class ContactAssembler {
+  using N = typename Law::Normal;
+  using T = typename Law::Tangential;
+  using R = typename Law::Rolling;
+
+ public:
+  ContactAssembler(GrainStore& g, double dt_s) : g_(g), dt_(dt_s) {}
+
+  /// Contact between body a (shape radius ra) and body b (rb); b < 0 is a wall.
+  template <bool kWall, int kMax>
+  [[gnu::always_inline]] inline ContactForce apply(const typename Law::Params& lp, int a, int b, double ra, double rb,
+                     const ContactPointSet<kMax>& cp, double* history) const {
+    GrainStore& g = g_;
+    ContactInput c;
+    c.Rstar_m = kWall ? ra : ra * rb / (ra + rb);
+    c.mstar_kg = kWall ? g.mass_kg[a] : 1.0 / (g.inv_mass_1_kg[a] + g.inv_mass_1_kg[b]);
+    c.dt_s = dt_;
+    const double wa = kRotation ? g.omega_rad_s[a] : 0.0;
+    const double wb = kRotation && !kWall ? g.omega_rad_s[b] : 0.0;
+    c.spin_rad_s = wa - wb;
+    // Relative velocity of a with respect to b at the point (px, py).
+    auto velocityAt = [&](double px, double py, double* rvx, double* rvy) {
+      const double rax = px - g.x_m[a], ray = py - g.y_m[a];
+      *rvx = g.vx_m_s[a];
+      *rvy = g.vy_m_s[a];
+      if (!kWall) {
+        *rvx -= g.vx_m_s[b];
+        *rvy -= g.vy_m_s[b];
+      }
+      if constexpr (kRotation && kWall) {
+        *rvx += -wa * ray;
+        *rvy += wa * rax;
+      } else if constexpr (kRotation) {
+        const double rbx = px - g.x_m[b], rby = py - g.y_m[b];
+        *rvx += -wa * ray + wb * rby;
+        *rvy += wa * rax - wb * rbx;
+      }
+    };
+    // Force (fx, fy) on a at (px, py), its opposite on b; `couple` is a pure torque on a.
+    auto push = [&](double px, double py, double fx, double fy, double couple) {
+      g.fx_N[a] += fx;
+      g.fy_N[a] += fy;
+      if (kRotation) g.torque_N_m[a] += (px - g.x_m[a]) * fy - (py - g.y_m[a]) * fx + couple;
+      if (!kWall) {
+        g.fx_N[b] -= fx;
+        g.fy_N[b] -= fy;
+        if (kRotation) g.torque_N_m[b] -= (px - g.x_m[b]) * fy - (py - g.y_m[b]) * fx + couple;
+      }
+    };
+    // The contact point of a point: along the normal from a's core, in the middle of the overlap.
+    auto place = [&](const ContactPoint& q, double* px, double* py) {
+      const double reach = ra - 0.5 * q.overlap_m;
+      *px = q.on_a.x + q.normal.x * reach;
+      *py = q.on_a.y + q.normal.y * reach;
+    };
+
+    if constexpr (kMax == 1) {
+      const ContactPoint& q = cp.point[0];
+      double px, py, rvx, rvy;
+      place(q, &px, &py);
+      velocityAt(px, py, &rvx, &rvy);
+      const double nx = q.normal.x, ny = q.normal.y, tx = -ny, ty = nx;
+      c.overlap_m = q.overlap_m;
+      c.approach_m_s = rvx * nx + rvy * ny;
+      c.slide_m_s = rvx * tx + rvy * ty;
+      const NormalOutput no = N::force(lp.normal, c);
+      const double ft = T::force(history, c, no, lp.friction);
+      const double mr = R::torque(history + Law::kRollingOffset, c, no, lp.rolling_friction);
+      push(px, py, -no.fn_N * nx + ft * tx, -no.fn_N * ny + ft * ty, mr);
+      return {no.fn_N, ft};
+    } else {
+      NormalOutput sum{0, 0, 0, 0};
+      double cx = 0, cy = 0, mx = 0, my = 0;
+      for (int i = 0; i < cp.count; ++i) {
+        const ContactPoint& q = cp.point[i];
+        double px, py, rvx, rvy;
+        place(q, &px, &py);
+        velocityAt(px, py, &rvx, &rvy);
+        c.overlap_m = q.overlap_m;
+        c.approach_m_s = rvx * q.normal.x + rvy * q.normal.y;
+        const NormalOutput no = N::force(lp.normal, c);
+        const double fn = q.weight * no.fn_N;
+        push(px, py, -fn * q.normal.x, -fn * q.normal.y, 0.0);
+        sum.fn_N += fn;
+        sum.kn_tangent_N_m += q.weight * no.kn_tangent_N_m;
+        sum.kt_N_m += q.weight * no.kt_N_m;
+        sum.gamma_t_kg_s += q.weight * no.gamma_t_kg_s;
+        cx += q.weight * px;
+        cy += q.weight * py;
+        mx += q.weight * q.normal.x;
+        my += q.weight * q.normal.y;
+      }
+      const double norm = std::sqrt(mx * mx + my * my);
+      const double nx = norm > 0 ? mx / norm : cp.point[0].normal.x;
+      const double ny = norm > 0 ? my / norm : cp.point[0].normal.y;
+      const double tx = -ny, ty = nx;
+      double rvx, rvy;
+      velocityAt(cx, cy, &rvx, &rvy);
+      c.slide_m_s = rvx * tx + rvy * ty;
+      const double ft = T::force(history, c, sum, lp.friction);
+      const double mr = R::torque(history + Law::kRollingOffset, c, sum, lp.rolling_friction);
+      push(cx, cy, ft * tx, ft * ty, mr);
+      return {sum.fn_N, ft};
+    }
+  }
+
+  /// Elastic energy of a contact: sum W_i E(d_i) (the same weights as the force).
+  template <bool kWall, int kMax>
+  static double energy(const typename Law::Params& lp, const GrainStore& g, int a, int b, double ra, double rb,
+                       const ContactPointSet<kMax>& cp) {
+    const double rstar = kWall ? ra : ra * rb / (ra + rb);
+    const double mstar = kWall ? g.mass_kg[a] : 1.0 / (g.inv_mass_1_kg[a] + g.inv_mass_1_kg[b]);
+    double e = 0;
+    for (int i = 0; i < cp.count; ++i) e += cp.point[i].weight * N::energy(lp.normal, cp.point[i].overlap_m, rstar, mstar);
+    return e;
+  }
+
+ private:
+  GrainStore& g_;
+  double dt_;
+};
+
+}  // namespace gc

@@ -1,0 +1,68 @@
+// Narrow phase, one function per pair of shape kinds (as Box2D registers a collide function per
+// pair of shape types): circle-circle, pairs with a capsule (a circle is a capsule of zero
+// length there), and a shape end against a wall. The pair list records each pair's kind when
+// the broadphase first reports it, so a scene with one capsule sends only that capsule's pairs
+// down the capsule path.
+#pragma once
+
+#include <cmath>
+
+#include "engine/contact/capsule_contact.hpp"
+#include "engine/contact/contact_points.hpp"
+#include "engine/grain_store.hpp"
+#include "engine/walls.hpp"
+
+namespace gc {
+
+enum class PairKind : unsigned char {
+  CircleCircle = 0,
+  WithCapsule = 1,  // circle-capsule or capsule-capsule
+};
+
+inline PairKind pairKind(const GrainStore& g, int sa, int sb) {
+  return g.isCapsule(sa) || g.isCapsule(sb) ? PairKind::WithCapsule : PairKind::CircleCircle;
+}
+
+/// Two circles: one point on the line of centres, or false when they do not touch.
+inline bool circleCircle(const GrainStore& g, int sa, int sb, SingleContact* out) {
+  const double dx = g.shape_x_m[sb] - g.shape_x_m[sa];
+  const double dy = g.shape_y_m[sb] - g.shape_y_m[sa];
+  const double rsum = g.shape_radius_m[sa] + g.shape_radius_m[sb];
+  const double d2 = dx * dx + dy * dy;
+  if (d2 >= rsum * rsum) return false;
+  const double dist = std::sqrt(d2);
+  const double inv_dist = 1.0 / dist;
+  out->count = 1;
+  out->point[0] = {{g.shape_x_m[sa], g.shape_y_m[sa]}, {dx * inv_dist, dy * inv_dist}, rsum - dist, 1.0};
+  return true;
+}
+
+/// A pair with at least one capsule (capsule_contact.hpp).
+inline ContactPoints capsulePair(const GrainStore& g, int sa, int sb) {
+  return capsuleContact({g.shape_x_m[sa], g.shape_y_m[sa]}, {g.shape_hx_m[sa], g.shape_hy_m[sa]}, g.shape_radius_m[sa],
+                        {g.shape_x_m[sb], g.shape_y_m[sb]}, {g.shape_hx_m[sb], g.shape_hy_m[sb]}, g.shape_radius_m[sb]);
+}
+
+/// A circle (shape s, centred at its shape position) against a wall: the common case, without
+/// the capsule ends' arithmetic.
+inline bool planeCircle(const Wall& w, const GrainStore& g, std::size_t s, SingleContact* out) {
+  const double px = g.shape_x_m[s], py = g.shape_y_m[s];
+  const double overlap = g.shape_radius_m[s] - (w.nx * px + w.ny * py - w.offset_m);
+  if (overlap <= 0) return false;
+  out->count = 1;
+  out->point[0] = {{px, py}, {-w.nx, -w.ny}, overlap, 1.0};
+  return true;
+}
+
+/// End e of shape s (a circle's centre, a capsule's core ends: grain_store.hpp) against a wall;
+/// the normal points from the grain into the wall. False when they do not touch.
+inline bool planeContact(const Wall& w, const GrainStore& g, std::size_t s, int e, SingleContact* out) {
+  const double px = g.endX(s, e), py = g.endY(s, e);
+  const double overlap = g.shape_radius_m[s] - (w.nx * px + w.ny * py - w.offset_m);
+  if (overlap <= 0) return false;
+  out->count = 1;
+  out->point[0] = {{px, py}, {-w.nx, -w.ny}, overlap, 1.0};
+  return true;
+}
+
+}  // namespace gc
