@@ -5,6 +5,7 @@ include(GoogleTest)
 
 file(GLOB GC_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/physics/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/column/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp

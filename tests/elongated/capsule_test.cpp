@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "engine/contact/capsule_contact.hpp"
 #include "support/test_world.hpp"
@@ -54,6 +55,61 @@ TEST(CapsuleContact, ForceIsContinuousThroughTheParallelBlend) {
     previous = load;
   }
   EXPECT_LT(worst_jump, 0.05) << "largest change between steps of 0.01 degree, relative to a full contact";
+}
+
+TEST(CapsuleContact, TheWeightsOfTouchingPointsSumToOne) {
+  // Capsule b (3 d long) crosses capsule a at its middle, turned by theta, pressed 0.01 d in.
+  // Below 10 degrees the blend adds the two ends of the overlapping stretch, which here do not
+  // touch: the closest point alone must then carry the whole contact (before the weights were
+  // renormalised it carried 1 - w, a quarter of the Hertz force at 5 degrees).
+  const double r = 0.5 * d, h = d;
+  for (int i = 0; i <= 200; ++i) {
+    const double theta = (i / 200.0) * 20.0 * kPi / 180;
+    const Vec2 hb{h * std::cos(theta), h * std::sin(theta)};
+    const ContactPoints cp = capsuleContact({0, 0}, {h, 0}, r, {0, 0.99 * d}, hb, r);
+    ASSERT_GE(cp.count, 1) << "theta = " << theta;
+    double sum = 0;
+    for (int k = 0; k < cp.count; ++k) sum += cp.point[k].weight;
+    EXPECT_NEAR(sum, 1.0, 1e-12) << "theta = " << theta * 180 / kPi << " degrees";
+  }
+}
+
+TEST(CapsuleCollision, ElasticNearlyParallelCapsulesConserveEnergyThroughTheBlend) {
+  // e = 1, no friction, no gravity: capsule b falls flat onto capsule a, turned by 4 degrees
+  // (inside the blend), off centre so that the contact rocks from one point to several and back.
+  // The total energy (kinetic + elastic, the elastic energy weighted as the force is) stays within
+  // the bound during the contact and the kinetic energy after it equals that before.
+  const Material m = test::thesisMaterial(1.0, 0.0);
+  const test::Effective eff = test::sphereSphere(m, d);
+  const double tc = hertzContactTime_s(eff.mstar_kg, eff.Rstar_m, eff.Ystar_Pa, 0.2);
+  World w(test::settings(m, 0.0, tc / 20));
+  const double tilt = 4 * kPi / 180;
+  w.addGrain(capsuleGrain(4, d), 0, 0, 0.0);
+  w.addGrain(capsuleGrain(4, d), 0.6 * d, 1.2 * d, tilt, 0.0, -0.2, 5.0);  // the lower tip 0.09 d above a
+  w.prepare();
+  const double e0 = w.translationalKineticEnergy_J() + w.rotationalKineticEnergy_J();
+  double worst = 0;
+  int touching = 0, several = 0;
+  for (int s = 0; s < 20000; ++s) {
+    w.step();
+    const double e = w.translationalKineticEnergy_J() + w.rotationalKineticEnergy_J() + w.elasticEnergy_J();
+    worst = std::max(worst, std::fabs(e / e0 - 1));
+    if (!w.contacts().empty()) {
+      ++touching;
+      const ContactPoints cp = capsuleContact({w.grains().shape_x_m[0], w.grains().shape_y_m[0]},
+                                              {w.grains().shape_hx_m[0], w.grains().shape_hy_m[0]}, 0.5 * d,
+                                              {w.grains().shape_x_m[1], w.grains().shape_y_m[1]},
+                                              {w.grains().shape_hx_m[1], w.grains().shape_hy_m[1]}, 0.5 * d);
+      several += cp.count > 1 ? 1 : 0;
+    }
+  }
+  ASSERT_GT(several, 5) << "the contact must pass through several points";
+  ASSERT_TRUE(w.contacts().empty()) << "they separate again";
+  EXPECT_LT(worst, 1e-3) << "largest energy error during the contact (measured 5.3e-4; (" << touching << " steps in contact)";
+  const double e1 = w.translationalKineticEnergy_J() + w.rotationalKineticEnergy_J();
+  EXPECT_NEAR(e1 / e0, 1.0, 1e-4) << "measured 1.5e-5";
+  std::printf("capsules through the blend: %d steps in contact, %d with several points, worst energy error %.2e, "
+              "final kinetic energy ratio %.6f\n", touching, several, worst, e1 / e0);
 }
 
 World restingWorld(double friction) {

@@ -45,7 +45,7 @@ grains = 150
 aspect_ratio = 2.0
 [run]
 snapshot_tau = []
-max_tau = 15
+max_tau = 40
 [output]
 pictures = false
 progress = false
