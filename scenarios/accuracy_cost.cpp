@@ -58,12 +58,11 @@ int main(int argc, char** argv) {
     for (int k = 1; k <= 5; ++k)
       addColumn("seed" + std::to_string(k), [k](gc::ColumnScene& s) { s.engine.seed += 1000 * k; });
     gc::ColumnSpec n3 = base.column;
-    n3.shape = "glued";
-    n3.spheres = 3;
+    n3.grain = gc::GrainKind::glued(3);
     const double x0_n3 = gc::columnHalfWidth(n3);
-    addColumn("N3", [&](gc::ColumnScene& s) { s.column.shape = "glued", s.column.spheres = 3, s.column.half_width_m = x0_n3; });
+    addColumn("N3", [&](gc::ColumnScene& s) { s.column.grain = gc::GrainKind::glued(3), s.column.half_width_m = x0_n3; });
     addColumn("capsule3", [&](gc::ColumnScene& s) {
-      s.column.shape = "capsule", s.column.elongation = 3, s.column.half_width_m = x0_n3;
+      s.column.grain = gc::GrainKind::capsule(3), s.column.half_width_m = x0_n3;
     });
 
     auto none = [](gc::ColumnScene&) {};

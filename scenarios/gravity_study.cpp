@@ -10,7 +10,7 @@
 
 #include <cstdio>
 
-#include "experiments/study/study.hpp"
+#include "experiments/study/study_grid.hpp"
 #include "scene/table_reader.hpp"
 #include "engine/units.hpp"
 
@@ -24,12 +24,6 @@ const std::vector<double> kThesisGravity = {0.1, 0.2, 0.3, 0.4, 0.5, 1.0, 10.0};
 const std::vector<double> kQuickAspectRatios = {1.5, 3.0, 6.0};
 const std::vector<double> kQuickFriction = {0.5, 0.95};
 const std::vector<double> kQuickGravity = {0.1, 1.0, 10.0};
-
-std::string label(const char* prefix, double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%s%.2f", prefix, v);
-  return b;
-}
 
 }  // namespace
 
@@ -57,34 +51,13 @@ int main(int argc, char** argv) {
       throw gc::SceneError(scene_file + ": [column] half_width_m is set, but a study makes its columns from "
                                         "[study] aspect_ratios; remove half_width_m");
 
-    std::vector<gc::StudyColumn> columns;
-    std::vector<gc::StudyRun> runs;
-    for (double a : aspect) {
-      gc::StudyColumn c;
-      c.name = label("a", a);
-      c.scene = base;
-      c.scene.column.aspect_ratio = a;
-      c.packing_path = out_dir + "/packings/" + c.name + ".csv";
-      columns.push_back(c);
-      for (double mu : friction)
-        for (double g : gravity) {
-          gc::StudyRun run;
-          run.name = c.name + "_" + label("mu", mu) + "_" + label("g", g);
-          run.scene = c.scene;
-          // Walls of the grain material, as in the thesis (section 4.3).
-          run.scene.engine.world.grain.friction = mu;
-          run.scene.engine.world.wall.friction = mu;
-          run.scene.engine.world.contact = gc::effectiveContactModel(
-              base.engine.world.contact, run.scene.engine.world.grain, run.scene.engine.world.wall);
-          run.scene.engine.gravity_g0 = g;
-          run.scene.engine.world.gravity_m_s2 = g * gc::kG0_m_s2;
-          run.packing_path = c.packing_path;
-          runs.push_back(run);
-        }
-    }
+    gc::refuseDuplicates(aspect, study.name("aspect_ratios"));
+    gc::refuseDuplicates(friction, study.name("friction"));
+    gc::refuseDuplicates(gravity, study.name("gravity_g0"));
+    const gc::StudyPlan plan = gc::gravityStudyPlan(base, aspect, friction, gravity, out_dir);
     std::printf("%zu columns x %zu mu x %zu g = %zu runs, %d at a time\n", aspect.size(), friction.size(),
-                gravity.size(), runs.size(), threads);
-    return gc::printStudyReport(gc::runStudy(columns, runs, out_dir, threads));
+                gravity.size(), plan.runs.size(), threads);
+    return gc::printStudyReport(gc::runStudy(plan.columns, plan.runs, out_dir, threads));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

@@ -11,7 +11,7 @@
 #include <cstdio>
 
 #include "experiments/column/preparation.hpp"
-#include "experiments/study/study.hpp"
+#include "experiments/study/study_grid.hpp"
 #include "scene/table_reader.hpp"
 
 namespace {
@@ -22,27 +22,6 @@ const std::vector<std::string> kShapes = {"N1", "N3", "N5", "N8", "capsule3", "c
 const std::vector<double> kQuickAspectRatios = {0.6, 2.0, 6.0};
 const std::vector<std::string> kQuickShapes = {"N1", "N3", "capsule3"};
 
-// "N<k>" or "capsule<e>" into a [column] of that grain type; throws SceneError otherwise.
-void applyShape(const std::string& name, const std::string& where, gc::ColumnSpec& c) {
-  try {
-    if (name.rfind("N", 0) == 0) {
-      const int k = std::stoi(name.substr(1));
-      if (k < 1 || k > 64) throw std::out_of_range(name);
-      c.shape = k == 1 ? "circle" : "glued";
-      c.spheres = k;
-      return;
-    }
-    if (name.rfind("capsule", 0) == 0) {
-      const double e = std::stod(name.substr(7));
-      if (e < 1 || e > 64) throw std::out_of_range(name);
-      c.shape = "capsule";
-      c.elongation = e;
-      return;
-    }
-  } catch (const std::logic_error&) {
-  }
-  throw gc::SceneError(where + " holds \"" + name + "\"; a grain type is N<k> (k = 1 ... 64) or capsule<e> (e = 1 ... 64)");
-}
 
 }  // namespace
 
@@ -77,29 +56,22 @@ int main(int argc, char** argv) {
     study.rejectUnknownKeys();
     r.rejectUnknownKeys();
 
-    std::vector<gc::StudyColumn> columns;
-    std::vector<gc::StudyRun> runs;
-    for (const std::string& shape : shapes)
-      for (double a : aspect) {
-        gc::StudyColumn c;
-        char name[64];
-        std::snprintf(name, sizeof name, "%s_a%.2f", shape.c_str(), a);
-        c.name = name;
-        c.scene = base;
-        applyShape(shape, study.name("shapes"), c.scene.column);
-        c.scene.column.aspect_ratio = a;
-        // The box of N_k grains of the same length, for N_k and capsules alike.
-        gc::ColumnSpec box = c.scene.column;
-        box.shape = box.lengthInDiameters() > 1 ? "glued" : "circle";
-        box.spheres = static_cast<int>(std::lround(box.lengthInDiameters()));
-        c.scene.column.half_width_m = gc::columnHalfWidth(box);
-        c.packing_path = out_dir + "/packings/" + c.name + ".csv";
-        columns.push_back(c);
-        runs.push_back({c.name, c.scene, c.packing_path});
+    gc::refuseDuplicates(aspect, study.name("aspect_ratios"));
+    if (shapes.empty()) throw gc::SceneError(study.name("shapes") + " lists no grain kind");
+    std::vector<gc::GrainKind> kinds;
+    for (const std::string& s : shapes) {
+      try {
+        kinds.push_back(gc::GrainKind::parse(s));
+      } catch (const std::invalid_argument& e) {
+        throw gc::SceneError(study.name("shapes") + ": " + e.what());
       }
+      for (std::size_t k = 0; k + 1 < kinds.size(); ++k)
+        if (kinds[k] == kinds.back()) throw gc::SceneError(study.name("shapes") + " lists " + s + " twice");
+    }
+    const gc::StudyPlan plan = gc::shapeStudyPlan(base, kinds, aspect, out_dir);
     std::printf("%zu grain types x %zu aspect ratios = %zu runs, %d at a time\n", shapes.size(), aspect.size(),
-                runs.size(), threads);
-    return gc::printStudyReport(gc::runStudy(columns, runs, out_dir, threads));
+                plan.runs.size(), threads);
+    return gc::printStudyReport(gc::runStudy(plan.columns, plan.runs, out_dir, threads));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

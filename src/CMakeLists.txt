@@ -6,7 +6,7 @@
 add_library(gc_engine
   engine/material.cpp engine/shapes.cpp engine/grain_store.cpp engine/pair_list.cpp engine/broadphase.cpp
   engine/walls.cpp engine/integrator.cpp engine/time_step.cpp engine/world.cpp engine/guard.cpp
-  engine/freezing.cpp engine/contact/contact_model.cpp engine/contact/capsule_contact.cpp
+  engine/freezing.cpp engine/grain_kind.cpp engine/contact/contact_model.cpp engine/contact/capsule_contact.cpp
 )
 target_include_directories(gc_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gc_engine PUBLIC box2d::box2d)
@@ -28,7 +28,7 @@ add_library(gc_experiments
   experiments/run_directory.cpp experiments/command_errors.cpp
   experiments/column/column_scene.cpp experiments/column/packing.cpp experiments/column/preparation.cpp
   experiments/column/column_world.cpp experiments/column/deposit.cpp experiments/column/collapse_run.cpp
-  experiments/study/study.cpp
+  experiments/study/study.cpp experiments/study/study_grid.cpp
   experiments/accuracy/restitution_probe.cpp experiments/accuracy/energy_drift_probe.cpp
   experiments/shallow_water/shallow_water.cpp experiments/shallow_water/dam_break_solutions.cpp
   experiments/shallow_water/swe_scene.cpp

@@ -6,14 +6,12 @@ namespace gc {
 
 GrainShape circleGrain(double diameter_m) {
   GrainShape s;
-  s.name = "circle";
   s.circles.push_back({0.0, 0.0, 0.5 * diameter_m});
   return s;
 }
 
 GrainShape gluedGrain(int k, double diameter_m) {
   GrainShape s;
-  s.name = "N" + std::to_string(k);
   for (int i = 0; i < k; ++i) {
     const double x = (i - 0.5 * (k - 1)) * diameter_m;
     s.circles.push_back({x, 0.0, 0.5 * diameter_m});
@@ -23,7 +21,6 @@ GrainShape gluedGrain(int k, double diameter_m) {
 
 GrainShape capsuleGrain(double elongation, double diameter_m) {
   GrainShape s;
-  s.name = "capsule";
   s.capsules.push_back({0.0, 0.0, 0.0, 0.5 * (elongation - 1) * diameter_m, 0.5 * diameter_m});
   return s;
 }

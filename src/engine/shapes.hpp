@@ -35,7 +35,6 @@ struct Capsule {
 
 /// A rigid grain: circles and capsules on one body. Parts of one grain never interact.
 struct GrainShape {
-  std::string name = "circle";  // "circle", "N<k>" or "capsule"
   std::vector<Circle> circles;
   std::vector<Capsule> capsules;
 };

@@ -24,10 +24,18 @@ Material readMaterial(TableReader t, const Material& base) {
 
 }  // namespace
 
-GrainShape makeShape(const GrainSpec& g) {
-  if (g.shape == "glued") return gluedGrain(g.spheres, g.diameter_m);
-  if (g.shape == "capsule") return capsuleGrain(g.elongation, g.diameter_m);
-  return circleGrain(g.diameter_m);
+GrainKind readGrainKind(TableReader& t) {
+  const std::string shape = t.choice("shape", "circle", {"circle", "glued", "capsule"});
+  if (shape == "glued") {
+    return GrainKind::glued(static_cast<int>(t.integer("spheres", 3, 2, GrainKind::kMaxSpheres)));
+  }
+  if (shape == "capsule") {
+    return GrainKind::capsule(t.number("elongation", 3.0, Range::closed(1, GrainKind::kMaxElongation)));
+  }
+  if (t.has("spheres") || t.has("elongation"))
+    throw SceneError(t.name(t.has("spheres") ? "spheres" : "elongation") +
+                     " needs shape = \"glued\" (spheres) or \"capsule\" (elongation); a circle has neither");
+  return GrainKind::circle();
 }
 
 EngineScene readEngineScene(TableReader& r) {
@@ -88,9 +96,7 @@ EngineScene readEngineScene(TableReader& r) {
   const Range anywhere{-1e300, 1e300};
   for (TableReader& g : r.tables("grain")) {
     GrainSpec spec;
-    spec.shape = g.choice("shape", "circle", {"circle", "glued", "capsule"});
-    spec.spheres = static_cast<int>(g.integer("spheres", spec.shape == "glued" ? 3 : 1, 1, 64));
-    spec.elongation = g.number("elongation", 3.0, Range::closed(1, 64));
+    spec.kind = readGrainKind(g);
     spec.diameter_m = g.number("diameter_m", 0.9e-3, Range::positive());
     spec.x_m = g.number("x_m", 0, anywhere);
     spec.y_m = g.number("y_m", 0, anywhere);
@@ -124,8 +130,7 @@ double estimatedImpactSpeed(const EngineScene& s) {
   double vmax = 0, top = -1e300, floor_y = 1e300;
   for (const GrainSpec& g : s.grains) {
     vmax = std::max(vmax, std::hypot(g.vx_m_s, g.vy_m_s) +
-                              std::fabs(g.omega_rad_s) * 0.5 * g.diameter_m *
-                                  std::max<double>(g.spheres, g.shape == "capsule" ? g.elongation : 1.0));
+                              std::fabs(g.omega_rad_s) * 0.5 * g.diameter_m * g.kind.lengthInDiameters());
     top = std::max(top, g.y_m);
   }
   for (const Wall& w : s.walls)
@@ -161,7 +166,7 @@ World buildWorld(const EngineScene& s, double dt_s) {
   World world(w);
   for (const Wall& wall : s.walls) world.addWall(wall);
   for (const GrainSpec& g : s.grains)
-    world.addGrain(makeShape(g), g.x_m, g.y_m, g.angle_rad, g.vx_m_s, g.vy_m_s, g.omega_rad_s);
+    world.addGrain(g.kind.shape(g.diameter_m), g.x_m, g.y_m, g.angle_rad, g.vx_m_s, g.vy_m_s, g.omega_rad_s);
   return world;
 }
 

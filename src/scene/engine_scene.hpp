@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/grain_kind.hpp"
 #include "engine/time_step.hpp"
 #include "engine/walls.hpp"
 #include "engine/world.hpp"
@@ -15,15 +16,15 @@
 namespace gc {
 
 struct GrainSpec {
-  std::string shape = "circle";  // "circle", "glued" or "capsule"
-  int spheres = 1;               // k of a glued grain N_k
-  double elongation = 3;         // L / d of a capsule
+  GrainKind kind;
   double diameter_m = 0.9e-3;
   double x_m = 0, y_m = 0, angle_rad = 0;
   double vx_m_s = 0, vy_m_s = 0, omega_rad_s = 0;
 };
 
-GrainShape makeShape(const GrainSpec& g);
+/// The keys shape ("circle", "glued", "capsule"), spheres (k of N_k) and elongation (L / d of a
+/// capsule) of a table, as one grain kind; spheres and elongation only where they mean something.
+GrainKind readGrainKind(TableReader& t);
 
 struct EngineScene {
   std::string file;

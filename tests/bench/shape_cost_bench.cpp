@@ -24,8 +24,8 @@ ColumnScene scene(Shape shape) {
   ColumnScene s;
   s.column.grains = kGrains;
   s.column.aspect_ratio = 2.0;
-  if (shape == kN5) s.column.shape = "glued", s.column.spheres = 5;
-  if (shape == kCapsule5) s.column.shape = "capsule", s.column.elongation = 5;
+  if (shape == kN5) s.column.grain = GrainKind::glued(5);
+  if (shape == kCapsule5) s.column.grain = GrainKind::capsule(5);
   s.run.progress = false;
   s.run.pictures = false;
   s.engine.file = "(benchmark)";

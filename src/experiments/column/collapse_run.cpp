@@ -97,7 +97,7 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
   // Grains closer than this count as connected when finding the main deposit (see deposit.hpp).
   const double cluster_gap = 0.05 * c.diameter_m;
   // PRE Eq. 2: d_eff = d sqrt(k) for N_k; a capsule of the same elongation is given the same.
-  const double d_eff = c.diameter_m * std::sqrt(c.lengthInDiameters());
+  const double d_eff = c.diameter_m * std::sqrt(c.grain.lengthInDiameters());
   const bool symmetric = packing.release == Release::BothWalls;
 
   auto measure = [&]() {
@@ -150,7 +150,7 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
     std::vector<CircleSample> circles;
     for (std::size_t i = 0; i < gs.bodyCount(); ++i) {
       const double v = std::hypot(gs.vx_m_s[i], gs.vy_m_s[i]);
-      w << world.time_s() << world.time_s() / t_unit << static_cast<long long>(i) << packing.grains[i].shape
+      w << world.time_s() << world.time_s() / t_unit << static_cast<long long>(i) << packing.grains[i].kind.name()
         << gs.x_m[i] << gs.y_m[i] << gs.angle_rad[i] << gs.vx_m_s[i] << gs.vy_m_s[i] << gs.omega_rad_s[i] << v;
       w.endRow();
       for (int s = gs.first_shape[i]; s < gs.first_shape[i] + gs.shape_count[i]; ++s) {
@@ -228,17 +228,9 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
   CollapseSummary s;
   s.grains = static_cast<int>(packing.grains.size());
   // The grain type as the PRE article names it (N_k), capsules with their elongation ("capsule5").
-  if (c.shape == "glued") {
-    s.shape = "N" + std::to_string(c.spheres);
-  } else if (c.shape == "capsule") {
-    char name[32];
-    std::snprintf(name, sizeof name, "capsule%g", c.elongation);
-    s.shape = name;
-  } else {
-    s.shape = c.shape;
-  }
-  s.spheres = c.spheres;
-  s.elongation = c.lengthInDiameters();
+  s.shape = c.grain.name();
+  s.spheres = c.grain.spheres();
+  s.elongation = c.grain.lengthInDiameters();
   s.diameter_m = c.diameter_m;
   s.polydispersity = c.polydispersity;
   s.release = symmetric ? "both_walls" : "gate";

@@ -23,12 +23,7 @@ ColumnScene readColumnScene(TableReader& r) {
   c.grains = static_cast<int>(t.integer("grains", c.grains, 1, 10000000));
   c.diameter_m = t.number("diameter_m", c.diameter_m, Range::positive());
   c.polydispersity = t.number("polydispersity", c.polydispersity, {0, 1, false, true});
-  c.shape = t.choice("shape", c.shape, {"circle", "glued", "capsule"});
-  c.spheres = static_cast<int>(t.integer("spheres", c.shape == "glued" ? 3 : 1, 1, 64));
-  c.elongation = t.number("elongation", c.elongation, Range::closed(1, 64));
-  if (c.shape == "circle" && c.spheres != 1)
-    throw SceneError(t.name("spheres") + " = " + std::to_string(c.spheres) +
-                     " needs shape = \"glued\" (a circle is one sphere)");
+  c.grain = readGrainKind(t);
   c.half_width_m = t.number("half_width_m", 0, Range::nonNegative());
   c.aspect_ratio = t.number("aspect_ratio", c.aspect_ratio, Range::positive());
   c.packing_fraction = t.number("packing_fraction", c.packing_fraction, {0, 0.91, true, false});
@@ -40,7 +35,7 @@ ColumnScene readColumnScene(TableReader& r) {
   c.prepare_gravity_g0 = t.number("prepare_gravity_g0", c.prepare_gravity_g0, {0, 1000, true, false});
   c.max_aspect_ratio = t.number("max_aspect_ratio", c.max_aspect_ratio, Range::positive());
   t.rejectUnknownKeys();
-  const double grain_length = c.diameter_m * (1 + c.polydispersity) * c.lengthInDiameters();
+  const double grain_length = c.diameter_m * (1 + c.polydispersity) * c.grain.lengthInDiameters();
   if (c.half_width_m > 0 && c.half_width_m < grain_length)
     throw SceneError(t.name("half_width_m") + " = " + std::to_string(c.half_width_m) +
                      " m is smaller than one grain (" + std::to_string(grain_length) + " m)");

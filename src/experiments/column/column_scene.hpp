@@ -6,26 +6,17 @@
 #include <string>
 #include <vector>
 
+#include "engine/grain_kind.hpp"
+#include "experiments/column/column_geometry.hpp"
 #include "scene/engine_scene.hpp"
 
 namespace gc {
-
-enum class Release {
-  BothWalls,  // walls at -x0 and +x0, both removed at t = 0 (the thesis's set-up)
-  Gate,       // a fixed back wall at x = 0 and a gate at x = x0 removed at t = 0 (the experiments')
-};
 
 struct ColumnSpec {
   int grains = 1000;
   double diameter_m = 0.9e-3;      // mean diameter (thesis: 0.9 mm)
   double polydispersity = 0.0;     // diameters uniform in d (1 +- p), dimensionless
-  std::string shape = "circle";    // "circle", "glued" or "capsule"
-  int spheres = 1;                 // k of N_k
-  double elongation = 3;           // L / d of a capsule
-  /// Length of a grain in diameters: 1 (circle), k (N_k) or L / d (capsule).
-  double lengthInDiameters() const {
-    return shape == "glued" ? spheres : shape == "capsule" ? elongation : 1.0;
-  }
+  GrainKind grain;                 // scene keys shape, spheres, elongation
   double half_width_m = 0;         // x0; 0 = derive it from aspect_ratio
   double aspect_ratio = 2.0;       // target a = h0/x0 when half_width_m = 0
   double packing_fraction = 0.82;  // solid area fraction used to estimate x0 from a target a

@@ -12,18 +12,10 @@ World makeColumnWorld(const ColumnScene& scene, const Packing& packing, double d
   w.length_unit_m = scene.column.diameter_m;
   World world(w);
   world.addWall(floorWall(0.0, kFloor));
-  const double x0 = packing.half_width_m;
-  const double back = packing.release == Release::Gate ? 0.0 : -x0;
-  world.addWall(verticalWall(back, true, kLeftWall));
-  world.addWall(verticalWall(x0, false, kRightWall));
-  for (const PackedGrain& g : packing.grains) {
-    GrainSpec spec;
-    spec.shape = g.shape;
-    spec.spheres = g.spheres;
-    spec.elongation = g.elongation;
-    spec.diameter_m = g.diameter_m;
-    world.addGrain(makeShape(spec), g.x_m, g.y_m, g.angle_rad);
-  }
+  const ColumnGeometry column = packing.geometry();
+  world.addWall(verticalWall(column.backWall_m(), true, kLeftWall));
+  world.addWall(verticalWall(column.frontWall_m(), false, kRightWall));
+  for (const PackedGrain& g : packing.grains) world.addGrain(g.kind.shape(g.diameter_m), g.x_m, g.y_m, g.angle_rad);
   if (!walls_up) releaseColumn(world, packing.release);
   return world;
 }

@@ -1,6 +1,5 @@
 #include "experiments/column/packing.hpp"
 
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -15,20 +14,26 @@ namespace gc {
 double Packing::height_m() const {
   double top = 0;
   for (const PackedGrain& g : grains) {
-    // The top of a glued grain: the highest of its spheres.
-    const double reach = 0.5 * (g.lengthInDiameters() - 1) * g.diameter_m * std::fabs(std::sin(g.angle_rad));
+    // The top of an elongated grain: the highest of its end caps.
+    const double reach = 0.5 * (g.kind.lengthInDiameters() - 1) * g.diameter_m * std::fabs(std::sin(g.angle_rad));
     top = std::max(top, g.y_m + reach + 0.5 * g.diameter_m);
   }
   return top;
 }
+
+namespace {
+
+const char* releaseName(Release r) { return r == Release::Gate ? "gate" : "both_walls"; }
+
+}  // namespace
 
 void savePacking(const Packing& p, const std::string& path) {
   CsvWriter w(path, {"id", "shape", "spheres", "elongation", "diameter_m", "x_m", "y_m", "angle_rad", "x0_m",
                      "release"});
   for (std::size_t i = 0; i < p.grains.size(); ++i) {
     const PackedGrain& g = p.grains[i];
-    w << static_cast<long long>(i) << g.shape << g.spheres << g.elongation << g.diameter_m << g.x_m << g.y_m
-      << g.angle_rad << p.half_width_m << (p.release == Release::Gate ? "gate" : "both_walls");
+    w << static_cast<long long>(i) << g.kind.name() << g.kind.spheres() << g.kind.lengthInDiameters() << g.diameter_m
+      << g.x_m << g.y_m << g.angle_rad << p.half_width_m << releaseName(p.release);
     w.endRow();
   }
   w.commit();
@@ -45,26 +50,55 @@ Packing loadPacking(const std::string& path, const ColumnSpec& expected) {
                    "angle_rad", "x0_m", "release");
     // Numbers are read as text and converted by parseFiniteNumber: a packing must load back to
     // the identical state.
-    std::string id, spheres, elongation, diameter, x, y, angle, x0, release;
-    PackedGrain g;
+    std::string id, shape, spheres, elongation, diameter, x, y, angle, x0, release;
     int line = 1;
-    while (in.read_row(id, g.shape, spheres, elongation, diameter, x, y, angle, x0, release)) {
+    while (in.read_row(id, shape, spheres, elongation, diameter, x, y, angle, x0, release)) {
       ++line;
+      auto bad = [&](const char* column, const std::string& text, const std::string& why) {
+        throw SceneError("the packing file " + path + ", line " + std::to_string(line) + ", column " + column +
+                         ": '" + text + "' " + why);
+      };
       auto number = [&](const std::string& text, const char* column) {
         double v = 0;
-        if (!parseFiniteNumber(text, &v))
-          throw SceneError("the packing file " + path + ", line " + std::to_string(line) + ", column " +
-                           column + ": '" + text + "' is not a number");
+        if (!parseFiniteNumber(text, &v)) bad(column, text, "is not a number");
         return v;
       };
-      g.spheres = static_cast<int>(number(spheres, "spheres"));
-      g.elongation = number(elongation, "elongation");
+      PackedGrain g;
+      const double k = number(spheres, "spheres"), e = number(elongation, "elongation");
+      try {
+        // The kind's name; packings of version 0.1 wrote "glued" and "capsule" with the numbers.
+        if (shape == "glued") {
+          if (k != std::floor(k) || k < 2 || k > GrainKind::kMaxSpheres) bad("spheres", spheres, "is not a whole number in [2, 64]");
+          g.kind = GrainKind::glued(static_cast<int>(k));
+        } else if (shape == "capsule") {
+          g.kind = GrainKind::capsule(e);
+        } else {
+          g.kind = GrainKind::parse(shape);
+        }
+      } catch (const std::invalid_argument& err) {
+        bad("shape", shape, err.what());
+      }
+      const bool legacy = shape == "glued" || shape == "capsule";
+      if (!legacy && k != g.kind.spheres()) bad("spheres", spheres, "disagrees with the grain kind " + g.kind.name());
+      if (!legacy && e != g.kind.lengthInDiameters())
+        bad("elongation", elongation, "disagrees with the grain kind " + g.kind.name());
+      if (number(id, "id") != static_cast<double>(p.grains.size()))
+        bad("id", id, "is out of order: ids run 0, 1, 2, ... from the first row");
       g.diameter_m = number(diameter, "diameter_m");
       g.x_m = number(x, "x_m");
       g.y_m = number(y, "y_m");
       g.angle_rad = number(angle, "angle_rad");
-      p.half_width_m = number(x0, "x0_m");
-      p.release = release == "gate" ? Release::Gate : Release::BothWalls;
+      const double row_x0 = number(x0, "x0_m");
+      if (!(row_x0 > 0)) bad("x0_m", x0, "must be > 0");
+      if (release != "gate" && release != "both_walls") bad("release", release, "is not \"both_walls\" or \"gate\"");
+      const Release row_release = release == "gate" ? Release::Gate : Release::BothWalls;
+      if (p.grains.empty()) {
+        p.half_width_m = row_x0;
+        p.release = row_release;
+      } else if (row_x0 != p.half_width_m || row_release != p.release) {
+        bad(row_x0 != p.half_width_m ? "x0_m" : "release", row_x0 != p.half_width_m ? x0 : release,
+            "differs from the first row's: one packing is one column");
+      }
       p.grains.push_back(g);
     }
   } catch (const io::error::base& e) {
@@ -79,22 +113,29 @@ Packing loadPacking(const std::string& path, const ColumnSpec& expected) {
              std::to_string(expected.half_width_m) + " m");
   const double dlo = expected.diameter_m * (1 - expected.polydispersity) * (1 - 1e-12);
   const double dhi = expected.diameter_m * (1 + expected.polydispersity) * (1 + 1e-12);
+  const ColumnGeometry column = p.geometry();
+  // A settled grain cannot stand higher than the column could be tall: N grains stacked.
+  const double highest = expected.grains * expected.diameter_m * (1 + expected.polydispersity) *
+                         expected.grain.lengthInDiameters();
   for (std::size_t i = 0; i < p.grains.size(); ++i) {
     const PackedGrain& g = p.grains[i];
-    if (g.shape != expected.shape || g.lengthInDiameters() != expected.lengthInDiameters())
-      mismatch("grain " + std::to_string(i) + " is " + g.shape + " of length " +
-               std::to_string(g.lengthInDiameters()) + " d, the scene asks for " + expected.shape +
-               " of length " + std::to_string(expected.lengthInDiameters()) + " d");
+    if (g.kind != expected.grain)
+      mismatch("grain " + std::to_string(i) + " is " + g.kind.name() + ", the scene asks for " + expected.grain.name());
     if (g.diameter_m < dlo || g.diameter_m > dhi) {
       std::ostringstream s;
       s << "grain " << i << " has diameter " << g.diameter_m << " m, outside the scene's " << dlo << " ... "
         << dhi << " m";
       mismatch(s.str());
     }
-    const double inner = p.release == Release::Gate ? 0.0 : -p.half_width_m;
-    const double length = g.diameter_m * g.lengthInDiameters();
-    if (g.x_m < inner - length || g.x_m > p.half_width_m + length)
+    const double length = g.diameter_m * g.kind.lengthInDiameters();
+    if (g.x_m < column.backWall_m() - length || g.x_m > column.frontWall_m() + length)
       mismatch("grain " + std::to_string(i) + " lies outside the column walls");
+    if (g.y_m < 0 || g.y_m > highest) {
+      std::ostringstream s;
+      s << "grain " << i << " stands at y = " << g.y_m << " m, outside [0, " << highest
+        << "] m (the floor to N grains stacked)";
+      mismatch(s.str());
+    }
   }
   return p;
 }

@@ -14,12 +14,8 @@
 namespace gc {
 
 struct PackedGrain {
-  std::string shape = "circle";
-  int spheres = 1;
-  double elongation = 1;  // L / d of a capsule
+  GrainKind kind;
   double diameter_m = 0;
-  /// Length in diameters: k of N_k, L / d of a capsule, 1 for a circle.
-  double lengthInDiameters() const { return shape == "glued" ? spheres : shape == "capsule" ? elongation : 1.0; }
   double x_m = 0, y_m = 0, angle_rad = 0;
 };
 
@@ -32,14 +28,17 @@ struct Packing {
   double height_m() const;
   /// a = h0 / x0.
   double aspectRatio() const { return height_m() / half_width_m; }
+  ColumnGeometry geometry() const { return {release, half_width_m}; }
 };
 
-/// Writes the packing as CSV (columns id, shape, spheres, diameter_m, x_m, y_m, angle_rad, x0_m,
-/// release), every value with 17 digits so that it loads back to the identical state.
+/// Writes the packing as CSV (columns id, shape (the grain kind's name), spheres, elongation,
+/// diameter_m, x_m, y_m, angle_rad, x0_m, release), every value in the shortest form that loads
+/// back to the identical state.
 void savePacking(const Packing& p, const std::string& path);
 
-/// Reads a packing and checks it against the scene's [column] (count, shape, diameters, walls);
-/// throws SceneError naming the file and what does not match.
+/// Reads a packing and checks every field and its agreement with the scene's [column] (count,
+/// grain kind, diameters, walls, one x0 and one release mode for all rows, ids 0 ... N-1 in order,
+/// grains inside the column); throws SceneError naming the file, the line and the column.
 Packing loadPacking(const std::string& path, const ColumnSpec& expected);
 
 }  // namespace gc

@@ -18,14 +18,10 @@ namespace gc {
 namespace {
 
 double meanSolidArea(const ColumnSpec& c) {
-  // E[d^2] for d uniform in d0 (1 +- p) is d0^2 (1 + p^2 / 3).
+  // E[d^2] for d uniform in d0 (1 +- p) is d0^2 (1 + p^2 / 3); the area scales as d^2.
   const double p = c.polydispersity;
-  const double d2 = c.diameter_m * c.diameter_m * (1 + p * p / 3);
-  if (c.shape == "capsule") return (kPi / 4 + c.elongation - 1) * d2;  // two caps and the core rectangle
-  return c.spheres * kPi / 4 * d2;
+  return c.grain.planeArea_m2(c.diameter_m) * (1 + p * p / 3);
 }
-
-double columnWidth(const ColumnSpec& c, double x0) { return c.release == Release::Gate ? x0 : 2 * x0; }
 
 }  // namespace
 
@@ -33,15 +29,14 @@ double columnHalfWidth(const ColumnSpec& c) {
   if (c.half_width_m > 0) return c.half_width_m;
   // Solid area N A_grain = phi * width * h0 with h0 = a x0.
   const double solid = c.grains * meanSolidArea(c);
-  const double widths = c.release == Release::Gate ? 1.0 : 2.0;
-  return std::sqrt(solid / (widths * c.packing_fraction * c.aspect_ratio));
+  return std::sqrt(solid / (ColumnGeometry{c.release, 1.0}.widthsPerX0() * c.packing_fraction * c.aspect_ratio));
 }
 
 Packing prepareColumn(const ColumnScene& scene, PreparationReport* report) {
   const ColumnSpec& c = scene.column;
   const std::string& file = scene.engine.file;
-  const double x0 = columnHalfWidth(c);
-  const double width = columnWidth(c, x0);
+  const ColumnGeometry column{c.release, columnHalfWidth(c)};
+  const double x0 = column.x0_m, width = column.width_m();
   const double dmax = c.diameter_m * (1 + c.polydispersity);
   const double estimated_a = c.grains * meanSolidArea(c) / (c.packing_fraction * width) / x0;
   if (estimated_a > c.max_aspect_ratio) {
@@ -53,7 +48,7 @@ Packing prepareColumn(const ColumnScene& scene, PreparationReport* report) {
   }
   // Grains are placed one per cell of a square lattice, jittered at random inside their cell;
   // an elongated grain of length L gets an L x L cell, so any orientation fits.
-  const double cell = dmax * c.lengthInDiameters() * 1.02;
+  const double cell = dmax * c.grain.lengthInDiameters() * 1.02;
   const int columns = static_cast<int>(std::floor(width / cell));
   if (columns < 1) {
     std::ostringstream s;
@@ -61,7 +56,7 @@ Packing prepareColumn(const ColumnScene& scene, PreparationReport* report) {
       << " m) is narrower than one grain cell (" << cell << " m)";
     throw SceneError(s.str());
   }
-  const double left = c.release == Release::Gate ? 0.0 : -x0;
+  const double left = column.backWall_m();
   const double margin = 0.5 * (width - columns * cell);
   std::mt19937_64 rng(scene.engine.seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -71,15 +66,13 @@ Packing prepareColumn(const ColumnScene& scene, PreparationReport* report) {
   pour.release = c.release;
   for (int i = 0; i < c.grains; ++i) {
     PackedGrain g;
-    g.shape = c.shape;
-    g.spheres = c.spheres;
-    g.elongation = c.shape == "capsule" ? c.elongation : 1.0;
+    g.kind = c.grain;
     g.diameter_m = c.diameter_m * (1 + c.polydispersity * (2 * unit(rng) - 1));
     const int row = i / columns, col = i % columns;
-    const double free = cell - g.diameter_m * g.lengthInDiameters();
+    const double free = cell - g.diameter_m * g.kind.lengthInDiameters();
     g.x_m = left + margin + (col + 0.5) * cell + free * (unit(rng) - 0.5);
     g.y_m = (row + 0.5) * cell + free * (unit(rng) - 0.5);
-    g.angle_rad = g.lengthInDiameters() > 1 ? kPi * unit(rng) : 0.0;  // random orientations
+    g.angle_rad = g.kind.lengthInDiameters() > 1 ? kPi * unit(rng) : 0.0;  // random orientations
     pour.grains.push_back(g);
   }
 
