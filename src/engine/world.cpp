@@ -290,8 +290,10 @@ std::vector<ContactRecord> World::contacts() const {
     r.overlap_m = pairs_.overlap_m[k];
     r.fn_N = pairs_.fn_N[k];
     r.ft_N = pairs_.ft_N[k];
-    r.x_m = 0.5 * (g.shape_x_m[sa] + g.shape_x_m[sb]);
-    r.y_m = 0.5 * (g.shape_y_m[sa] + g.shape_y_m[sb]);
+    r.ax_m = g.shape_x_m[sa];
+    r.ay_m = g.shape_y_m[sa];
+    r.bx_m = g.shape_x_m[sb];
+    r.by_m = g.shape_y_m[sb];
     out.push_back(r);
   }
   for (std::size_t wi = 0; wi < walls_.walls.size(); ++wi) {
@@ -308,8 +310,10 @@ std::vector<ContactRecord> World::contacts() const {
         r.fn_N = walls_.fn_N[wi][slot];
         r.ft_N = walls_.ft_N[wi][slot];
         const double dist = w.nx * g.endX(s, end) + w.ny * g.endY(s, end) - w.offset_m;
-        r.x_m = g.endX(s, end) - w.nx * dist;
-        r.y_m = g.endY(s, end) - w.ny * dist;
+        r.ax_m = g.endX(s, end);
+        r.ay_m = g.endY(s, end);
+        r.bx_m = r.ax_m - w.nx * dist;
+        r.by_m = r.ay_m - w.ny * dist;
         out.push_back(r);
       }
   }

@@ -39,7 +39,9 @@ struct ContactRecord {
   int grain_j = -1;     // -1 for a wall
   std::string wall;     // wall name when grain_j == -1
   double overlap_m = 0, fn_N = 0, ft_N = 0;
-  double x_m = 0, y_m = 0;  // where it acts (between the two grain centres, or at the wall)
+  // The line it acts along: from the centre of grain i's shape (a capsule's core end or centre)
+  // to that of grain j's, or to the wall.
+  double ax_m = 0, ay_m = 0, bx_m = 0, by_m = 0;
 };
 
 class World {

@@ -55,6 +55,7 @@ ColumnScene readColumnScene(TableReader& r) {
   TableReader out = r.table("output");
   u.pictures = out.flag("pictures", u.pictures);
   u.progress = out.flag("progress", u.progress);
+  u.paraview = out.flag("paraview", u.paraview);
   out.rejectUnknownKeys();
 
   if (s.engine.gravity_g0 <= 0)

@@ -40,6 +40,7 @@ struct RunSpec {
   double rest_shape_window_tau = 1.0;
   std::vector<double> snapshot_tau = {0, 0.3, 0.6, 1.5, 3};
   bool pictures = true;
+  bool paraview = false;  // ParaView frames at the snapshot times (observers/paraview_frames.hpp)
   bool progress = true;
 };
 

@@ -1,0 +1,62 @@
+// The collapse loop does physics and stop criteria; everything else watches it. The loop emits
+// events to observers (as MercuryDPM's drivers do): start, a sample every output interval, a
+// frame at each snapshot time, a check every few hundred steps, and the end with the summary.
+// CSV writers, snapshots and pictures, ParaView frames, progress lines, the numerical guard and
+// the in-memory record the tests read are observers (experiments/column/observers/).
+//
+// An observer is called a few hundred times per run, never per contact: one virtual call per
+// event costs nothing against a step.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "engine/world.hpp"
+#include "experiments/column/collapse_summary.hpp"
+#include "experiments/column/column_scene.hpp"
+#include "experiments/column/packing.hpp"
+
+namespace gc {
+
+/// What every observer may read about the run (valid from start() to finish()).
+struct CollapseContext {
+  const ColumnScene& scene;
+  const Packing& packing;
+  const World& world;
+  std::string dir;    // the run's output folder
+  std::string label;  // the run's name in progress lines and titles
+  double h0_m, x0_m;
+  double t_unit_s;     // sqrt(2 h0 / g): tau = t / t_unit (gravity article Eq. 5)
+  double max_time_s;   // max_tau * t_unit
+  double tau() const { return world.time_s() / t_unit_s; }
+};
+
+/// One measurement of the collapse (gravity article and PRE definitions, README "Definitions").
+struct CollapseSample {
+  double t_s = 0, tau = 0;
+  double h_m = 0;                             // top of the grains near the axis
+  double x_front_m = 0, x_right_m = 0, x_left_m = 0;
+  double Ep_star = 0, Ek_star = 0, Eel_star = 0;
+  std::optional<double> I;                    // Eq. 7; undefined before the front moves
+  int contacts = 0;
+  double max_overlap_over_d = 0;
+  int deposit_grains = 0;
+  double Edis_star() const { return 1 - Ep_star - Ek_star - Eel_star; }
+};
+
+class CollapseObserver {
+ public:
+  virtual ~CollapseObserver() = default;
+  virtual void start(const CollapseContext&) {}
+  /// Every output interval (and at t = 0 and at the end).
+  virtual void sample(const CollapseContext&, const CollapseSample&) {}
+  /// At each snapshot time of [run] snapshot_tau, named "tau_0.60"; "final" at the end.
+  virtual void frame(const CollapseContext&, const std::string& /*name*/) {}
+  /// Every checkInterval() steps (0: never).
+  virtual long long checkInterval() const { return 0; }
+  virtual void check(const CollapseContext&) {}
+  /// The run is complete: commit the files.
+  virtual void finish(const CollapseContext&, const CollapseSummary&) {}
+};
+
+}  // namespace gc

@@ -1,0 +1,43 @@
+// The summary of one collapse: its inputs and results, one row of summary.csv.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "engine/time_step.hpp"
+#include "output/csv_writer.hpp"
+
+namespace gc {
+
+struct CollapseSummary {
+  // Inputs.
+  int grains = 0;
+  std::string shape;
+  int spheres = 1;
+  double elongation = 1;  // grain length / d: 1 circle, k for N_k, L / d for a capsule
+  double diameter_m = 0, polydispersity = 0;
+  std::string release;
+  double x0_m = 0, h0_m = 0, a = 0;
+  double mu = 0, e = 0, g_over_g0 = 0, dt_s = 0;
+  std::uint64_t seed = 0;
+  // Results.
+  double h_inf_m = 0, h_inf_over_h0 = 0, h_inf_over_x0 = 0, x_inf_m = 0, x_star = 0;
+  double t_rest_s = 0, tau_rest = 0;
+  bool at_rest = false;
+  std::string end_reason;  // "energy" or "shape" (the rest criterion met, deposit.hpp), or "max_tau"
+  double Ep_star = 0, Ek_star = 0, Edis_star = 0;
+  int deposit_grains = 0;
+  double wall_s = 0;
+  long long steps = 0;
+  double us_per_grain_step = 0;
+  TimeStep time_step;  // how dt was chosen (for the manifest)
+};
+
+/// One row of summary.csv (its columns: schema::summaryColumns()).
+void writeSummaryRow(CsvWriter& w, const CollapseSummary& s);
+
+/// Reads back the first row of a summary.csv written by runCollapse (the fields a study compares);
+/// throws SceneError naming the file on a malformed one.
+CollapseSummary readSummary(const std::string& path);
+
+}  // namespace gc

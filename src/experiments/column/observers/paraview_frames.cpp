@@ -1,0 +1,71 @@
+#include "experiments/column/observers/paraview_frames.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "output/output_schema.hpp"
+
+namespace gc {
+
+VtpData grainPoints(const World& world) {
+  const GrainStore& g = world.grains();
+  VtpData d;
+  VtpArray radius{"radius_m", 1, {}}, half{"half_length_m", 1, {}}, axis{"axis_rad", 1, {}}, grain{"grain", 1, {}},
+      kind{"kind", 1, {}}, velocity{"velocity_m_s", 2, {}}, omega{"omega_rad_s", 1, {}}, speed{"speed_m_s", 1, {}};
+  for (std::size_t s = 0; s < g.shapeCount(); ++s) {
+    const int b = g.shape_body[s];
+    d.x_m.push_back(g.shape_x_m[s]);
+    d.y_m.push_back(g.shape_y_m[s]);
+    radius.values.push_back(g.shape_radius_m[s]);
+    half.values.push_back(g.shape_half_length_m[s]);
+    axis.values.push_back(g.angle_rad[b] + g.shape_axis_rad[s]);
+    grain.values.push_back(b);
+    kind.values.push_back(g.isCapsule(s) ? 2 : g.shape_count[b] > 1 ? 1 : 0);
+    velocity.values.push_back(g.vx_m_s[b]);
+    velocity.values.push_back(g.vy_m_s[b]);
+    omega.values.push_back(g.omega_rad_s[b]);
+    speed.values.push_back(std::hypot(g.vx_m_s[b], g.vy_m_s[b]));
+  }
+  d.point_data = {radius, half, axis, grain, kind, velocity, omega, speed};
+  return d;
+}
+
+VtpData contactLines(const World& world) {
+  VtpData d;
+  VtpArray fn{"fn_N", 1, {}}, ft{"ft_N", 1, {}}, overlap{"overlap_m", 1, {}}, normal{"normal", 2, {}};
+  for (const ContactRecord& r : world.contacts()) {
+    const int first = static_cast<int>(d.x_m.size());
+    d.x_m.push_back(r.ax_m);
+    d.y_m.push_back(r.ay_m);
+    d.x_m.push_back(r.bx_m);
+    d.y_m.push_back(r.by_m);
+    d.line_from.push_back(first);
+    d.line_to.push_back(first + 1);
+    fn.values.push_back(r.fn_N);
+    ft.values.push_back(r.ft_N);
+    overlap.values.push_back(r.overlap_m);
+    const double len = std::hypot(r.bx_m - r.ax_m, r.by_m - r.ay_m);
+    normal.values.push_back(len > 0 ? (r.bx_m - r.ax_m) / len : 0.0);
+    normal.values.push_back(len > 0 ? (r.by_m - r.ay_m) / len : 0.0);
+  }
+  d.line_data = {fn, ft, overlap, normal};
+  return d;
+}
+
+void ParaViewFrames::start(const CollapseContext& c) {
+  std::filesystem::create_directories(c.dir + "/" + schema::kParaViewFolder);
+}
+
+void ParaViewFrames::frame(const CollapseContext& c, const std::string& name) {
+  const std::string dir = c.dir + "/" + schema::kParaViewFolder + "/";
+  writeVtp(dir + "grains_" + name + ".vtp", grainPoints(c.world));
+  writeVtp(dir + "contacts_" + name + ".vtp", contactLines(c.world));
+  entries_.push_back({c.world.time_s(), 0, "grains_" + name + ".vtp"});
+  entries_.push_back({c.world.time_s(), 1, "contacts_" + name + ".vtp"});
+}
+
+void ParaViewFrames::finish(const CollapseContext& c, const CollapseSummary&) {
+  writePvd(c.dir + "/" + schema::kParaViewFolder + "/" + schema::kParaViewCollection, entries_);
+}
+
+}  // namespace gc

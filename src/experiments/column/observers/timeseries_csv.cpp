@@ -1,0 +1,26 @@
+#include "experiments/column/observers/timeseries_csv.hpp"
+
+#include "output/output_schema.hpp"
+
+namespace gc {
+
+void TimeSeriesCsv::start(const CollapseContext& c) {
+  csv_ = std::make_unique<CsvWriter>(c.dir + "/" + schema::kTimeSeriesFile, schema::timeSeriesColumns());
+}
+
+void TimeSeriesCsv::sample(const CollapseContext& c, const CollapseSample& s) {
+  CsvWriter& w = *csv_;
+  w << s.t_s << s.tau << s.h_m << s.h_m / c.h0_m << 1 - s.h_m / c.h0_m << s.x_front_m << (s.x_front_m - c.x0_m) / c.x0_m
+    << s.x_right_m << s.x_left_m << s.Ep_star << s.Ek_star << s.Eel_star << s.Edis_star();
+  if (s.I) {
+    w << *s.I;
+  } else {
+    w.empty();
+  }
+  w << s.contacts << s.max_overlap_over_d << s.deposit_grains;
+  w.endRow();
+}
+
+void TimeSeriesCsv::finish(const CollapseContext&, const CollapseSummary&) { csv_->commit(); }
+
+}  // namespace gc

@@ -1,0 +1,47 @@
+// The output schema: the file names, folder layout and column names that the writers of the
+// experiments and the readers of analysis/ share. A column renamed here is renamed on both sides.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace gc::schema {
+
+// Files of one collapse run (and of every run of a study, under runs/<name>/).
+inline constexpr const char* kSummaryFile = "summary.csv";
+inline constexpr const char* kTimeSeriesFile = "timeseries.csv";
+inline constexpr const char* kPackingFile = "packing.csv";
+inline constexpr const char* kSnapshotsFolder = "snapshots";
+inline constexpr const char* kParaViewFolder = "paraview";
+inline constexpr const char* kParaViewCollection = "collapse.pvd";
+// A study folder: runs/<run>/ (each a collapse run), packings/<column>.csv, summary.csv.
+inline constexpr const char* kRunsFolder = "runs";
+inline constexpr const char* kPackingsFolder = "packings";
+inline constexpr const char* kRunColumn = "run";  // first column of a study's summary.csv
+
+/// summary.csv of a collapse, in order (a contract: users' scripts select them by name).
+inline const std::vector<std::string>& summaryColumns() {
+  static const std::vector<std::string> c = {
+      "N", "shape", "spheres", "elongation", "d_m", "polydispersity", "release", "x0_m", "h0_m", "a", "mu", "e",
+      "g_over_g0", "dt_s", "seed", "h_inf_m", "h_inf_over_h0", "h_inf_over_x0", "x_inf_m", "x_star",
+      "t_rest_s", "tau_rest", "at_rest", "end_reason", "Ep_star_final", "Ek_star_final",
+      "Edis_star_final", "deposit_grains", "steps", "wall_s", "us_per_grain_step"};
+  return c;
+}
+
+/// timeseries.csv of a collapse, one row every output interval.
+inline const std::vector<std::string>& timeSeriesColumns() {
+  static const std::vector<std::string> c = {
+      "t_s", "tau", "h_m_m", "h_star", "dh_star", "x_front_m", "x_star", "x_front_right_m", "x_front_left_m",
+      "Ep_star", "Ek_star", "Eel_star", "Edis_star", "I", "contacts", "max_overlap_over_d", "deposit_grains"};
+  return c;
+}
+
+/// snapshots/grains_*.csv: one row per grain.
+inline const std::vector<std::string>& snapshotColumns() {
+  static const std::vector<std::string> c = {"t_s", "tau", "id", "shape", "x_m", "y_m", "angle_rad",
+                                             "vx_m_s", "vy_m_s", "omega_rad_s", "speed_m_s"};
+  return c;
+}
+
+}  // namespace gc::schema

@@ -1,0 +1,107 @@
+// The collapse loop's observers: the in-memory record matches the CSV written beside it, and the
+// ParaView frames read back as a time series of the grains and contacts of the run.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <regex>
+#include <sstream>
+
+#include "experiments/column/collapse_run.hpp"
+#include "experiments/column/observers/sample_record.hpp"
+#include "experiments/column/preparation.hpp"
+#include "output/csv_reader.hpp"
+#include "support/temp_files.hpp"
+#include "support/test_column.hpp"
+
+namespace gc {
+namespace {
+
+// The values of attribute `name` of every element `tag` in an XML text.
+std::vector<std::string> attributes(const std::string& xml, const std::string& tag, const std::string& name) {
+  std::vector<std::string> out;
+  const std::regex element("<" + tag + "\\b[^>]*\\b" + name + "=\"([^\"]*)\"");
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), element); it != std::sregex_iterator(); ++it)
+    out.push_back((*it)[1]);
+  return out;
+}
+
+// The numbers of the DataArray named `name`.
+std::vector<double> dataArray(const std::string& xml, const std::string& name) {
+  const std::string open = "Name=\"" + name + "\"";
+  const std::size_t at = xml.find(open);
+  if (at == std::string::npos) return {};
+  const std::size_t from = xml.find('>', at) + 1, to = xml.find("</DataArray>", from);
+  std::istringstream in(xml.substr(from, to - from));
+  std::vector<double> v;
+  for (double x; in >> x;) v.push_back(x);
+  return v;
+}
+
+ColumnScene smallRun() {
+  ColumnScene s = test::smallColumnScene(60, 1.0);
+  s.run.max_tau = 3;
+  s.run.snapshot_tau = {0, 1};
+  s.run.paraview = true;
+  return s;
+}
+
+TEST(CollapseObservers, TheRecordInMemoryIsWhatTheCsvHolds) {
+  const std::string dir = test::tempDir();
+  const ColumnScene s = smallRun();
+  SampleRecord record;
+  const CollapseSummary sum = runCollapse(s, prepareColumn(s), dir, "test", {&record});
+  io::CSVReader<3> in(dir + "/timeseries.csv");
+  in.read_header(io::ignore_extra_column, "tau", "h_star", "contacts");
+  double tau, h_star;
+  int contacts;
+  std::size_t i = 0;
+  for (; in.read_row(tau, h_star, contacts); ++i) {
+    ASSERT_LT(i, record.samples.size());
+    EXPECT_NEAR(record.samples[i].tau, tau, 1e-12 * std::max(1.0, tau));
+    EXPECT_NEAR(record.samples[i].h_m / sum.h0_m, h_star, 1e-12);
+    EXPECT_EQ(record.samples[i].contacts, contacts);
+  }
+  EXPECT_EQ(i, record.samples.size());
+  EXPECT_EQ(record.frames, (std::vector<std::string>{"tau_0.00", "tau_1.00", "final"}));
+  EXPECT_EQ(record.summary.steps, sum.steps);
+}
+
+TEST(CollapseObservers, ParaViewFramesReadBackAsATimeSeries) {
+  const std::string dir = test::tempDir();
+  const ColumnScene s = smallRun();
+  SampleRecord record;
+  runCollapse(s, prepareColumn(s), dir, "test", {&record});
+  const std::string pv = dir + "/paraview/";
+  const std::string pvd = test::readFile(pv + "collapse.pvd");
+  const auto files = attributes(pvd, "DataSet", "file");
+  const auto times = attributes(pvd, "DataSet", "timestep");
+  const auto parts = attributes(pvd, "DataSet", "part");
+  ASSERT_EQ(files.size(), 2 * record.frames.size()) << "grains and contacts for every frame";
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    ASSERT_TRUE(std::filesystem::exists(pv + files[k])) << files[k];
+    EXPECT_EQ(parts[k], k % 2 ? "1" : "0");
+    if (k >= 2) EXPECT_GE(std::stod(times[k]), std::stod(times[k - 2])) << "times increase";
+  }
+  // The final grains: one point per shape, with the arrays the header promises.
+  const std::string grains = test::readFile(pv + "grains_final.vtp");
+  ASSERT_EQ(attributes(grains, "Piece", "NumberOfPoints"), std::vector<std::string>{"60"});
+  const std::vector<double> radius = dataArray(grains, "radius_m");
+  ASSERT_EQ(radius.size(), 60u);
+  for (double r : radius) EXPECT_DOUBLE_EQ(r, 0.5 * s.column.diameter_m);
+  EXPECT_EQ(dataArray(grains, "velocity_m_s").size(), 3 * 60u) << "vectors in 3 components";
+  EXPECT_EQ(dataArray(grains, "Points").size(), 3 * 60u);
+  for (const char* a : {"omega_rad_s", "speed_m_s", "kind", "grain", "axis_rad", "half_length_m"})
+    EXPECT_EQ(dataArray(grains, a).size(), 60u) << a;
+  // The final contacts: as many lines as the last sample counted grain contacts, plus the floor's.
+  const std::string contacts = test::readFile(pv + "contacts_final.vtp");
+  const int lines = std::stoi(attributes(contacts, "Piece", "NumberOfLines").at(0));
+  EXPECT_GE(lines, record.samples.back().contacts);
+  const std::vector<double> fn = dataArray(contacts, "fn_N");
+  EXPECT_EQ(fn.size(), static_cast<std::size_t>(lines));
+  double total = 0;
+  for (double f : fn) total += f;
+  EXPECT_GT(total, 0.0) << "a deposit at rest presses on its contacts";
+}
+
+}  // namespace
+}  // namespace gc
