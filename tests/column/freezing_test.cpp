@@ -64,12 +64,20 @@ TEST(Freezing, AFallingGrainWakesWhatItHitsAndTheColumnRefreezes) {
 }
 
 TEST(Freezing, OffByDefault) {
+  // A grain at rest (no gravity) for 3000 steps, beyond the 2000 resting steps that freeze it when
+  // freezing is on: frozen only when asked.
   WorldSettings s;
+  s.gravity_m_s2 = 0;
   EXPECT_FALSE(s.freeze.enabled);
-  World w(s);
-  w.addGrain(circleGrain(1e-3), 0, 0);
-  for (int i = 0; i < 100; ++i) w.step();
-  EXPECT_EQ(w.frozenCount(), 0);
+  World off(s);
+  off.addGrain(circleGrain(1e-3), 0, 0);
+  for (int i = 0; i < 3000; ++i) off.step();
+  EXPECT_EQ(off.frozenCount(), 0);
+  s.freeze.enabled = true;
+  World on(s);
+  on.addGrain(circleGrain(1e-3), 0, 0);
+  for (int i = 0; i < 3000; ++i) on.step();
+  EXPECT_EQ(on.frozenCount(), 1);
 }
 
 }  // namespace

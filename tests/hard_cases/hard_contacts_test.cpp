@@ -143,5 +143,61 @@ TEST(Guard, NaNStopsTheRun) {
   }
 }
 
+// Each cause of the guard on its own, with the grain it names.
+std::string guardMessage(World& w, const GuardLimits& limits, int expected_grain) {
+  try {
+    checkWorld(w, limits);
+  } catch (const InstabilityError& e) {
+    EXPECT_EQ(e.grain(), expected_grain) << e.what();
+    return e.what();
+  }
+  ADD_FAILURE() << "the guard let it pass";
+  return "";
+}
+
+TEST(Guard, AnOverlapBeyondHalfTheRadiusStopsTheRun) {
+  World w(test::settings(test::thesisMaterial(0.5, 0.5), 0.0, 1e-7));
+  w.addGrain(circleGrain(d), 0, 0);
+  w.addGrain(circleGrain(d), 0.7 * d, 0);  // overlap 0.3 d = 0.6 r
+  w.prepare();
+  const std::string what = guardMessage(w, GuardLimits{}, 0);
+  EXPECT_NE(what.find("overlap with grain 1"), std::string::npos) << what;
+}
+
+TEST(Guard, AnOverlapWithAWallBeyondHalfTheRadiusStopsTheRun) {
+  World w(test::settings(test::thesisMaterial(0.5, 0.5), 0.0, 1e-7));
+  w.addWall(floorWall(0.0));
+  w.addGrain(circleGrain(d), 0, 0.5 * d);
+  w.addGrain(circleGrain(d), 3 * d, 0.2 * d);  // 0.3 d into the floor
+  w.prepare();
+  const std::string what = guardMessage(w, GuardLimits{}, 1);
+  EXPECT_NE(what.find("wall 'floor'"), std::string::npos) << what;
+}
+
+TEST(Guard, LeavingTheDomainStopsTheRun) {
+  World w(test::settings(test::thesisMaterial(0.5, 0.5), 0.0, 1e-7));
+  w.addGrain(circleGrain(d), 0, 0);
+  w.addGrain(circleGrain(d), 10 * d, 0);
+  w.prepare();
+  GuardLimits limits;
+  limits.x_max_m = 5 * d;
+  const std::string what = guardMessage(w, limits, 1);
+  EXPECT_NE(what.find("left the domain"), std::string::npos) << what;
+}
+
+TEST(Guard, EnergyRisingAboveTheCeilingStopsTheRunNamingTheFastestGrain) {
+  World w(test::settings(test::thesisMaterial(0.5, 0.5), kG0_m_s2, 1e-7));
+  w.addWall(floorWall(0.0));
+  w.addGrain(circleGrain(d), 0, 2 * d);
+  w.addGrain(circleGrain(d), 3 * d, 2 * d);
+  w.prepare();
+  GuardLimits limits;
+  limits.energy_ceiling_J = energyCeiling(w, 0.01);
+  EXPECT_NO_THROW(checkWorld(w, limits));
+  w.grains().vy_m_s[1] = 1.0;  // energy from nowhere
+  const std::string what = guardMessage(w, limits, 1);
+  EXPECT_NE(what.find("total energy rose"), std::string::npos) << what;
+}
+
 }  // namespace
 }  // namespace gc
