@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "csv_columns.hpp"
+#include "output/output_schema.hpp"
 
 namespace gc::analysis {
 
@@ -28,7 +29,8 @@ std::vector<RunResult> readSummaries(const std::vector<std::string>& files) {
       r.run = row.fields[7];
       r.at_rest = row.fields[8].empty() || num(8) != 0;
       // gravity_study: runs/<run>/timeseries.csv beside the summary; collapse: timeseries.csv.
-      const fs::path ts = r.run.empty() ? dir / "timeseries.csv" : dir / "runs" / r.run / "timeseries.csv";
+      const fs::path ts = r.run.empty() ? dir / schema::kTimeSeriesFile
+                                        : dir / schema::kRunsFolder / r.run / schema::kTimeSeriesFile;
       if (fs::exists(ts)) r.timeseries = ts.string();
       out.push_back(r);
     }

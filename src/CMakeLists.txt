@@ -35,7 +35,7 @@ add_library(gc_experiments
   experiments/study/study.cpp experiments/study/study_grid.cpp
   experiments/accuracy/restitution_probe.cpp experiments/accuracy/energy_drift_probe.cpp
   experiments/shallow_water/shallow_water.cpp experiments/shallow_water/dam_break_solutions.cpp
-  experiments/shallow_water/swe_scene.cpp
+  experiments/shallow_water/swe_scene.cpp experiments/shallow_water/swe_run.cpp
 )
 target_link_libraries(gc_experiments PUBLIC gc_scene gc_output Threads::Threads)
 target_compile_definitions(gc_experiments PRIVATE GC_VERSION="${PROJECT_VERSION}")

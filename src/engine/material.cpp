@@ -18,7 +18,6 @@ PairMaterial combine(const Material& a, const Material& b) {
                        2 * (2 - b.poisson_ratio) * (1 + b.poisson_ratio) / b.youngs_modulus_Pa;
   p.Ystar_Pa = 1.0 / inv_y;
   p.Gstar_Pa = 1.0 / inv_g;
-  p.restitution = b.restitution;
   p.beta = dampingBeta(b.restitution);
   p.friction = b.friction;
   p.rolling_friction = b.rolling_friction;

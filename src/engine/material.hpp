@@ -25,7 +25,6 @@ struct PairMaterial {
   double beta = 0;      // ln e / sqrt(ln^2 e + pi^2), dimensionless, <= 0 (0 for e = 1)
   double friction = 0;
   double rolling_friction = 0;
-  double restitution = 1;
 };
 
 /// Pair constants of two materials. Restitution and friction of a mixed pair are those of `b`

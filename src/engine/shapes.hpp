@@ -1,4 +1,4 @@
-// Grain shapes as rigid sets of circles, and their mass properties.
+// Grain shapes as rigid sets of circles and capsules, and their mass properties.
 //
 // The thesis models grains as spheres confined between two frictionless planes one diameter
 // apart (section 4.3), so a grain moves in the plane but has the mass and moment of inertia of a

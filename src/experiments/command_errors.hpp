@@ -7,7 +7,7 @@
 namespace gc {
 
 /// Exit codes of the executables.
-enum ExitCode { kExitOk = 0, kExitFailed = 1, kExitBadInput = 2, kExitUnstable = 3 };
+enum ExitCode { kExitOk = 0, kExitBadInput = 2, kExitUnstable = 3 };
 
 /// Runs `body`; prints an instability (naming step, time, grain, cause, and that the outputs in
 /// out_dir are incomplete) or any other error to stderr, and returns the exit code.

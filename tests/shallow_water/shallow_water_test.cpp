@@ -9,6 +9,7 @@
 
 #include "experiments/shallow_water/dam_break_solutions.hpp"
 #include "experiments/shallow_water/shallow_water.hpp"
+#include "experiments/shallow_water/swe_run.hpp"
 
 namespace gc::swe {
 namespace {
@@ -26,16 +27,22 @@ void runTo(const Solver& s, State& st, double t) {
 }
 
 TEST(ShallowWater, ALakeAtRestStaysAtRest) {
-  Grid grid;
-  grid.length_m = 1;
-  grid.cells = 200;
-  Solver s({g, 1.0, 0.5, 0.0}, grid);
-  State st = s.column(0.1, 1.0);  // wet everywhere
-  runTo(s, st, 0.5);
-  for (int i = 0; i < s.cells(); ++i) {
-    ASSERT_NEAR(st.h_m[i], 0.1, 1e-15) << "cell " << i;
-    ASSERT_NEAR(st.q_m2_s[i], 0.0, 1e-15) << "cell " << i;
-  }
+  // Through the held-face rule, and through the HLL flux with that rule off (a flat lake then
+  // balances its pressure by the fluxes themselves), frictionless and with friction.
+  for (bool held : {true, false})
+    for (double mu : {0.0, 0.5}) {
+      Grid grid;
+      grid.length_m = 1;
+      grid.cells = 200;
+      grid.friction_held_faces = held;
+      Solver s({g, 1.0, mu, 0.0}, grid);
+      State st = s.column(0.1, 1.0);  // wet everywhere
+      runTo(s, st, 0.5);
+      for (int i = 0; i < s.cells(); ++i) {
+        ASSERT_NEAR(st.h_m[i], 0.1, 1e-15) << "cell " << i << ", held faces " << held << ", mu " << mu;
+        ASSERT_NEAR(st.q_m2_s[i], 0.0, 1e-15) << "cell " << i << ", held faces " << held << ", mu " << mu;
+      }
+    }
 }
 
 TEST(ShallowWater, APileGentlerThanTheFrictionAngleStaysAtRest) {
@@ -69,7 +76,7 @@ TEST(ShallowWater, AFiniteColumnConservesMassAndComesToRestAtTheFrictionAngle) {
     if (s.maxSpeed(st) == 0 && st.t_s > 0.01) break;
   }
   EXPECT_EQ(s.maxSpeed(st), 0.0) << "the flow stops in finite time";
-  EXPECT_NEAR(s.volume(st) / v0, 1.0, 1e-13) << "mass to round-off";
+  EXPECT_NEAR(s.volume(st) / v0, 1.0, 1e-14) << "mass to round-off (README: 1e-15)";
   const double front = s.front(st, 1e-3 * h0);
   EXPECT_GT(front, x0);
   EXPECT_LT(front, grid.length_m * 0.9) << "stayed inside the domain";
@@ -96,11 +103,12 @@ TEST(ShallowWater, FrictionlessDamBreakConvergesToRitter) {
     if (previous > 0) order = std::log2(previous / e);
     previous = e;
     std::printf("Ritter, %d cells: relative L1 error of h %.3e, observed order %.2f\n", cells, e, order);
-    EXPECT_LT(e, 0.02) << cells << " cells";
+    // README: relative L1 errors 1.01e-2, 5.0e-3, 2.5e-3 at 200, 400, 800 cells.
+    EXPECT_LT(e, 2.6e-3 * 800 / cells) << cells << " cells";
   }
   // The kinks at the ends of the fan and the dry front limit the L1 order to 1 (MUSCL gives 2 only
   // where the solution is smooth).
-  EXPECT_GT(order, 0.9) << "observed order of the L1 error";
+  EXPECT_NEAR(order, 1.0, 0.1) << "observed order of the L1 error (README: 1.0)";
 }
 
 double mangeneyCase(double x, double t) {
@@ -125,9 +133,10 @@ TEST(ShallowWater, DamBreakWithCoulombFrictionConvergesToMangeney) {
     if (previous > 0) order = std::log2(previous / e);
     previous = e;
     std::printf("Mangeney, %d cells: relative L1 error of h %.3e, observed order %.2f\n", cells, e, order);
-    EXPECT_LT(e, 0.02) << cells << " cells";
+    // README: 5.8e-3, 2.8e-3, 1.4e-3 at 300, 600, 1200 cells.
+    EXPECT_LT(e, 1.5e-3 * 1200 / cells) << cells << " cells";
   }
-  EXPECT_GT(order, 0.9);
+  EXPECT_NEAR(order, 1.0, 0.1) << "observed order (README: 1.0)";
 }
 
 TEST(ShallowWater, MangeneySolutionSatisfiesTheEquationsWhereTheThesisSolutionDoesNot) {
@@ -166,6 +175,21 @@ TEST(ShallowWater, MangeneySolutionSatisfiesTheEquationsWhereTheThesisSolutionDo
     return v;
   };
   EXPECT_GT(volume(0.1) / volume(0.05), 1.5);
+}
+
+TEST(SweRun, AFlowThatLeavesTheDomainIsAnErrorNotAResult) {
+  // 30 degrees with mu = 0.5 (tan 30 = 0.577 > mu): nothing stops it; before, this reported
+  // at_rest = 1, x* = -1, h_inf/h0 = 0 and a volume error of -1.
+  RunOptions o;
+  o.max_time_s = 5;
+  try {
+    runColumn({g, 1.0, 0.5, 30.0 * M_PI / 180}, 0.05, 0.05, o, "", false);
+    FAIL() << "accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("left the domain"), std::string::npos) << e.what();
+  }
+  // The same column on the floor stops inside.
+  EXPECT_TRUE(runColumn({g, 1.0, 0.5, 0.0}, 0.05, 0.05, o, "", false).stopped);
 }
 
 }  // namespace

@@ -74,7 +74,7 @@ void Solver::rates(const State& s, std::vector<double>& dh, std::vector<double>&
     const int l = f + 1, r = f + 2;  // cells left and right of face f (with ghosts)
     // A face between two cells at rest whose pressure difference friction can hold carries no
     // mass: HLL's numerical diffusion would otherwise spread a pile that friction keeps still.
-    if (u[l] == 0 && u[r] == 0 && h[l] > h_dry_ && h[r] > h_dry_ &&
+    if (grid_.friction_held_faces && u[l] == 0 && u[r] == 0 && h[l] > h_dry_ && h[r] > h_dry_ &&
         std::fabs(gs - gc * (h[r] - h[l]) / dx_) <= hold) {
       flux_h[f] = 0;
       flux_q[f] = 0.25 * gc * (h[l] * h[l] + h[r] * h[r]);

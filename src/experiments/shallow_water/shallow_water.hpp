@@ -34,6 +34,9 @@ struct Grid {
   int order = 2;        // 1: first order (piecewise constant), 2: MUSCL-minmod
   bool wall_at_zero = true;  // reflecting wall at x = 0 (the back wall); else open (outflow)
   double dry_depth_m = 1e-12;  // below this a cell is dry (no velocity)
+  // Faces between cells at rest that friction can hold carry no mass (see above); false sends
+  // every face through the HLL flux (for testing the flux itself).
+  bool friction_held_faces = true;
 };
 
 /// The state: cell averages of h and q = h u.

@@ -1,4 +1,5 @@
 #include "experiments/study/study.hpp"
+#include "output/output_schema.hpp"
 
 
 #include <atomic>
@@ -93,7 +94,7 @@ StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<
   // 2. Collapses.
   std::vector<int> todo;
   for (int i = 0; i < static_cast<int>(runs.size()); ++i) {
-    if (fs::exists(out_dir + "/runs/" + runs[i].name + "/summary.csv")) {
+    if (fs::exists(out_dir + std::string("/") + schema::kRunsFolder + "/" + runs[i].name + std::string("/") + schema::kSummaryFile)) {
       ++report.skipped;
     } else {
       todo.push_back(i);
@@ -109,7 +110,7 @@ StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<
         ColumnScene scene = r.scene;
         scene.run.progress = false;
         const Packing packing = loadPacking(r.packing_path, scene.column);
-        const std::string dir = out_dir + "/runs/" + r.name;
+        const std::string dir = out_dir + std::string("/") + schema::kRunsFolder + "/" + r.name;
         prepareOutputDirectory(dir);
         const CollapseSummary s = runCollapse(scene, packing, dir, r.name);
         const int n = ++done;
@@ -133,14 +134,14 @@ StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<
   // Each run's summary is a header and one row: the header once, with a "run" column in front.
   std::string table;
   for (const StudyRun& r : runs) {
-    std::ifstream in(out_dir + "/runs/" + r.name + "/summary.csv");
+    std::ifstream in(out_dir + std::string("/") + schema::kRunsFolder + "/" + r.name + std::string("/") + schema::kSummaryFile);
     std::string line;
     for (bool header = true; std::getline(in, line); header = false) {
       if (header && table.empty()) table = "run," + line + "\n";
       if (!header) table += r.name + "," + line + "\n";
     }
   }
-  report.summary_csv = out_dir + "/summary.csv";
+  report.summary_csv = out_dir + std::string("/") + schema::kSummaryFile;
   writeFileAtomically(report.summary_csv, table);
   return report;
 }

@@ -1,4 +1,5 @@
 #include "experiments/study/study_grid.hpp"
+#include "output/output_schema.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -34,7 +35,7 @@ StudyPlan gravityStudyPlan(const ColumnScene& base, const std::vector<double>& a
     c.name = gridLabel("a", a);
     c.scene = base;
     c.scene.column.aspect_ratio = a;
-    c.packing_path = out_dir + "/packings/" + c.name + ".csv";
+    c.packing_path = out_dir + std::string("/") + schema::kPackingsFolder + "/" + c.name + ".csv";
     plan.columns.push_back(c);
     for (double mu : friction)
       for (double g : gravity_g0) {
@@ -68,7 +69,7 @@ StudyPlan shapeStudyPlan(const ColumnScene& base, const std::vector<GrainKind>& 
       ColumnSpec box = c.scene.column;
       box.grain = kind.gluedOfSameLength();
       c.scene.column.half_width_m = columnHalfWidth(box);
-      c.packing_path = out_dir + "/packings/" + c.name + ".csv";
+      c.packing_path = out_dir + std::string("/") + schema::kPackingsFolder + "/" + c.name + ".csv";
       plan.columns.push_back(c);
       plan.runs.push_back({c.name, c.scene, c.packing_path});
     }
