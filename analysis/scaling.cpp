@@ -5,6 +5,7 @@
 // DIR/linear_laws.csv (beta and lambda against mu), DIR/comparison.csv (our fits beside the
 // published values of data/reference/), DIR/timeseries_summary.csv and PNG plots, and prints a
 // short report.
+#include "output/command_line.hpp"
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -73,7 +74,7 @@ int main(int argc, char** argv) {
   app.add_option("--reference", reference_dir, "folder of the published values")->check(CLI::ExistingDirectory);
   app.add_option("--free-fall-tolerance", tolerance, "|dh* - tau^2| allowed in the free-fall phase");
   app.add_flag("!--no-pictures", pictures, "CSV tables only");
-  CLI11_PARSE(app, argc, argv);
+  GC_PARSE(app, argc, argv);
 
   try {
     std::filesystem::create_directories(out_dir);

@@ -13,7 +13,7 @@ void plotScaling(const std::string& png, const std::string& points_csv, const st
   std::ostringstream s;
   s << "set datafile separator ','\nset datafile columnheaders\nset logscale xy\nset grid\n"
     << "set xlabel 'a = h0 / x0'\nset ylabel '" << ylabel << "'\nset key left top\n"
-    << "plot '" << points_csv << "' using (column('a')):(column('" << quantity
+    << "plot " << gnuplotString(points_csv) << " using (column('a')):(column('" << quantity
     << "')):(column('mu')) with points pt 7 ps 1.2 lc palette title 'runs (colour: mu)'";
   if (lambda > 0) {
     char fit[160];
@@ -43,8 +43,8 @@ void plotTimeSeries(const std::string& png, const std::vector<RunResult>& runs,
     const std::string name = r->run.empty() ? r->source : r->run;
     int dash = 1;
     for (const std::string& c : columns) {
-      s << (first ? "" : ", ") << "'" << r->timeseries << "' using (column('tau')):(column('" << c
-        << "')) with lines lw 2 lc " << colour << " dt " << dash++ << " title '" << name << " " << c << "'";
+      s << (first ? "" : ", ") << gnuplotString(r->timeseries) << " using (column('tau')):(column('" << c
+        << "')) with lines lw 2 lc " << colour << " dt " << dash++ << " title " << gnuplotString(name + " " + c);
       first = false;
     }
     ++colour;
@@ -58,7 +58,7 @@ void plotHeightAgainstGravity(const std::string& png, const std::string& points_
   std::ostringstream s;
   s << "set datafile separator ','\nset datafile columnheaders\nset logscale x\nset grid\n"
     << "set xlabel 'g / g0'\nset ylabel 'h∞ / h0'\n"
-    << "plot '" << points_csv << "' using (column('g_over_g0')):(column('h_inf_over_h0')):(column('a')) "
+    << "plot " << gnuplotString(points_csv) << " using (column('g_over_g0')):(column('h_inf_over_h0')):(column('a')) "
     << "with points pt 7 ps 1.2 lc palette title 'runs (colour: a)'\n";
   runGnuplot(png, s.str());
 }

@@ -2,6 +2,7 @@
 // column. Reads the DEM run's timeseries.csv, summary.csv and snapshots/grains_final.csv, and the
 // swe run's front.csv and profiles.csv; writes front_comparison.png (x* and h* against tau),
 // profile_comparison.png (the final deposits) and the profiles as CSV.
+#include "output/command_line.hpp"
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -22,7 +23,7 @@ int main(int argc, char** argv) {
   app.add_option("--dem", dem, "a collapse output folder")->required()->check(CLI::ExistingDirectory);
   app.add_option("--swe", swe, "a swe output folder")->required()->check(CLI::ExistingDirectory);
   app.add_option("--out", out, "output folder")->required();
-  CLI11_PARSE(app, argc, argv);
+  GC_PARSE(app, argc, argv);
   try {
     std::filesystem::create_directories(out);
     // The DEM deposit's top profile, folded about the axis (both walls: symmetric) in bins of d.
@@ -64,18 +65,18 @@ int main(int argc, char** argv) {
     std::ostringstream f;
     f << "set datafile separator ','\nset datafile columnheaders\nset grid\nset multiplot layout 1,2\n"
       << "set xlabel 'τ = t / √(2 h0 / g)'\nset ylabel 'x*'\nset key left top\n"
-      << "plot '" << dem << "/timeseries.csv' using (column('tau')):(column('x_star')) with lines lw 2 title 'DEM', '"
-      << swe << "/front.csv' using (column('tau')):(column('x_star')) with lines lw 2 title 'shallow water'\n"
+      << "plot " << gc::gnuplotString(dem + "/timeseries.csv") << " using (column('tau')):(column('x_star')) with lines lw 2 title 'DEM', "
+      << gc::gnuplotString(swe + "/front.csv") << " using (column('tau')):(column('x_star')) with lines lw 2 title 'shallow water'\n"
       << "set ylabel 'h*'\nset key right top\n"
-      << "plot '" << dem << "/timeseries.csv' using (column('tau')):(column('h_star')) with lines lw 2 title 'DEM', '"
-      << swe << "/front.csv' using (column('tau')):(column('h_star')) with lines lw 2 title 'shallow water'\n"
+      << "plot " << gc::gnuplotString(dem + "/timeseries.csv") << " using (column('tau')):(column('h_star')) with lines lw 2 title 'DEM', "
+      << gc::gnuplotString(swe + "/front.csv") << " using (column('tau')):(column('h_star')) with lines lw 2 title 'shallow water'\n"
       << "unset multiplot\n";
     gc::runGnuplot(out + "/front_comparison.png", f.str());
     std::ostringstream p;
     p << "set datafile separator ','\nset datafile columnheaders\nset grid\nset xlabel 'x (m)'\n"
       << "set ylabel 'h (m)'\nset xrange [0:" << 1.1 * std::max(dem_front, swe_front) << "]\n"
-      << "plot '" << out << "/dem_final_profile.csv' using 1:2 with steps lw 2 title 'DEM deposit (top)', '" << out
-      << "/swe_final_profile.csv' using 1:2 with lines lw 2 title 'shallow water, at rest'\n";
+      << "plot " << gc::gnuplotString(out + "/dem_final_profile.csv") << " using 1:2 with steps lw 2 title 'DEM deposit (top)', "
+      << gc::gnuplotString(out + "/swe_final_profile.csv") << " using 1:2 with lines lw 2 title 'shallow water, at rest'\n";
     gc::runGnuplot(out + "/profile_comparison.png", p.str());
     std::printf("wrote %s/front_comparison.png, profile_comparison.png and the profiles as CSV\n", out.c_str());
   } catch (const std::exception& e) {

@@ -7,6 +7,7 @@
 // scatter is the error budget that matters. For each: wall time, steps, h_inf/h0, x*, final Ep*,
 // their errors against the reference, and for each dt the restitution error of a binary collision
 // and the energy drift of an elastic box. Writes DIR/accuracy_cost.csv and DIR/pareto.png.
+#include "output/command_line.hpp"
 #include "study_command_line.hpp"
 #include "output/output_schema.hpp"
 
@@ -39,7 +40,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Error against wall time of the collapse for time steps, contact laws and shapes."};
   gc::StudyCommandLine cmd;
   cmd.addTo(app, "the reference column's collapse scene", "");
-  CLI11_PARSE(app, argc, argv);
+  GC_PARSE(app, argc, argv);
   const std::string& scene_file = cmd.scene_file;
   const std::string& out_dir = cmd.out_dir;
   const int threads = cmd.resolvedThreads();
@@ -189,7 +190,7 @@ int main(int argc, char** argv) {
     std::ostringstream gp;
     gp << "set datafile separator ','\nset datafile columnheaders\nset logscale xy\nset grid\n"
        << "set xlabel 'wall time (s)'\nset ylabel '|h∞/h0 - reference|'\nset key outside right\n"
-       << "plot '" << out_dir << "/accuracy_cost.csv' using (column('wall_s')):(column('err_h_inf_over_h0') > 0 ? "
+       << "plot " << gc::gnuplotString(out_dir + "/accuracy_cost.csv") << " using (column('wall_s')):(column('err_h_inf_over_h0') > 0 ? "
        << "column('err_h_inf_over_h0') : 1/0):(stringcolumn('variant')) with labels point pt 7 offset 1,0.5 "
        << "left notitle, " << sd_h << " with lines dt 2 lw 2 title 'seed scatter (sd)'\n";
     gc::runGnuplot(out_dir + "/pareto.png", gp.str());

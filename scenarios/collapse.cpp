@@ -1,9 +1,11 @@
 // collapse SCENE --out DIR: one column collapse. Prepares (or loads) the packing, releases it,
 // measures it until the main deposit is at rest, and writes DIR/summary.csv, DIR/timeseries.csv,
 // DIR/packing.csv, DIR/snapshots/, pictures and DIR/manifest.txt.
+#include "output/command_line.hpp"
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <filesystem>
 
 #include "experiments/column/collapse_run.hpp"
 #include "experiments/column/preparation.hpp"
@@ -22,24 +24,37 @@ int main(int argc, char** argv) {
                                             "(overrides [column] packing_file)");
   app.add_flag("--quiet", quiet, "no progress lines");
   app.add_flag("--no-pictures", no_pictures, "write CSV files only");
-  CLI11_PARSE(app, argc, argv);
+  GC_PARSE(app, argc, argv);
 
   return gc::runReportingErrors(out_dir, [&]() {
     gc::ColumnScene scene = gc::loadColumnScene(scene_file);
     if (!packing_file.empty()) scene.column.packing_file = packing_file;
     if (quiet) scene.run.progress = false;
     if (no_pictures) scene.run.pictures = false;
-    gc::prepareOutputDirectory(out_dir);
-
     gc::Packing packing;
     if (!scene.column.packing_file.empty()) {
       packing = gc::loadPacking(scene.column.packing_file, scene.column);
       std::printf("loaded %zu grains from %s\n", packing.grains.size(), scene.column.packing_file.c_str());
-    } else {
-      gc::PreparationReport prep;
-      packing = gc::prepareColumn(scene, &prep);
-      std::printf("prepared %zu grains: settled after %.3f s simulated (%lld steps, dt = %.3g s) in %.1f s\n",
-                  packing.grains.size(), prep.settle_time_s, prep.steps, prep.dt_s, prep.wall_s);
+    }
+    const bool created = gc::prepareRunDirectory(out_dir);
+    // Marks the folder as this tool's run from the start, so that a rerun may clear it; the
+    // complete manifest replaces it at the end.
+    gc::writeManifest(out_dir, scene_file, scene.engine.seed, gc::TimeStep{}, "status = incomplete (the run did not finish)");
+    try {
+      if (scene.column.packing_file.empty()) {
+        gc::PreparationReport prep;
+        packing = gc::prepareColumn(scene, &prep);
+        std::printf("prepared %zu grains: settled after %.3f s simulated (%lld steps, dt = %.3g s) in %.1f s\n",
+                    packing.grains.size(), prep.settle_time_s, prep.steps, prep.dt_s, prep.wall_s);
+      }
+    } catch (...) {
+      if (created) {
+        // A folder this run made and only its unfinished manifest holds: nothing to keep.
+        std::error_code ec;
+        std::filesystem::remove(out_dir + "/manifest.txt", ec);
+        gc::removeIfEmpty(out_dir);
+      }
+      throw;
     }
     gc::savePacking(packing, out_dir + "/packing.csv");
     std::printf("column: x0 = %.5g m, h0 = %.5g m, a = %.3f\n", packing.half_width_m, packing.height_m(),

@@ -1,5 +1,6 @@
 // dem SCENE --out DIR: runs any scene of listed grains (collision set-ups, boxes, ...) and writes
 // DIR/grains.csv and DIR/contacts.csv at the scene's output interval.
+#include "output/command_line.hpp"
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -12,6 +13,7 @@
 #include "output/csv_writer.hpp"
 #include "output/progress.hpp"
 #include "scene/engine_scene.hpp"
+#include "scene/table_reader.hpp"
 #include "experiments/run_directory.hpp"
 
 namespace {
@@ -38,15 +40,17 @@ int main(int argc, char** argv) {
   app.add_option("scene", scene_file, "scene file (TOML, SI units)")->required()->check(CLI::ExistingFile);
   app.add_option("--out", out_dir, "output folder (created if needed)")->required();
   app.add_flag("--quiet", quiet, "no progress lines");
-  CLI11_PARSE(app, argc, argv);
+  GC_PARSE(app, argc, argv);
 
   return gc::runReportingErrors(out_dir, [&]() {
     const gc::EngineScene scene = gc::loadEngineScene(scene_file);
     double dmin = 1e300;
     for (const auto& g : scene.grains) dmin = std::min(dmin, g.diameter_m);
     const gc::TimeStep dt = gc::sceneTimeStep(scene, dmin, gc::estimatedImpactSpeed(scene));
-    gc::prepareOutputDirectory(out_dir);
     gc::World world = gc::buildWorld(scene, dt.dt_s);
+    world.prepare();
+    gc::refuseImpossibleStart(world, scene);
+    gc::prepareOutputDirectory(out_dir);
     std::printf("%s: %zu grains, %s\n%s\n", scene_file.c_str(), scene.grains.size(),
                 gc::describe(scene.world.contact).c_str(), dt.describe().c_str());
 
@@ -57,7 +61,12 @@ int main(int argc, char** argv) {
                            {"t_s", "i", "j", "wall", "overlap_m", "fn_N", "ft_N"});
     gc::GuardLimits limits;
     limits.dt_bound_s = dt.bound_s;
-    const long long total = static_cast<long long>(std::ceil(scene.duration_s / dt.dt_s - 1e-9));
+    long long total = 0;
+    try {
+      total = gc::checkedStepCount(scene.duration_s, dt.dt_s, scene_file + ": [simulation] duration_s and dt_s");
+    } catch (const std::invalid_argument& e) {
+      throw gc::SceneError(e.what());
+    }
     const long long every = std::max(1LL, std::llround(scene.output_interval_s / dt.dt_s));
     gc::Progress progress("dem", 5.0, !quiet);
     world.prepare();

@@ -6,6 +6,7 @@
 //
 // The grid is the [study] table of the scene; without one it is the thesis's Table 4.1, and with
 // --quick a small grid for a first look.
+#include "output/command_line.hpp"
 #include "study_command_line.hpp"
 
 #include <cstdio>
@@ -31,7 +32,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Collapses prepared columns at every friction and gravity of a grid, in parallel."};
   gc::StudyCommandLine cmd;
   cmd.addTo(app, "collapse scene with an optional [study] table", "a small grid (3 columns x 2 mu x 3 g) instead of Table 4.1");
-  CLI11_PARSE(app, argc, argv);
+  GC_PARSE(app, argc, argv);
   const std::string& scene_file = cmd.scene_file;
   const std::string& out_dir = cmd.out_dir;
   const bool quick = cmd.quick;
@@ -41,8 +42,7 @@ int main(int argc, char** argv) {
     gc::TableReader r = gc::TableReader::open(scene_file);
     const gc::ColumnScene base = gc::readColumnScene(r);
     gc::TableReader study = r.table("study");
-    const gc::Range positive = gc::Range::positive();
-    const auto aspect = study.numbers("aspect_ratios", quick ? kQuickAspectRatios : kThesisAspectRatios, positive);
+    const auto aspect = study.numbers("aspect_ratios", quick ? kQuickAspectRatios : kThesisAspectRatios, gc::Range::closed(0.01, 1000));
     const auto friction = study.numbers("friction", quick ? kQuickFriction : kThesisFriction, gc::Range::nonNegative());
     const auto gravity = study.numbers("gravity_g0", quick ? kQuickGravity : kThesisGravity, {0, 1000, true, false});
     study.rejectUnknownKeys();

@@ -6,6 +6,7 @@
 // N_k grains and capsules of the same elongation are poured into the same box: the same N and
 // the same x0 (the x0 that N_k grains need for the target a), so that they compare directly;
 // capsules, of larger area, then stand taller, and each run reports the a it measured.
+#include "output/command_line.hpp"
 #include "study_command_line.hpp"
 
 #include <cstdio>
@@ -29,7 +30,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Collapses columns of circles, glued spheres N_k and capsules over a range of a, in parallel."};
   gc::StudyCommandLine cmd;
   cmd.addTo(app, "collapse scene with an optional [study] table", "a small grid (N1, N3, capsule3 at a = 0.6, 2, 6)");
-  CLI11_PARSE(app, argc, argv);
+  GC_PARSE(app, argc, argv);
   const std::string& scene_file = cmd.scene_file;
   const std::string& out_dir = cmd.out_dir;
   const bool quick = cmd.quick;
@@ -39,7 +40,7 @@ int main(int argc, char** argv) {
     gc::TableReader r = gc::TableReader::open(scene_file);
     const gc::ColumnScene base = gc::readColumnScene(r);
     gc::TableReader study = r.table("study");
-    const auto aspect = study.numbers("aspect_ratios", quick ? kQuickAspectRatios : kAspectRatios, gc::Range::positive());
+    const auto aspect = study.numbers("aspect_ratios", quick ? kQuickAspectRatios : kAspectRatios, gc::Range::closed(0.01, 1000));
     std::vector<std::string> shapes = quick ? kQuickShapes : kShapes;
     if (study.has("shapes")) {
       shapes.clear();

@@ -20,7 +20,7 @@ struct StudyCommandLine {
         ->required()
         ->check(CLI::ExistingFile);
     app.add_option("--out", out_dir, "study folder (created if needed; finished runs are kept)")->required();
-    app.add_option("--threads", threads, "collapses at once (default: one per core)");
+    app.add_option("--threads", threads, "collapses at once, 1 ... 64 (default: one per core)")->check(CLI::Range(1, 64));
     if (!quick_help.empty()) app.add_flag("--quick", quick, quick_help);
   }
 

@@ -4,6 +4,7 @@
 // and the top at every output) and DIR/summary.csv: one row for the scene's column and one per
 // value of [swe] aspect_ratios (columns of the same area, as a DEM study at fixed N), with the
 // column names of collapse's summary.csv so that `scaling` fits the model beside the DEM.
+#include "output/command_line.hpp"
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -22,7 +23,7 @@ int main(int argc, char** argv) {
   std::string scene_file, out_dir;
   app.add_option("scene", scene_file, "scene file with a [swe] table (SI units)")->required()->check(CLI::ExistingFile);
   app.add_option("--out", out_dir, "output folder")->required();
-  CLI11_PARSE(app, argc, argv);
+  GC_PARSE(app, argc, argv);
 
   return gc::runReportingErrors(out_dir, [&]() {
     const gc::swe::SweScene scene = gc::swe::loadSweScene(scene_file);

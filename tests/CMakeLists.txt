@@ -11,11 +11,14 @@ file(GLOB GC_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/shallow_water/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/elongated/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/hard_cases/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/hard_cases/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/hostile/*.cpp)
 add_executable(gc_tests ${GC_TEST_SOURCES})
 target_include_directories(gc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gc_tests PRIVATE gc_experiments gc_analysis GTest::gtest_main)
-target_compile_definitions(gc_tests PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(gc_tests PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GC_BINARY_DIR="${PROJECT_BINARY_DIR}")
+# The executables the hostile-input tests run.
+add_dependencies(gc_tests collapse dem swe gravity_study shape_study scaling swe_vs_dem)
 gtest_discover_tests(gc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # Google Benchmark programs (not tests: run by hand, figures quoted in README.md).

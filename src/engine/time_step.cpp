@@ -73,6 +73,17 @@ TimeStep chooseTimeStep(const TimeStepRequest& r) {
   return t;
 }
 
+long long checkedStepCount(double time_s, double dt_s, const std::string& what) {
+  const double steps = std::ceil(time_s / dt_s - 1e-9);
+  if (!(steps <= kMaxSteps) || !(steps >= 0)) {
+    std::ostringstream s;
+    s << what << " (" << time_s << " s at dt = " << dt_s << " s) asks for " << steps << " steps, beyond the " << kMaxSteps
+      << " a run may take";
+    throw std::invalid_argument(s.str());
+  }
+  return static_cast<long long>(steps);
+}
+
 std::string TimeStep::describe() const {
   std::ostringstream s;
   s << "dt = " << dt_s << " s (contact time " << contact_time_s << " s = " << contact_time_s / dt_s

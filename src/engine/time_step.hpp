@@ -44,6 +44,14 @@ struct TimeStep {
 /// binary collision passes several percent (see accuracy_cost) and the integration drifts.
 inline constexpr double kMinStepsPerContact = 5.0;
 
+/// The most steps one run may take: 1e10 steps of a 1000-grain column take about 8 days here; a
+/// count beyond it is a mistaken input (dt_s = 1e-30, max_tau = 1e16, gravity_g0 = 1e-300).
+inline constexpr double kMaxSteps = 1e10;
+
+/// ceil(time / dt) when it is finite and at most kMaxSteps; else std::invalid_argument naming
+/// `what` (the keys that set the time) and the count.
+long long checkedStepCount(double time_s, double dt_s, const std::string& what);
+
 /// Throws std::invalid_argument (naming the bound) when a requested dt exceeds it without force_dt.
 TimeStep chooseTimeStep(const TimeStepRequest& r);
 

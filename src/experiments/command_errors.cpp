@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <new>
 
 #include "engine/guard.hpp"
 
@@ -14,6 +15,10 @@ int runReportingErrors(const std::string& out_dir, const std::function<void()>& 
     std::fprintf(stderr, "error: %s\nThe outputs in %s are left as .part files: incomplete.\n", e.what(),
                  out_dir.c_str());
     return kExitUnstable;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "error: out of memory (the scene needs more memory than this machine gives it; "
+                         "fewer grains, or see README \"Limits\")\n");
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitBadInput;

@@ -66,10 +66,12 @@ void CsvWriter::endRow() {
 
 void CsvWriter::commit() {
   if (!file_) return;
-  const bool ok = std::fflush(file_) == 0 && !std::ferror(file_);
-  std::fclose(file_);
+  bool ok = std::fflush(file_) == 0 && !std::ferror(file_);
+  int error = ok ? 0 : errno;
+  if (std::fclose(file_) != 0 && ok) ok = false, error = errno;
   file_ = nullptr;
-  if (!ok) throw std::runtime_error("writing " + path_ + ".part failed");
+  // The reason, e.g. "No space left on device".
+  if (!ok) throw std::runtime_error("writing " + path_ + ".part failed: " + std::strerror(error ? error : EIO));
   std::filesystem::rename(path_ + ".part", path_);
 }
 
@@ -77,8 +79,10 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
   const std::string part = path + ".part";
   std::FILE* f = std::fopen(part.c_str(), "w");
   if (!f) throw std::runtime_error("cannot write " + part + ": " + std::strerror(errno));
-  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  if (std::fclose(f) != 0 || !ok) throw std::runtime_error("writing " + part + " failed");
+  bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0;
+  int error = ok ? 0 : errno;
+  if (std::fclose(f) != 0 && ok) ok = false, error = errno;
+  if (!ok) throw std::runtime_error("writing " + part + " failed: " + std::strerror(error ? error : EIO));
   std::filesystem::rename(part, path);
 }
 

@@ -20,7 +20,13 @@ bool plotGrains(const std::string& png_path, const std::vector<CircleSample>& ci
 bool plotHeightAndRunout(const std::string& png_path, const std::string& timeseries_csv,
                          const std::string& title);
 
-/// Runs `script` with gnuplot, writing to png_path via a .part file. Returns false on failure.
+/// `text` as a gnuplot single-quoted string: a quote is doubled, so that no path, title or run name
+/// can end the string and inject commands (gnuplot's system() runs a shell). Throws
+/// std::invalid_argument for line breaks, which a gnuplot string cannot hold.
+std::string gnuplotString(const std::string& text);
+
+/// Runs `script` with gnuplot, writing to png_path via a .part file. gnuplot is started with an
+/// argument vector (posix_spawnp), never through a shell. Returns false (after a warning) on failure.
 bool runGnuplot(const std::string& png_path, const std::string& script);
 
 }  // namespace gc

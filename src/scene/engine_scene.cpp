@@ -12,8 +12,9 @@ namespace {
 
 Material readMaterial(TableReader t, const Material& base) {
   Material m;
-  m.density_kg_m3 = t.number("density_kg_m3", base.density_kg_m3, Range::positive());
-  m.youngs_modulus_Pa = t.number("youngs_modulus_Pa", base.youngs_modulus_Pa, Range::positive());
+  // Physical bounds, wide: densest element 22,600 kg/m^3, stiffest material (diamond) 1.2e12 Pa.
+  m.density_kg_m3 = t.number("density_kg_m3", base.density_kg_m3, {0, 1e5, true, false});
+  m.youngs_modulus_Pa = t.number("youngs_modulus_Pa", base.youngs_modulus_Pa, {0, 1e13, true, false});
   m.poisson_ratio = t.number("poisson_ratio", base.poisson_ratio, Range::closed(0, 0.5));
   m.restitution = t.number("restitution", base.restitution, {0, 1, true, false});
   m.friction = t.number("friction", base.friction, Range::nonNegative());
@@ -51,6 +52,7 @@ EngineScene readEngineScene(TableReader& r) {
   s.impact_speed_m_s = sim.number("impact_speed_m_s", 0, Range::nonNegative());
   s.gravity_g0 = sim.number("gravity_g0", 1.0, Range::closed(0, 1000));
   s.seed = static_cast<std::uint64_t>(sim.integer("seed", 1, 0, (1LL << 62)));
+  s.allow_initial_overlap = sim.flag("allow_initial_overlap", false);
   FreezeSettings& fz = s.world.freeze;
   fz.enabled = sim.flag("freeze_resting", false);
   fz.speed_m_s = sim.number("freeze_speed_m_s", fz.speed_m_s, Range::positive());
@@ -97,7 +99,7 @@ EngineScene readEngineScene(TableReader& r) {
   for (TableReader& g : r.tables("grain")) {
     GrainSpec spec;
     spec.kind = readGrainKind(g);
-    spec.diameter_m = g.number("diameter_m", 0.9e-3, Range::positive());
+    spec.diameter_m = g.number("diameter_m", 0.9e-3, {0, 1, true, false});
     spec.x_m = g.number("x_m", 0, anywhere);
     spec.y_m = g.number("y_m", 0, anywhere);
     spec.angle_rad = g.number("angle_rad", 0, anywhere);
@@ -154,6 +156,19 @@ TimeStep sceneTimeStep(const EngineScene& s, double smallest_diameter_m, double 
     return chooseTimeStep(q);
   } catch (const std::invalid_argument& e) {
     throw SceneError(s.file + ": [simulation] " + e.what());
+  }
+}
+
+void refuseImpossibleStart(const World& world, const EngineScene& scene) {
+  if (scene.allow_initial_overlap) return;
+  for (const ContactRecord& c : world.contacts()) {
+    double r = 0.5 * scene.grains[c.grain_i].diameter_m;
+    if (c.grain_j >= 0) r = std::min(r, 0.5 * scene.grains[c.grain_j].diameter_m);
+    if (c.overlap_m <= kMaxInitialOverlap * r) continue;
+    const std::string other = c.grain_j >= 0 ? "[[grain]] #" + std::to_string(c.grain_j + 1) : "the wall '" + c.wall + "'";
+    throw SceneError(scene.file + ": [[grain]] #" + std::to_string(c.grain_i + 1) + " starts inside " + other + " by " +
+                     std::to_string(c.overlap_m / r) + " of its radius (at most " + std::to_string(kMaxInitialOverlap) +
+                     " allowed); move it, or set [simulation] allow_initial_overlap = true to start so");
   }
 }
 

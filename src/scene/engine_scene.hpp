@@ -37,6 +37,7 @@ struct EngineScene {
   bool force_dt = false;
   double impact_speed_m_s = 0;  // 0: estimated from the grains' speeds and heights
   std::uint64_t seed = 1;
+  bool allow_initial_overlap = false;  // dem scenes: start with grains deep in each other or in walls
   std::vector<Wall> walls;
   std::vector<GrainSpec> grains;
 };
@@ -59,6 +60,14 @@ double estimatedImpactSpeed(const EngineScene& s);
 
 /// The time step of a scene: from its requested dt, or from the contact time at `impact_speed`.
 TimeStep sceneTimeStep(const EngineScene& s, double smallest_diameter_m, double impact_speed_m_s);
+
+/// Grains that start overlapping another grain or a wall by more than this fraction of the smaller
+/// radius are refused unless [simulation] allow_initial_overlap = true: such a start releases its
+/// elastic energy at once (a grain 5 mm behind a wall left at 250 m/s).
+inline constexpr double kMaxInitialOverlap = 0.1;
+
+/// Throws SceneError naming the file, the grains (or wall) and the overlap; `world` is prepared.
+void refuseImpossibleStart(const World& world, const EngineScene& scene);
 
 /// Builds the world of a scene (grains and walls) with the given time step.
 World buildWorld(const EngineScene& s, double dt_s);

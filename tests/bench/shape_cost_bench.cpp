@@ -1,5 +1,6 @@
-// Cost per grain-step of columns of capsules and of N5 glued spheres relative to circles of the
-// same N (settled, thesis material, Hertz + tangential history, a = 2):
+// Cost per grain-step of columns of capsules and of N_k glued spheres relative to circles of the
+// same N (settled, thesis material, Hertz + tangential history, a = 2), and of a circle column with
+// one capsule laid on top (per-pair dispatch: its circle pairs stay on the circle path):
 //
 //   ./build/tests/shape_cost_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
@@ -17,7 +18,8 @@ namespace {
 
 using namespace gc;
 
-enum Shape { kCircle = 0, kN5 = 1, kCapsule5 = 2 };
+enum Shape { kCircle = 0, kN5 = 1, kCapsule5 = 2, kN3 = 3, kCapsule3 = 4, kCirclesAndOneCapsule = 5 };
+const char* kLabels[] = {"circle", "N5", "capsule5", "N3", "capsule3", "circles + 1 capsule"};
 constexpr int kGrains = 1000;
 
 ColumnScene scene(Shape shape) {
@@ -26,6 +28,8 @@ ColumnScene scene(Shape shape) {
   s.column.aspect_ratio = 2.0;
   if (shape == kN5) s.column.grain = GrainKind::glued(5);
   if (shape == kCapsule5) s.column.grain = GrainKind::capsule(5);
+  if (shape == kN3) s.column.grain = GrainKind::glued(3);
+  if (shape == kCapsule3) s.column.grain = GrainKind::capsule(3);
   s.run.progress = false;
   s.run.pictures = false;
   s.engine.file = "(benchmark)";
@@ -36,19 +40,22 @@ ColumnScene scene(Shape shape) {
 void BM_SettledColumnStep(benchmark::State& state) {
   const Shape shape = static_cast<Shape>(state.range(0));
   static std::map<int, Packing> cache;
-  if (!cache.count(shape)) cache.emplace(shape, prepareColumn(scene(shape)));
-  const Packing& p = cache.at(shape);
-  const ColumnScene s = scene(shape);
+  const Shape base = shape == kCirclesAndOneCapsule ? kCircle : shape;
+  if (!cache.count(base)) cache.emplace(base, prepareColumn(scene(base)));
+  const Packing& p = cache.at(base);
+  const ColumnScene s = scene(base);
   const TimeStep dt = sceneTimeStep(s.engine, s.column.diameter_m, std::sqrt(2 * kG0_m_s2 * p.height_m()));
   World w = makeColumnWorld(s, p, dt.dt_s, kG0_m_s2, true);
+  if (shape == kCirclesAndOneCapsule)
+    w.addGrain(GrainKind::capsule(3).shape(s.column.diameter_m), 0.0, p.height_m() + s.column.diameter_m, 0.0);
   w.prepare();
   for (auto _ : state) w.step();
-  state.SetLabel(shape == kCircle ? "circle" : shape == kN5 ? "N5" : "capsule5");
+  state.SetLabel(kLabels[shape]);
   state.counters["grain_step"] = benchmark::Counter(
       kGrains, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-BENCHMARK(BM_SettledColumnStep)->Arg(kCircle)->Arg(kN5)->Arg(kCapsule5)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SettledColumnStep)->Arg(kCircle)->Arg(kN3)->Arg(kCapsule3)->Arg(kN5)->Arg(kCapsule5)->Arg(kCirclesAndOneCapsule)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -42,8 +42,8 @@ TEST(SceneValidation, PoissonFrictionAndSizesAreRangeChecked) {
   expectMentions(errorOf(std::string("[material]\npoisson_ratio = 0.6\n") + kGrain),
                  {"[material] poisson_ratio", "[0, 0.5]"});
   expectMentions(errorOf(std::string("[material]\nfriction = -0.1\n") + kGrain), {"friction", "[0, inf)"});
-  expectMentions(errorOf("[[grain]]\ndiameter_m = -1e-3\n"), {"[grain #1] diameter_m", "(0, inf)"});
-  expectMentions(errorOf("[[grain]]\ndiameter_m = 0\n"), {"diameter_m", "(0, inf)"});
+  expectMentions(errorOf("[[grain]]\ndiameter_m = -1e-3\n"), {"[grain #1] diameter_m", "(0, 1]"});
+  expectMentions(errorOf("[[grain]]\ndiameter_m = 0\n"), {"diameter_m", "(0, 1]"});
   expectMentions(errorOf(std::string("[simulation]\ndt_s = -1e-6\n") + kGrain), {"[simulation] dt_s"});
 }
 

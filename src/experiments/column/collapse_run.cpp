@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "engine/units.hpp"
+#include "scene/table_reader.hpp"
 #include "experiments/column/column_world.hpp"
 #include "experiments/column/deposit.hpp"
 #include "experiments/column/inertial_number.hpp"
@@ -149,7 +150,13 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
   ShapeRestDetector shape_rest(run.rest_top_tolerance_d * c.diameter_m, run.rest_front_tolerance_d * c.diameter_m,
                                run.rest_shape_window_tau * t_unit);
   const bool shape_criterion = run.rest_top_tolerance_d > 0 && run.rest_front_tolerance_d > 0;
-  const long long max_steps = static_cast<long long>(std::ceil(run.max_tau * t_unit / dt.dt_s));
+  long long max_steps = 0;
+  try {
+    max_steps = checkedStepCount(run.max_tau * t_unit, dt.dt_s,
+                                 scene.engine.file + ": [run] max_tau with [simulation] gravity_g0 and the time step");
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(e.what());
+  }
   const long long every = std::max(1LL, std::llround(run.output_interval_tau * t_unit / dt.dt_s));
   std::vector<double> snapshots = run.snapshot_tau;
   std::sort(snapshots.begin(), snapshots.end());

@@ -21,11 +21,11 @@ ColumnScene readColumnScene(TableReader& r) {
   ColumnSpec& c = s.column;
   TableReader t = r.table("column");
   c.grains = static_cast<int>(t.integer("grains", c.grains, 1, 10000000));
-  c.diameter_m = t.number("diameter_m", c.diameter_m, Range::positive());
+  c.diameter_m = t.number("diameter_m", c.diameter_m, {0, 1, true, false});
   c.polydispersity = t.number("polydispersity", c.polydispersity, {0, 1, false, true});
   c.grain = readGrainKind(t);
   c.half_width_m = t.number("half_width_m", 0, Range::nonNegative());
-  c.aspect_ratio = t.number("aspect_ratio", c.aspect_ratio, Range::positive());
+  c.aspect_ratio = t.number("aspect_ratio", c.aspect_ratio, Range::closed(0.01, 1000));
   c.packing_fraction = t.number("packing_fraction", c.packing_fraction, {0, 0.91, true, false});
   c.release = t.choice("release", "both_walls", {"both_walls", "gate"}) == "gate" ? Release::Gate
                                                                                  : Release::BothWalls;

@@ -90,6 +90,11 @@ Packing prepareColumn(const ColumnScene& scene, PreparationReport* report) {
   const double earliest = std::sqrt(2 * pour_top / g_prepare);
   const auto start = std::chrono::steady_clock::now();
   Progress progress("prepare", 5.0, scene.run.progress);
+  try {
+    checkedStepCount(c.settle_max_time_s, dt.dt_s, file + ": [column] settle_max_time_s with the time step");
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(e.what());
+  }
   world.prepare();
   limits.energy_ceiling_J = energyCeiling(world, 0.01);
   bool settled = false;

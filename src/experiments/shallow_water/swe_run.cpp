@@ -17,6 +17,13 @@ RunResult runColumn(const Parameters& p, double h0, double x0, const RunOptions&
   grid.length_m = o.length_m > 0 ? o.length_m : 3 * x0 + 4 * p.K * h0 / std::max(p.mu, 0.05);
   grid.cells = static_cast<int>(std::ceil(grid.length_m / x0 * o.cells_per_x0));
   grid.dry_depth_m = 1e-9 * h0;
+  const double outputs = std::ceil(o.max_time_s / o.interval_s) + 1;
+  if (write && !(outputs * grid.cells <= kMaxProfileRows))
+    throw std::invalid_argument("[swe] output_interval_s = " + std::to_string(o.interval_s) + " s over max_time_s = " +
+                                std::to_string(o.max_time_s) + " s on " + std::to_string(grid.cells) +
+                                " cells would write " + std::to_string(outputs * grid.cells) +
+                                " rows to profiles.csv, above the 1e7 allowed: raise output_interval_s or lower "
+                                "cells_per_x0");
   const Solver solver(p, grid);
   State s = solver.column(h0, x0);
   const double volume0 = solver.volume(s);

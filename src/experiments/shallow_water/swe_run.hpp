@@ -20,6 +20,9 @@ struct RunResult {
   int cells = 0;
 };
 
+/// The most rows profiles.csv may get (cells x outputs): about 600 MB.
+inline constexpr double kMaxProfileRows = 1e7;
+
 /// One column until at rest (or max_time_s); profiles.csv and front.csv go into dir when `write`.
 /// Throws std::runtime_error when the flow reaches the end of the domain or loses mass through it.
 RunResult runColumn(const Parameters& p, double h0_m, double x0_m, const RunOptions& o, const std::string& dir,

@@ -15,7 +15,7 @@ SweScene loadSweScene(const std::string& file) {
   s.physics.K = t.number("K", 1.0, Range::positive());
   s.physics.g_m_s2 = t.number("gravity_g0", 1.0, {0, 1000, true, false}) * kG0_m_s2;
   s.physics.slope_rad = t.number("slope_deg", 0.0, {0, 90, false, true}) * kPi / 180;
-  s.cells_per_x0 = t.number("cells_per_x0", s.cells_per_x0, Range::positive());
+  s.cells_per_x0 = t.number("cells_per_x0", s.cells_per_x0, Range::closed(2, 1e5));
   s.domain_length_m = t.number("domain_length_m", 0, Range::nonNegative());
   s.max_time_s = t.number("max_time_s", s.max_time_s, Range::positive());
   s.output_interval_s = t.number("output_interval_s", s.output_interval_s, Range::positive());

@@ -14,6 +14,7 @@
 #include "output/csv_writer.hpp"
 #include "experiments/run_directory.hpp"
 #include "experiments/column/collapse_run.hpp"
+#include "experiments/column/scene_fingerprint.hpp"
 #include "experiments/column/packing.hpp"
 #include "experiments/column/preparation.hpp"
 
@@ -22,6 +23,22 @@ namespace gc {
 namespace {
 
 namespace fs = std::filesystem;
+
+// Beside every packing (<packing>.origin.txt) and in every run folder (origin.txt): the
+// fingerprint of the inputs it was made from, then their description.
+std::string originText(const ColumnScene& scene, FingerprintScope scope) {
+  return "fingerprint = " + sceneFingerprint(scene, scope) + "\n" + sceneDescription(scene, scope);
+}
+
+// "" when `path` holds the origin of `scene`, else why not.
+std::string originMismatch(const std::string& path, const ColumnScene& scene, FingerprintScope scope) {
+  std::ifstream in(path);
+  std::string first;
+  if (!in || !std::getline(in, first)) return "it has no " + fs::path(path).filename().string() + " saying what it was made from";
+  if (first != "fingerprint = " + sceneFingerprint(scene, scope))
+    return "it was made from other inputs (" + path + " lists them)";
+  return "";
+}
 
 // Runs task(i) for i in [0, n) on `threads` threads; each task's exception is caught and reported.
 void parallelFor(int n, int threads, const std::function<void(int)>& task,
@@ -68,7 +85,12 @@ StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<
       static_cast<int>(columns.size()), threads,
       [&](int i) {
         const StudyColumn& c = columns[i];
+        const std::string origin = c.packing_path + ".origin.txt";
         if (fs::exists(c.packing_path)) {
+          const std::string why = originMismatch(origin, c.scene, FingerprintScope::Preparation);
+          if (!why.empty())
+            throw std::runtime_error("the packing " + c.packing_path + " cannot be reused: " + why +
+                                     "; remove it or give the study another --out");
           std::lock_guard<std::mutex> g(lock);
           ++report.columns_reused;
           return;
@@ -78,6 +100,7 @@ StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<
         PreparationReport prep;
         const Packing p = prepareColumn(quiet, &prep);
         fs::create_directories(fs::path(c.packing_path).parent_path());
+        writeFileAtomically(origin, originText(c.scene, FingerprintScope::Preparation));
         savePacking(p, c.packing_path);
         std::lock_guard<std::mutex> g(lock);
         ++report.prepared;
@@ -93,11 +116,20 @@ StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<
 
   // 2. Collapses.
   std::vector<int> todo;
+  auto runDir = [&](const StudyRun& r) { return out_dir + "/" + schema::kRunsFolder + "/" + r.name; };
   for (int i = 0; i < static_cast<int>(runs.size()); ++i) {
-    if (fs::exists(out_dir + std::string("/") + schema::kRunsFolder + "/" + runs[i].name + std::string("/") + schema::kSummaryFile)) {
+    const std::string dir = runDir(runs[i]);
+    if (!fs::exists(dir + "/" + schema::kSummaryFile)) {
+      todo.push_back(i);
+      continue;
+    }
+    // Done, but only counted as this study's result when made from the same inputs.
+    const std::string why = originMismatch(dir + "/origin.txt", runs[i].scene, FingerprintScope::Collapse);
+    if (why.empty()) {
       ++report.skipped;
     } else {
-      todo.push_back(i);
+      report.failures.push_back("run " + runs[i].name + " in " + dir + " is not this study's: " + why +
+                                "; remove it or give the study another --out");
     }
   }
   if (verbose && report.skipped > 0)
@@ -110,8 +142,9 @@ StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<
         ColumnScene scene = r.scene;
         scene.run.progress = false;
         const Packing packing = loadPacking(r.packing_path, scene.column);
-        const std::string dir = out_dir + std::string("/") + schema::kRunsFolder + "/" + r.name;
+        const std::string dir = runDir(r);
         prepareOutputDirectory(dir);
+        writeFileAtomically(dir + "/origin.txt", originText(r.scene, FingerprintScope::Collapse));
         const CollapseSummary s = runCollapse(scene, packing, dir, r.name);
         const int n = ++done;
         std::lock_guard<std::mutex> g(lock);
@@ -134,12 +167,19 @@ StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<
   // Each run's summary is a header and one row: the header once, with a "run" column in front.
   std::string table;
   for (const StudyRun& r : runs) {
+    if (!originMismatch(runDir(r) + "/origin.txt", r.scene, FingerprintScope::Collapse).empty()) continue;
     std::ifstream in(out_dir + std::string("/") + schema::kRunsFolder + "/" + r.name + std::string("/") + schema::kSummaryFile);
     std::string line;
     for (bool header = true; std::getline(in, line); header = false) {
       if (header && table.empty()) table = "run," + line + "\n";
       if (!header) table += r.name + "," + line + "\n";
     }
+  }
+  if (table.empty()) {
+    // No run finished: the header alone, so that the file says what it would hold.
+    table = schema::kRunColumn;
+    for (const std::string& c : schema::summaryColumns()) table += "," + c;
+    table += "\n";
   }
   report.summary_csv = out_dir + std::string("/") + schema::kSummaryFile;
   writeFileAtomically(report.summary_csv, table);

@@ -1,0 +1,19 @@
+// Parsing a command line with CLI11: --help exits 0, and every usage error exits 2, the code
+// README.md documents for bad input (CLI11's own codes are 104-114).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace gc {
+
+inline constexpr int kExitUsage = 2;
+
+}  // namespace gc
+
+#define GC_PARSE(app, argc, argv)                         \
+  try {                                                   \
+    (app).parse((argc), (argv));                          \
+  } catch (const CLI::ParseError& parse_error) {          \
+    const int parse_code = (app).exit(parse_error);       \
+    return parse_code == 0 ? 0 : gc::kExitUsage;          \
+  }

@@ -1,0 +1,234 @@
+// Hostile but fair input: no user text reaches a shell, names cannot escape the output folder,
+// nothing is lost or silently wrong, and every refusal names the file, the key and the range and
+// exits with the documented code (2 bad input, 3 numerical instability).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "experiments/column/preparation.hpp"
+#include "experiments/shallow_water/swe_run.hpp"
+#include "experiments/study/study.hpp"
+#include "experiments/study/study_grid.hpp"
+#include "output/csv_writer.hpp"
+#include "output/figures.hpp"
+#include "support/expect_mentions.hpp"
+#include "support/run_program.hpp"
+#include "support/temp_files.hpp"
+#include "support/test_column.hpp"
+
+namespace gc {
+namespace {
+
+namespace fs = std::filesystem;
+using test::expectMentions;
+
+const char* kTinyColumn = R"(
+[column]
+grains = 40
+aspect_ratio = 1.0
+[run]
+max_tau = 2
+snapshot_tau = [0.0]
+[output]
+progress = false
+)";
+
+test::ProgramResult run(const std::string& dir, const std::string& program, const std::vector<std::string>& args,
+                        double seconds = 60) {
+  return test::runProgram(program, args, seconds, dir + "/program.log");
+}
+
+TEST(Hostile, NoPathOrTitleReachesAShellOrEndsAGnuplotString) {
+  const std::string dir = test::tempDir();
+  // A folder name that closed the quote of the old `gnuplot '<path>'` command line and of
+  // gnuplot's own strings (gnuplot's system() runs a shell).
+  const std::string evil = dir + "/x';system('touch " + dir + "/PWNED');'";
+  fs::create_directories(evil);
+  const bool drawn = plotGrains(evil + "/grains.png", {{0, 0, 1e-3, 0.1}}, "t';system('touch " + dir + "/PWNED2');'", 1);
+  EXPECT_FALSE(fs::exists(dir + "/PWNED"));
+  EXPECT_FALSE(fs::exists(dir + "/PWNED2"));
+  if (drawn) EXPECT_TRUE(fs::exists(evil + "/grains.png")) << "gnuplot drew it under its odd name";
+  EXPECT_EQ(gnuplotString("it's"), "'it''s'");
+  EXPECT_THROW(gnuplotString("a\nb"), std::invalid_argument);
+  // And through the executable, as the issue reproduced it.
+  const std::string scene = test::writeFile(dir + "/tiny.toml", kTinyColumn);
+  const auto r = run(dir, "scenarios/collapse", {scene, "--out", dir + "/y';touch " + dir + "/PWNED3;'"});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(fs::exists(dir + "/PWNED3"));
+}
+
+TEST(Hostile, AStudyResumedWithAnotherSceneRefusesTheOldRuns) {
+  const std::string dir = test::tempDir();
+  ColumnScene base = test::smallColumnScene(30, 1.0);
+  base.run.max_tau = 1.5;
+  base.run.snapshot_tau.clear();
+  StudyPlan plan = gravityStudyPlan(base, {1.0}, {0.5}, {1.0}, dir);
+  const StudyReport first = runStudy(plan.columns, plan.runs, dir, 1, false);
+  ASSERT_EQ(first.ran, 1);
+  // The same folder, another restitution and seed: nothing of the old study may count as done.
+  ColumnScene other = base;
+  other.engine.world.grain.restitution = 0.9;
+  other.engine.seed = 7;
+  plan = gravityStudyPlan(other, {1.0}, {0.5}, {1.0}, dir);
+  const StudyReport second = runStudy(plan.columns, plan.runs, dir, 1, false);
+  EXPECT_EQ(second.skipped, 0);
+  ASSERT_FALSE(second.failures.empty());
+  expectMentions(second.failures[0], {"cannot be reused", "other inputs", "origin.txt"});
+  // The unchanged scene resumes.
+  plan = gravityStudyPlan(base, {1.0}, {0.5}, {1.0}, dir);
+  const StudyReport third = runStudy(plan.columns, plan.runs, dir, 1, false);
+  EXPECT_EQ(third.skipped, 1);
+  EXPECT_TRUE(third.failures.empty());
+}
+
+TEST(Hostile, CollapseClearsItsOwnOldRunAndRefusesAForeignFolder) {
+  const std::string dir = test::tempDir();
+  std::string scene = test::writeFile(dir + "/tiny.toml", std::string(kTinyColumn) + "");
+  // A first run with a snapshot at tau = 1, then one without: the old snapshot must go.
+  const std::string with_snapshot = test::writeFile(
+      dir + "/snap.toml", std::string(kTinyColumn).replace(std::string(kTinyColumn).find("[0.0]"), 5, "[0.0, 1.0]"));
+  ASSERT_EQ(run(dir, "scenarios/collapse", {with_snapshot, "--out", dir + "/out", "--no-pictures"}).exit_code, 0);
+  ASSERT_TRUE(fs::exists(dir + "/out/snapshots/grains_tau_1.00.csv"));
+  const auto again = run(dir, "scenarios/collapse", {scene, "--out", dir + "/out", "--no-pictures"});
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_FALSE(fs::exists(dir + "/out/snapshots/grains_tau_1.00.csv")) << "the old run's snapshot stayed";
+  expectMentions(again.output, {"earlier run", "removed"});
+  // A folder of someone else's files is refused, and left as it was.
+  fs::create_directories(dir + "/mine");
+  test::writeFile(dir + "/mine/notes.txt", "mine");
+  const auto foreign = run(dir, "scenarios/collapse", {scene, "--out", dir + "/mine"});
+  EXPECT_EQ(foreign.exit_code, 2);
+  expectMentions(foreign.output, {"mine", "not empty"});
+  EXPECT_TRUE(fs::exists(dir + "/mine/notes.txt"));
+  // A run refused after its folder was made leaves no folder.
+  const std::string bad = test::writeFile(dir + "/bad.toml", "[column]\ngrains = 5000\nhalf_width_m = 2e-3\n");
+  EXPECT_EQ(run(dir, "scenarios/collapse", {bad, "--out", dir + "/never"}).exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir + "/never"));
+}
+
+TEST(Hostile, StepCountsThatDoNotFitAreRefusedBeforeRunning) {
+  const std::string dir = test::tempDir();
+  const std::string dem = test::writeFile(dir + "/dem.toml",
+                                          "[simulation]\ndt_s = 1e-30\n[[grain]]\ny_m = 1e-3\n[[wall]]\nkind = \"floor\"\n");
+  auto r = run(dir, "scenarios/dem", {dem, "--out", dir + "/d"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  expectMentions(r.output, {"dem.toml", "duration_s", "steps"});
+  for (const char* change : {"[simulation]\ngravity_g0 = 1e-300\n", "[run]\nmax_tau = 1e16\n"}) {
+    const std::string scene = test::writeFile(dir + "/c.toml", std::string(change) + "[column]\ngrains = 30\n");
+    r = run(dir, "scenarios/collapse", {scene, "--out", dir + "/c", "--no-pictures"}, 120);
+    EXPECT_EQ(r.exit_code, 2) << change << r.output;
+    expectMentions(r.output, {"c.toml", "steps"});
+  }
+}
+
+TEST(Hostile, DemRefusesGrainsStartingInsideEachOtherOrAWall) {
+  const std::string dir = test::tempDir();
+  const std::string behind =
+      test::writeFile(dir + "/behind.toml", "[[wall]]\nkind = \"left\"\nx_m = 0.0\n[[grain]]\nx_m = -5e-3\ny_m = 0.0\n");
+  auto r = run(dir, "scenarios/dem", {behind, "--out", dir + "/a"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  expectMentions(r.output, {"behind.toml", "[[grain]] #1", "wall", "allow_initial_overlap"});
+  const std::string overlapped = test::writeFile(
+      dir + "/pair.toml", "[simulation]\ngravity_g0 = 0\n[[grain]]\nx_m = 0.0\n[[grain]]\nx_m = 1e-4\n");
+  r = run(dir, "scenarios/dem", {overlapped, "--out", dir + "/b"});
+  EXPECT_EQ(r.exit_code, 2);
+  expectMentions(r.output, {"pair.toml", "[[grain]] #1", "[[grain]] #2"});
+  const std::string allowed = test::writeFile(
+      dir + "/allowed.toml",
+      "[simulation]\ngravity_g0 = 0\nallow_initial_overlap = true\nduration_s = 1e-4\n[[grain]]\nx_m = 0.0\n[[grain]]\nx_m = 8e-4\n");
+  r = run(dir, "scenarios/dem", {allowed, "--out", dir + "/c"});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
+TEST(Hostile, ExtremeValuesNameTheirKeyAndRange) {
+  const std::string dir = test::tempDir();
+  struct Case {
+    const char* toml;
+    std::vector<const char*> mentions;
+  };
+  const std::vector<Case> cases = {
+      {"[column]\naspect_ratio = 1e-300\n", {"[column] aspect_ratio", "[0.01, 1000]"}},
+      {"[column]\ndiameter_m = 1e300\n", {"[column] diameter_m", "(0, 1]"}},
+      {"[material]\ndensity_kg_m3 = 1e300\n", {"[material] density_kg_m3", "(0, 100000]"}},
+      {"[material]\nyoungs_modulus_Pa = 1e300\n", {"[material] youngs_modulus_Pa", "(0, 1e+13]"}},
+  };
+  for (const Case& c : cases) {
+    const std::string scene = test::writeFile(dir + "/x.toml", c.toml);
+    const auto r = run(dir, "scenarios/collapse", {scene, "--out", dir + "/o"});
+    EXPECT_EQ(r.exit_code, 2) << c.toml << r.output;
+    for (const char* m : c.mentions) EXPECT_NE(r.output.find(m), std::string::npos) << c.toml << r.output;
+  }
+  const std::string swe = test::writeFile(dir + "/swe.toml", "[swe]\ncells_per_x0 = 1e9\n");
+  const auto r = run(dir, "scenarios/swe", {swe, "--out", dir + "/s"});
+  EXPECT_EQ(r.exit_code, 2);
+  expectMentions(r.output, {"swe.toml", "cells_per_x0", "[2, 100000]"});
+}
+
+TEST(Hostile, CommandLineErrorsExitTwoAndThreadsAreBounded) {
+  const std::string dir = test::tempDir();
+  const std::string scene = test::writeFile(dir + "/tiny.toml", kTinyColumn);
+  for (const char* threads : {"-1", "0", "1000"}) {
+    const auto r = run(dir, "scenarios/gravity_study", {scene, "--out", dir + "/g", "--threads", threads});
+    EXPECT_EQ(r.exit_code, 2) << threads << r.output;
+    expectMentions(r.output, {"--threads"});
+  }
+  EXPECT_EQ(run(dir, "scenarios/collapse", {scene}).exit_code, 2) << "--out missing";
+  EXPECT_EQ(run(dir, "scenarios/collapse", {dir + "/absent.toml", "--out", dir + "/o"}).exit_code, 2);
+  EXPECT_EQ(run(dir, "scenarios/collapse", {"--help"}).exit_code, 0);
+}
+
+TEST(Hostile, AFullDiskSaysSo) {
+  const std::string dir = test::tempDir();
+  // The .part file is /dev/full: every flush fails with ENOSPC.
+  fs::create_symlink("/dev/full", dir + "/table.csv.part");
+  try {
+    CsvWriter w(dir + "/table.csv", {"a"});
+    for (int i = 0; i < 100000; ++i) {
+      w << 1.0;
+      w.endRow();
+    }
+    w.commit();
+    FAIL() << "accepted";
+  } catch (const std::runtime_error& e) {
+    expectMentions(e.what(), {"table.csv.part", "No space left on device"});
+  }
+  EXPECT_FALSE(fs::exists(dir + "/table.csv")) << "nothing that looks complete";
+}
+
+TEST(Hostile, SweOutputIsBoundedBeforeRunning) {
+  swe::RunOptions o;
+  o.interval_s = 1e-300;
+  try {
+    swe::runColumn({9.81, 1.0, 0.5, 0.0}, 0.05, 0.05, o, test::tempDir(), true);
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    expectMentions(e.what(), {"output_interval_s", "rows", "1e7"});
+  }
+}
+
+TEST(Hostile, AnEmptyGridIsRefused) {
+  const std::string dir = test::tempDir();
+  const std::string scene = test::writeFile(dir + "/empty.toml", std::string(kTinyColumn) + "[study]\naspect_ratios = []\n");
+  auto r = run(dir, "scenarios/gravity_study", {scene, "--out", dir + "/g"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  expectMentions(r.output, {"empty.toml", "[study] aspect_ratios", "empty"});
+  const std::string shapes = test::writeFile(dir + "/shapes.toml", std::string(kTinyColumn) + "[study]\nshapes = \"\"\n");
+  r = run(dir, "scenarios/shape_study", {shapes, "--out", dir + "/s"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  expectMentions(r.output, {"shapes.toml", "[study] shapes"});
+  EXPECT_FALSE(fs::exists(dir + "/s/summary.csv"));
+}
+
+TEST(Hostile, GrainKindNamesCannotEscapeTheStudyFolder) {
+  const std::string dir = test::tempDir();
+  const std::string scene =
+      test::writeFile(dir + "/esc.toml", std::string(kTinyColumn) + "[study]\nshapes = \"N1/../../../esc\"\n");
+  const auto r = run(dir, "scenarios/shape_study", {scene, "--out", dir + "/s"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  expectMentions(r.output, {"esc.toml", "[study] shapes", "N<k>"});
+  EXPECT_FALSE(fs::exists(dir + "/esc"));
+}
+
+}  // namespace
+}  // namespace gc
