@@ -51,18 +51,70 @@ struct Best {
   int below = 0;
 };
 
-Best scan(const std::vector<double>& la, const std::vector<double>& z, bool intercept) {
-  const double lo = *std::min_element(la.begin(), la.end()), hi = *std::max_element(la.begin(), la.end());
-  const int n = static_cast<int>(la.size());
-  Best best;
+// The break that fits best, among 2001 candidates evenly spaced in ln a. Each candidate's RSS comes
+// in O(1) from suffix sums over the points sorted by a (the points above the break are a suffix),
+// so a scan costs O(n log n) and not O(2001 n): 100,000 runs with the bootstrap took 260 s before.
+// The closed form RSS = z'z - beta'X'z loses digits by cancellation when the fit is nearly exact,
+// so the 8 best candidates are then refitted exactly and the smallest of those wins.
+std::vector<std::size_t> sortedOrder(const std::vector<double>& la) {
+  std::vector<std::size_t> order(la.size());
+  for (std::size_t i = 0; i < la.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return la[a] < la[b]; });
+  return order;
+}
+
+// `order` sorts la (sortedOrder): computed once, since the bootstrap resamples z only.
+// `refits` of the best candidates are refitted exactly; the bootstrap, which needs only where the
+// break falls among noisy resamples, takes the best closed-form candidate (refits = 0).
+Best scan(const std::vector<double>& la, const std::vector<double>& z, const std::vector<std::size_t>& order,
+          bool intercept, std::size_t refits = 8) {
+  const std::size_t n = la.size();
+  // Suffix sums: s1[k] = sum over sorted points k ... n-1 of la, and so on.
+  std::vector<double> s1(n + 1, 0), s2(n + 1, 0), sz(n + 1, 0), slz(n + 1, 0);
+  for (std::size_t k = n; k-- > 0;) {
+    const double l = la[order[k]], v = z[order[k]];
+    s1[k] = s1[k + 1] + l, s2[k] = s2[k + 1] + l * l, sz[k] = sz[k + 1] + v, slz[k] = slz[k + 1] + l * v;
+  }
+  double zz = 0;
+  for (double v : z) zz += v * v;
+  const double total_z = sz[0];
+  const double lo = la[order.front()], hi = la[order.back()];
   const int steps = 2000;
-  for (int k = 0; k <= steps; ++k) {
-    const double lac = lo + (hi - lo) * k / steps;
+  std::vector<std::pair<double, double>> candidates;  // (approximate rss, lac)
+  std::size_t k = 0;  // points with la <= lac
+  for (int step = 0; step <= steps; ++step) {
+    const double lac = lo + (hi - lo) * step / steps;
+    while (k < n && la[order[k]] <= lac) ++k;
+    const int below = static_cast<int>(k);
+    if (below < 2 || static_cast<int>(n) - below < 3) continue;
+    const double m = static_cast<double>(n - k);
+    const double sh = s1[k] - m * lac, shh = s2[k] - 2 * lac * s1[k] + m * lac * lac, shz = slz[k] - lac * sz[k];
+    double rss = 1e300;
+    if (intercept) {
+      const double det = n * shh - sh * sh;
+      if (det <= 0) continue;
+      const double slope = (n * shz - sh * total_z) / det, c = (total_z - slope * sh) / n;
+      rss = zz - c * total_z - slope * shz;
+    } else {
+      if (shh <= 0) continue;
+      rss = zz - shz / shh * shz;
+    }
+    candidates.push_back({rss, lac});
+  }
+  Best best;
+  if (refits == 0) {
+    const auto it = std::min_element(candidates.begin(), candidates.end());
+    if (it != candidates.end()) best.rss = it->first, best.lac = it->second;
+    return best;
+  }
+  const std::size_t keep = std::min<std::size_t>(refits, candidates.size());
+  std::partial_sort(candidates.begin(), candidates.begin() + keep, candidates.end());
+  for (std::size_t c = 0; c < keep; ++c) {
     double c0 = 0, s = 0, se = 0;
     int below;
-    const double rss = hingeFit(la, z, lac, intercept, &c0, &s, &se, &below);
-    if (below < 2 || n - below < 3) continue;
-    if (rss < best.rss) best = {rss, lac, c0, s, se, below};
+    const double rss = hingeFit(la, z, candidates[c].second, intercept, &c0, &s, &se, &below);
+    if (rss < best.rss || (rss == best.rss && candidates[c].second < best.lac))
+      best = {rss, candidates[c].second, c0, s, se, below};
   }
   return best;
 }
@@ -79,7 +131,8 @@ RegimeFit fitTwoRegimes(const std::vector<double>& a, const std::vector<double>&
     z.push_back(std::log(y[i]) - (linear ? std::log(a[i]) : 0.0));
   }
   if (a.size() < 5) throw FitError(what + ": " + std::to_string(a.size()) + " points; two regimes need at least 5");
-  const Best best = scan(la, z, linear);
+  const std::vector<std::size_t> order = sortedOrder(la);
+  const Best best = scan(la, z, order, linear);
   if (best.rss >= 1e300)
     throw FitError(what + ": no break leaves 2 points below and 3 above it (all a nearly equal?)");
 
@@ -107,7 +160,7 @@ RegimeFit fitTwoRegimes(const std::vector<double>& a, const std::vector<double>&
   for (int b = 0; b < bootstrap; ++b) {
     std::vector<double> zb(la.size());
     for (std::size_t i = 0; i < la.size(); ++i) zb[i] = model[i] + resid[pick(rng)];
-    const Best bb = scan(la, zb, linear);
+    const Best bb = scan(la, zb, order, linear, 0);
     if (bb.rss >= 1e300) continue;
     const double br = std::exp(bb.lac);
     sum += br;

@@ -77,9 +77,29 @@ int main(int argc, char** argv) {
   GC_PARSE(app, argc, argv);
 
   try {
-    std::filesystem::create_directories(out_dir);
+    if (!(a_min < a_max)) {
+      std::fprintf(stderr, "error: --a-min %g must be below --a-max %g\n", a_min, a_max);
+      return 2;
+    }
+    // Everything is read and checked before the first file is written.
     const std::vector<RunResult> runs = readSummaries(files);
+    const std::vector<PublishedLaw> published = readPublishedScaling(reference_dir + "/published_scaling.csv");
+    const std::vector<PublishedLine> published_lines = readPublishedLines(reference_dir + "/published_linear_laws.csv");
     std::printf("%zu runs from %zu summary file(s)\n", runs.size(), files.size());
+    // The same run listed twice (a summary given twice, or a study summary and its runs' own)
+    // counts twice in every fit and shrinks the standard errors.
+    std::set<std::string> seen;
+    int duplicated = 0;
+    for (const RunResult& r : runs) {
+      char key[256];
+      std::snprintf(key, sizeof key, "%s|%s|%.17g|%.17g|%.17g|%.17g|%.17g", r.run.c_str(), r.shape.c_str(), r.a, r.mu,
+                    r.g_over_g0, r.h_inf_over_h0, r.x_star);
+      if (!seen.insert(key).second) ++duplicated;
+    }
+    if (duplicated > 0)
+      std::fprintf(stderr, "warning: %d rows repeat another row exactly (the same run listed twice?); they weigh "
+                           "twice in the fits and shrink the standard errors\n", duplicated);
+    std::filesystem::create_directories(out_dir);
 
     gc::CsvWriter points(out_dir + "/points.csv", {"run", "shape", "a", "mu", "g_over_g0", "h_inf_over_h0",
                                                    "h_inf_over_x0", "x_star", "at_rest"});
@@ -166,7 +186,7 @@ int main(int argc, char** argv) {
                                                     "published_beta_se", "our_beta", "our_beta_se", "difference",
                                                     "difference_in_sigma", "note"});
     std::printf("\nbeside the published values (difference in units of the combined standard error):\n");
-    for (const PublishedLaw& p : readPublishedScaling(reference_dir + "/published_scaling.csv")) {
+    for (const PublishedLaw& p : published) {
       auto it = fitted.find({p.quantity, p.group});
       if (it == fitted.end()) continue;
       const PowerLawFit& f = it->second;
@@ -180,7 +200,7 @@ int main(int argc, char** argv) {
                   p.beta_se > 0 ? (" +- " + std::to_string(p.beta_se).substr(0, 4)).c_str() : "        ", diff,
                   sigma > 0 ? diff / sigma : 0.0);
     }
-    for (const PublishedLine& p : readPublishedLines(reference_dir + "/published_linear_laws.csv")) {
+    for (const PublishedLine& p : published_lines) {
       auto it = line_fits.find(p.law);
       if (it == line_fits.end()) continue;
       const LineFit& l = it->second;

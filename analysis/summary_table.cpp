@@ -20,6 +20,9 @@ std::vector<RunResult> readSummaries(const std::vector<std::string>& files) {
       r.source = file;
       auto num = [&](int i) { return toNumber(row.fields[i], file, row.line, names[i]); };
       r.a = num(0);
+      if (!(r.a > 0))
+        throw CsvError(file + ", line " + std::to_string(row.line) + ", column 'a': " + row.fields[0] +
+                       " is not > 0 (an aspect ratio)");
       r.h_inf_over_h0 = num(1);
       r.h_inf_over_x0 = num(2);
       r.x_star = num(3);

@@ -25,15 +25,29 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "output folder")->required();
   GC_PARSE(app, argc, argv);
   try {
-    std::filesystem::create_directories(out);
     // The DEM deposit's top profile, folded about the axis (both walls: symmetric) in bins of d.
     const auto summary = readColumns<3>(dem + "/summary.csv", {"d_m", "release", "x_inf_m"}, {true, true, true});
     const double d = toNumber(summary[0].fields[0], dem + "/summary.csv", summary[0].line, "d_m");
     const bool fold = summary[0].fields[1] == "both_walls";
     // Grains beyond the main deposit's front (rolling away on the floor) are not the deposit.
     const double dem_front = toNumber(summary[0].fields[2], dem + "/summary.csv", summary[0].line, "x_inf_m");
-    const auto swe_summary = readColumns<1>(swe + "/summary.csv", {"x_inf_m"}, {true});
+    const auto swe_summary = readColumns<3>(swe + "/summary.csv", {"x_inf_m", "h0_m", "x0_m"}, {true, true, true});
     const double swe_front = toNumber(swe_summary[0].fields[0], swe + "/summary.csv", swe_summary[0].line, "x_inf_m");
+    // Both folders must describe one column: h0 and x0 within 1% (the model takes them from the
+    // DEM column's summary, swe_default_column.toml says how).
+    const auto dem_column = readColumns<2>(dem + "/summary.csv", {"h0_m", "x0_m"}, {true, true});
+    for (int k = 0; k < 2; ++k) {
+      const char* name = k == 0 ? "h0_m" : "x0_m";
+      const double a = toNumber(dem_column[0].fields[k], dem + "/summary.csv", dem_column[0].line, name);
+      const double b = toNumber(swe_summary[0].fields[k + 1], swe + "/summary.csv", swe_summary[0].line, name);
+      if (std::fabs(a / b - 1) > 0.01)
+        throw CsvError("the DEM run (" + dem + ") and the model (" + swe + ") are not the same column: " + name + " = " +
+                       std::to_string(a) + " m against " + std::to_string(b) + " m");
+    }
+    // The curves drawn below: a time series without them is an error, not a plot without them.
+    readColumns<3>(dem + "/timeseries.csv", {"tau", "x_star", "h_star"}, {true, true, true});
+    readColumns<3>(swe + "/front.csv", {"tau", "x_star", "h_star"}, {true, true, true});
+    std::filesystem::create_directories(out);
     std::map<long, double> top;
     const std::string grains = dem + "/snapshots/grains_final.csv";
     for (const auto& row : readColumns<2>(grains, {"x_m", "y_m"}, {true, true})) {

@@ -31,6 +31,8 @@ int main(int argc, char** argv) {
     if (!packing_file.empty()) scene.column.packing_file = packing_file;
     if (quiet) scene.run.progress = false;
     if (no_pictures) scene.run.pictures = false;
+    std::printf("%s: %d %s grains, %s\n", scene_file.c_str(), scene.column.grains, scene.column.grain.name().c_str(),
+                scene.column.packing_file.empty() ? "preparing the column" : "loading the packing");
     gc::Packing packing;
     if (!scene.column.packing_file.empty()) {
       packing = gc::loadPacking(scene.column.packing_file, scene.column);

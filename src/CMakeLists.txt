@@ -31,7 +31,7 @@ add_library(gc_experiments
   experiments/column/collapse_summary.cpp experiments/column/observers/timeseries_csv.cpp
   experiments/column/observers/snapshot_files.cpp experiments/column/observers/paraview_frames.cpp
   experiments/column/observers/progress_report.cpp experiments/column/observers/guard_check.cpp
-  experiments/column/observers/summary_files.cpp experiments/column/scene_fingerprint.cpp
+  experiments/column/observers/summary_files.cpp experiments/column/scene_fingerprint.cpp experiments/column/memory_estimate.cpp
   experiments/study/study.cpp experiments/study/study_grid.cpp
   experiments/accuracy/restitution_probe.cpp experiments/accuracy/energy_drift_probe.cpp
   experiments/shallow_water/shallow_water.cpp experiments/shallow_water/dam_break_solutions.cpp

@@ -1,8 +1,11 @@
 // Parsing a command line with CLI11: --help exits 0, and every usage error exits 2, the code
-// README.md documents for bad input (CLI11's own codes are 104-114).
+// README.md documents for bad input (CLI11's own codes are 104-114). Standard output is then
+// line-buffered, so that a run's lines reach a log file (or a scheduler's) as they are printed.
 #pragma once
 
 #include <CLI/CLI.hpp>
+
+#include <cstdio>
 
 namespace gc {
 
@@ -16,4 +19,5 @@ inline constexpr int kExitUsage = 2;
   } catch (const CLI::ParseError& parse_error) {          \
     const int parse_code = (app).exit(parse_error);       \
     return parse_code == 0 ? 0 : gc::kExitUsage;          \
-  }
+  }                                                       \
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "experiments/column/memory_estimate.hpp"
 #include "experiments/column/preparation.hpp"
 #include "experiments/shallow_water/swe_run.hpp"
 #include "experiments/study/study.hpp"
@@ -228,6 +229,71 @@ TEST(Hostile, GrainKindNamesCannotEscapeTheStudyFolder) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   expectMentions(r.output, {"esc.toml", "[study] shapes", "N<k>"});
   EXPECT_FALSE(fs::exists(dir + "/esc"));
+}
+
+// A summary of three runs, for scaling.
+std::string threeRunSummary(const std::string& dir, double first_a) {
+  std::string text = "N,shape,a,mu,g_over_g0,h_inf_over_h0,h_inf_over_x0,x_star,at_rest\n";
+  const double a[] = {first_a, 2.0, 4.0, 8.0, 16.0, 1.5};
+  for (int i = 0; i < 6; ++i)
+    text += "100,circle," + std::to_string(a[i]) + ",0.5,1,0.5,1.0," + std::to_string(a[i]) + ",1\n";
+  return test::writeFile(dir + "/summary.csv", text);
+}
+
+TEST(Hostile, ScalingRefusesBeforeWritingAnything) {
+  const std::string dir = test::tempDir();
+  const std::string good = threeRunSummary(dir, 1.0);
+  auto r = run(dir, "analysis/scaling", {good, "--out", dir + "/s1", "--a-min", "10", "--a-max", "1", "--no-pictures"});
+  EXPECT_EQ(r.exit_code, 2);
+  expectMentions(r.output, {"--a-min", "--a-max"});
+  EXPECT_FALSE(fs::exists(dir + "/s1"));
+  // A reference folder without its files: refused before fits.csv is written.
+  fs::create_directories(dir + "/noref");
+  r = run(dir, "analysis/scaling", {good, "--out", dir + "/s2", "--reference", dir + "/noref", "--no-pictures"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  expectMentions(r.output, {"published_scaling.csv"});
+  EXPECT_FALSE(fs::exists(dir + "/s2/fits.csv"));
+  // A row with a <= 0 is an error naming the file and line, not a row dropped from some fits only.
+  fs::create_directories(dir + "/neg");
+  const std::string negative = threeRunSummary(dir + "/neg", -1.0);
+  r = run(dir, "analysis/scaling", {negative, "--out", dir + "/s3", "--no-pictures"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  expectMentions(r.output, {"neg/summary.csv", "line 2", "'a'"});
+  // The same summary twice: a warning.
+  r = run(dir, "analysis/scaling", {good, good, "--out", dir + "/s4", "--no-pictures"});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  expectMentions(r.output, {"warning: 6 rows repeat another row"});
+}
+
+TEST(Hostile, SweVsDemRefusesTwoDifferentColumns) {
+  const std::string dir = test::tempDir();
+  fs::create_directories(dir + "/dem");
+  fs::create_directories(dir + "/swe");
+  test::writeFile(dir + "/dem/summary.csv", "d_m,release,x_inf_m,h0_m,x0_m\n0.0009,both_walls,0.05,0.028,0.014\n");
+  test::writeFile(dir + "/swe/summary.csv", "x_inf_m,h0_m,x0_m\n0.1,0.05,0.014\n");
+  auto r = run(dir, "analysis/swe_vs_dem", {"--dem", dir + "/dem", "--swe", dir + "/swe", "--out", dir + "/o"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  expectMentions(r.output, {"not the same column", "h0_m"});
+  // The same column, but a DEM time series without x_star: an error, not a plot without it.
+  test::writeFile(dir + "/swe/summary.csv", "x_inf_m,h0_m,x0_m\n0.1,0.028,0.014\n");
+  test::writeFile(dir + "/dem/timeseries.csv", "tau,h_star\n0,1\n");
+  r = run(dir, "analysis/swe_vs_dem", {"--dem", dir + "/dem", "--swe", dir + "/swe", "--out", dir + "/o"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  expectMentions(r.output, {"timeseries.csv", "x_star"});
+}
+
+TEST(Hostile, AColumnBeyondTheMemoryIsRefusedWithItsEstimate) {
+  // 1e7 N8 grains: 160 GB by the estimate, beyond any machine of this kind (24 GB). Before, a
+  // column beyond the memory crashed inside Box2D's tree allocator.
+  ColumnScene s = test::smallColumnScene(10000000, 2.0);
+  s.column.grain = GrainKind::glued(8);
+  try {
+    prepareColumn(s);
+    FAIL() << "accepted";
+  } catch (const SceneError& e) {
+    expectMentions(e.what(), {"[column] grains = 10000000", "MB", "available"});
+  }
+  EXPECT_NEAR(estimatedMemory_bytes(test::smallColumnScene(1000, 2.0).column), 100e6 + 2.048e6, 1);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "experiments/column/column_world.hpp"
 #include "experiments/column/deposit.hpp"
 #include "experiments/column/inertial_number.hpp"
+#include "experiments/column/memory_estimate.hpp"
 #include "experiments/column/observers/guard_check.hpp"
 #include "experiments/column/observers/paraview_frames.hpp"
 #include "experiments/column/observers/progress_report.hpp"
@@ -120,6 +121,7 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
                             const std::string& label, const std::vector<CollapseObserver*>& extra) {
   const ColumnSpec& c = scene.column;
   const RunSpec& run = scene.run;
+  refuseColumnsBeyondMemory(c, scene.engine.file);
   const double g = scene.engine.world.gravity_m_s2;
   const double h0 = packing.height_m(), x0 = packing.half_width_m;
   const double t_unit = std::sqrt(2 * h0 / g);  // tau = t / sqrt(2 h0 / g) (gravity article Eq. 5)

@@ -12,6 +12,7 @@
 #include "output/progress.hpp"
 #include "engine/units.hpp"
 #include "experiments/column/column_world.hpp"
+#include "experiments/column/memory_estimate.hpp"
 
 namespace gc {
 
@@ -35,6 +36,7 @@ double columnHalfWidth(const ColumnSpec& c) {
 Packing prepareColumn(const ColumnScene& scene, PreparationReport* report) {
   const ColumnSpec& c = scene.column;
   const std::string& file = scene.engine.file;
+  refuseColumnsBeyondMemory(c, file);
   const ColumnGeometry column{c.release, columnHalfWidth(c)};
   const double x0 = column.x0_m, width = column.width_m();
   const double dmax = c.diameter_m * (1 + c.polydispersity);
