@@ -31,6 +31,8 @@ int GrainStore::addGrain(const GrainShape& shape, const MassProperties& mass, do
     shape_radius_m.push_back(radius);
     shape_half_length_m.push_back(half_length);
     shape_axis_rad.push_back(axis);
+    shape_axis_cos_.push_back(std::cos(axis));
+    shape_axis_sin_.push_back(std::sin(axis));
     shape_x_m.push_back(x + c * lx - s * ly);
     shape_y_m.push_back(y + s * lx + c * ly);
     shape_hx_m.push_back(half_length * std::cos(angle + axis));
@@ -53,15 +55,19 @@ void GrainStore::updateShapePositions() {
     shape_y_m = y_m;
     return;
   }
-  const std::size_t n = shapeCount();
-  for (std::size_t i = 0; i < n; ++i) {
-    const int b = shape_body[i];
+  // One cosine and sine per body; a capsule's half vector is its body-frame half vector turned
+  // by the body's rotation (no trigonometry per shape).
+  const std::size_t bodies = bodyCount();
+  for (std::size_t b = 0; b < bodies; ++b) {
     const double c = std::cos(angle_rad[b]), s = std::sin(angle_rad[b]);
-    shape_x_m[i] = x_m[b] + c * shape_lx_m[i] - s * shape_ly_m[i];
-    shape_y_m[i] = y_m[b] + s * shape_lx_m[i] + c * shape_ly_m[i];
-    if (shape_half_length_m[i] > 0) {
-      shape_hx_m[i] = shape_half_length_m[i] * std::cos(angle_rad[b] + shape_axis_rad[i]);
-      shape_hy_m[i] = shape_half_length_m[i] * std::sin(angle_rad[b] + shape_axis_rad[i]);
+    for (int i = first_shape[b]; i < first_shape[b] + shape_count[b]; ++i) {
+      shape_x_m[i] = x_m[b] + c * shape_lx_m[i] - s * shape_ly_m[i];
+      shape_y_m[i] = y_m[b] + s * shape_lx_m[i] + c * shape_ly_m[i];
+      if (shape_half_length_m[i] > 0) {
+        const double hx = shape_half_length_m[i] * shape_axis_cos_[i], hy = shape_half_length_m[i] * shape_axis_sin_[i];
+        shape_hx_m[i] = c * hx - s * hy;
+        shape_hy_m[i] = s * hx + c * hy;
+      }
     }
   }
 }

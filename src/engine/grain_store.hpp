@@ -57,6 +57,9 @@ struct GrainStore {
 
   /// Recomputes the world positions of the shapes of every body from its position and angle.
   void updateShapePositions();
+
+ private:
+  std::vector<double> shape_axis_cos_, shape_axis_sin_;  // of shape_axis_rad, for updateShapePositions
 };
 
 }  // namespace gc

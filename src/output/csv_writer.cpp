@@ -1,5 +1,7 @@
 #include "output/csv_writer.hpp"
 
+#include "output/number_format.hpp"
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -26,7 +28,8 @@ void CsvWriter::separator() {
 
 CsvWriter& CsvWriter::operator<<(double v) {
   separator();
-  std::fprintf(file_, "%.17g", v);
+  // The shortest text that reads back to v ("0.1", not "0.10000000000000001").
+  std::fputs(shortestNumber(v).c_str(), file_);
   return *this;
 }
 

@@ -16,7 +16,7 @@ class CsvWriter {
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
 
-  /// Appends one field to the current row (17 significant digits: values round-trip exactly).
+  /// Appends one field to the current row, in the shortest form that reads back exactly.
   CsvWriter& operator<<(double v);
   CsvWriter& operator<<(long long v);
   CsvWriter& operator<<(int v) { return *this << static_cast<long long>(v); }

@@ -37,8 +37,12 @@ inline bool circleCircle(const GrainStore& g, int sa, int sb, SingleContact* out
   return true;
 }
 
-/// A pair with at least one capsule (capsule_contact.hpp).
+/// A pair with at least one capsule (capsule_contact.hpp). Most candidate pairs of elongated
+/// grains (their fat AABBs are large) do not touch: two bounding circles reject them first.
 inline ContactPoints capsulePair(const GrainStore& g, int sa, int sb) {
+  const double dx = g.shape_x_m[sb] - g.shape_x_m[sa], dy = g.shape_y_m[sb] - g.shape_y_m[sa];
+  const double reach = g.shape_half_length_m[sa] + g.shape_half_length_m[sb] + g.shape_radius_m[sa] + g.shape_radius_m[sb];
+  if (dx * dx + dy * dy >= reach * reach) return {};
   return capsuleContact({g.shape_x_m[sa], g.shape_y_m[sa]}, {g.shape_hx_m[sa], g.shape_hy_m[sa]}, g.shape_radius_m[sa],
                         {g.shape_x_m[sb], g.shape_y_m[sb]}, {g.shape_hx_m[sb], g.shape_hy_m[sb]}, g.shape_radius_m[sb]);
 }
