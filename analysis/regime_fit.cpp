@@ -64,13 +64,23 @@ std::vector<std::size_t> sortedOrder(const std::vector<double>& la) {
 }
 
 // `order` sorts la (sortedOrder): computed once, since the bootstrap resamples z only.
+// Buffers of scan(), kept across the bootstrap's resamples (no allocation per resample).
+struct ScanBuffers {
+  std::vector<double> s1, s2, sz, slz;
+  std::vector<std::pair<double, double>> candidates;
+};
+
 // `refits` of the best candidates are refitted exactly; the bootstrap, which needs only where the
 // break falls among noisy resamples, takes the best closed-form candidate (refits = 0).
 Best scan(const std::vector<double>& la, const std::vector<double>& z, const std::vector<std::size_t>& order,
-          bool intercept, std::size_t refits = 8) {
+          bool intercept, ScanBuffers& buffers, std::size_t refits = 8) {
   const std::size_t n = la.size();
   // Suffix sums: s1[k] = sum over sorted points k ... n-1 of la, and so on.
-  std::vector<double> s1(n + 1, 0), s2(n + 1, 0), sz(n + 1, 0), slz(n + 1, 0);
+  std::vector<double>& s1 = buffers.s1;
+  std::vector<double>& s2 = buffers.s2;
+  std::vector<double>& sz = buffers.sz;
+  std::vector<double>& slz = buffers.slz;
+  for (std::vector<double>* v : {&s1, &s2, &sz, &slz}) v->assign(n + 1, 0.0);
   for (std::size_t k = n; k-- > 0;) {
     const double l = la[order[k]], v = z[order[k]];
     s1[k] = s1[k + 1] + l, s2[k] = s2[k + 1] + l * l, sz[k] = sz[k + 1] + v, slz[k] = slz[k + 1] + l * v;
@@ -80,7 +90,8 @@ Best scan(const std::vector<double>& la, const std::vector<double>& z, const std
   const double total_z = sz[0];
   const double lo = la[order.front()], hi = la[order.back()];
   const int steps = 2000;
-  std::vector<std::pair<double, double>> candidates;  // (approximate rss, lac)
+  std::vector<std::pair<double, double>>& candidates = buffers.candidates;  // (approximate rss, lac)
+  candidates.clear();
   std::size_t k = 0;  // points with la <= lac
   for (int step = 0; step <= steps; ++step) {
     const double lac = lo + (hi - lo) * step / steps;
@@ -132,7 +143,8 @@ RegimeFit fitTwoRegimes(const std::vector<double>& a, const std::vector<double>&
   }
   if (a.size() < 5) throw FitError(what + ": " + std::to_string(a.size()) + " points; two regimes need at least 5");
   const std::vector<std::size_t> order = sortedOrder(la);
-  const Best best = scan(la, z, order, linear);
+  ScanBuffers buffers;
+  const Best best = scan(la, z, order, linear, buffers);
   if (best.rss >= 1e300)
     throw FitError(what + ": no break leaves 2 points below and 3 above it (all a nearly equal?)");
 
@@ -154,13 +166,14 @@ RegimeFit fitTwoRegimes(const std::vector<double>& a, const std::vector<double>&
     resid[i] = z[i] - model[i];
   }
   std::mt19937_64 rng(12345);
-  std::uniform_int_distribution<std::size_t> pick(0, la.size() - 1);
+  const std::uint64_t count = la.size();
   double sum = 0, sum2 = 0;
   int ok = 0;
+  std::vector<double> zb(la.size());
   for (int b = 0; b < bootstrap; ++b) {
-    std::vector<double> zb(la.size());
-    for (std::size_t i = 0; i < la.size(); ++i) zb[i] = model[i] + resid[pick(rng)];
-    const Best bb = scan(la, zb, order, linear, 0);
+    // rng() % n: the bias is below n / 2^64, nothing next to the bootstrap's own scatter.
+    for (std::size_t i = 0; i < la.size(); ++i) zb[i] = model[i] + resid[rng() % count];
+    const Best bb = scan(la, zb, order, linear, buffers, 0);
     if (bb.rss >= 1e300) continue;
     const double br = std::exp(bb.lac);
     sum += br;

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <map>
 #include <set>
+#include <unordered_set>
 
 #include "output/csv_writer.hpp"
 #include "power_law_fit.hpp"
@@ -88,12 +89,13 @@ int main(int argc, char** argv) {
     std::printf("%zu runs from %zu summary file(s)\n", runs.size(), files.size());
     // The same run listed twice (a summary given twice, or a study summary and its runs' own)
     // counts twice in every fit and shrinks the standard errors.
-    std::set<std::string> seen;
+    std::unordered_set<std::string> seen;
     int duplicated = 0;
     for (const RunResult& r : runs) {
-      char key[256];
-      std::snprintf(key, sizeof key, "%s|%s|%.17g|%.17g|%.17g|%.17g|%.17g", r.run.c_str(), r.shape.c_str(), r.a, r.mu,
-                    r.g_over_g0, r.h_inf_over_h0, r.x_star);
+      // The run's name, grain kind and the raw bits of its numbers.
+      std::string key = r.run + '|' + r.shape + '|';
+      for (double v : {r.a, r.mu, r.g_over_g0, r.h_inf_over_h0, r.x_star})
+        key.append(reinterpret_cast<const char*>(&v), sizeof v);
       if (!seen.insert(key).second) ++duplicated;
     }
     if (duplicated > 0)

@@ -13,6 +13,8 @@ std::vector<RunResult> readSummaries(const std::vector<std::string>& files) {
   const std::array<std::string, 9> names = {"a", "h_inf_over_h0", "h_inf_over_x0", "x_star", "mu",
                                            "g_over_g0", "shape", "run", "at_rest"};
   const std::array<bool, 9> required = {true, true, true, true, true, true, true, false, false};
+  fs::path last_path;
+  bool last_exists = false;
   for (const std::string& file : files) {
     const fs::path dir = fs::path(file).parent_path();
     for (const auto& row : readColumns<9>(file, names, required)) {
@@ -34,7 +36,9 @@ std::vector<RunResult> readSummaries(const std::vector<std::string>& files) {
       // gravity_study: runs/<run>/timeseries.csv beside the summary; collapse: timeseries.csv.
       const fs::path ts = r.run.empty() ? dir / schema::kTimeSeriesFile
                                         : dir / schema::kRunsFolder / r.run / schema::kTimeSeriesFile;
-      if (fs::exists(ts)) r.timeseries = ts.string();
+      // One look-up per distinct path: a collapse summary's rows share one.
+      if (ts != last_path) last_path = ts, last_exists = fs::exists(ts);
+      if (last_exists) r.timeseries = ts.string();
       out.push_back(r);
     }
   }
