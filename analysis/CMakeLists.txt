@@ -5,7 +5,7 @@ add_library(gc_analysis power_law_fit.cpp regime_fit.cpp summary_table.cpp time_
                         scaling_plots.cpp)
 target_include_directories(gc_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(gc_analysis SYSTEM PUBLIC ${FCCP_INCLUDE_DIR} ${BOOST_MATH_INCLUDE_DIR})
-target_link_libraries(gc_analysis PUBLIC gc_output Eigen3::Eigen)
+target_link_libraries(gc_analysis PUBLIC gc_output Eigen3::Eigen Threads::Threads)
 
 add_executable(scaling scaling.cpp)
 target_link_libraries(scaling PRIVATE gc_analysis CLI11::CLI11)

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
+#include <cstdint>
+#include <thread>
 
 namespace gc::analysis {
 
@@ -63,7 +64,8 @@ std::vector<std::size_t> sortedOrder(const std::vector<double>& la) {
   return order;
 }
 
-// `order` sorts la (sortedOrder): computed once, since the bootstrap resamples z only.
+// `la` is sorted (ascending), z in the same order: the caller sorts once, since the bootstrap
+// resamples z only, and walking sorted arrays keeps the scan in cache.
 // Buffers of scan(), kept across the bootstrap's resamples (no allocation per resample).
 struct ScanBuffers {
   std::vector<double> s1, s2, sz, slz;
@@ -72,8 +74,8 @@ struct ScanBuffers {
 
 // `refits` of the best candidates are refitted exactly; the bootstrap, which needs only where the
 // break falls among noisy resamples, takes the best closed-form candidate (refits = 0).
-Best scan(const std::vector<double>& la, const std::vector<double>& z, const std::vector<std::size_t>& order,
-          bool intercept, ScanBuffers& buffers, std::size_t refits = 8) {
+Best scan(const std::vector<double>& la, const std::vector<double>& z, bool intercept, ScanBuffers& buffers,
+          std::size_t refits = 8) {
   const std::size_t n = la.size();
   // Suffix sums: s1[k] = sum over sorted points k ... n-1 of la, and so on.
   std::vector<double>& s1 = buffers.s1;
@@ -82,20 +84,20 @@ Best scan(const std::vector<double>& la, const std::vector<double>& z, const std
   std::vector<double>& slz = buffers.slz;
   for (std::vector<double>* v : {&s1, &s2, &sz, &slz}) v->assign(n + 1, 0.0);
   for (std::size_t k = n; k-- > 0;) {
-    const double l = la[order[k]], v = z[order[k]];
+    const double l = la[k], v = z[k];
     s1[k] = s1[k + 1] + l, s2[k] = s2[k + 1] + l * l, sz[k] = sz[k + 1] + v, slz[k] = slz[k + 1] + l * v;
   }
   double zz = 0;
   for (double v : z) zz += v * v;
   const double total_z = sz[0];
-  const double lo = la[order.front()], hi = la[order.back()];
+  const double lo = la.front(), hi = la.back();
   const int steps = 2000;
   std::vector<std::pair<double, double>>& candidates = buffers.candidates;  // (approximate rss, lac)
   candidates.clear();
   std::size_t k = 0;  // points with la <= lac
   for (int step = 0; step <= steps; ++step) {
     const double lac = lo + (hi - lo) * step / steps;
-    while (k < n && la[order[k]] <= lac) ++k;
+    while (k < n && la[k] <= lac) ++k;
     const int below = static_cast<int>(k);
     if (below < 2 || static_cast<int>(n) - below < 3) continue;
     const double m = static_cast<double>(n - k);
@@ -142,9 +144,16 @@ RegimeFit fitTwoRegimes(const std::vector<double>& a, const std::vector<double>&
     z.push_back(std::log(y[i]) - (linear ? std::log(a[i]) : 0.0));
   }
   if (a.size() < 5) throw FitError(what + ": " + std::to_string(a.size()) + " points; two regimes need at least 5");
-  const std::vector<std::size_t> order = sortedOrder(la);
+  {
+    // Sorted by a once: scan() walks sorted arrays, and a fit does not depend on the order.
+    const std::vector<std::size_t> order = sortedOrder(la);
+    std::vector<double> la_sorted(la.size()), z_sorted(z.size());
+    for (std::size_t i = 0; i < order.size(); ++i) la_sorted[i] = la[order[i]], z_sorted[i] = z[order[i]];
+    la.swap(la_sorted);
+    z.swap(z_sorted);
+  }
   ScanBuffers buffers;
-  const Best best = scan(la, z, order, linear, buffers);
+  const Best best = scan(la, z, linear, buffers);
   if (best.rss >= 1e300)
     throw FitError(what + ": no break leaves 2 points below and 3 above it (all a nearly equal?)");
 
@@ -165,21 +174,41 @@ RegimeFit fitTwoRegimes(const std::vector<double>& a, const std::vector<double>&
     model[i] = best.c0 + best.s * std::max(0.0, la[i] - best.lac);
     resid[i] = z[i] - model[i];
   }
-  std::mt19937_64 rng(12345);
-  const std::uint64_t count = la.size();
-  double sum = 0, sum2 = 0;
-  int ok = 0;
-  std::vector<double> zb(la.size());
-  for (int b = 0; b < bootstrap; ++b) {
-    // rng() % n: the bias is below n / 2^64, nothing next to the bootstrap's own scatter.
-    for (std::size_t i = 0; i < la.size(); ++i) zb[i] = model[i] + resid[rng() % count];
-    const Best bb = scan(la, zb, order, linear, buffers, 0);
-    if (bb.rss >= 1e300) continue;
-    const double br = std::exp(bb.lac);
-    sum += br;
-    sum2 += br * br;
-    ++ok;
-  }
+  // Resample b draws from its own generator (splitmix64 seeded with b), and the resamples are
+  // split between two threads at a fixed point: the result does not depend on the threads.
+  struct Tally {
+    double sum = 0, sum2 = 0;
+    int ok = 0;
+  };
+  auto resamples = [&](int first, int last, Tally* tally) {
+    ScanBuffers own;
+    std::vector<double> zb(la.size());
+    const std::uint64_t count = la.size();
+    for (int b = first; b < last; ++b) {
+      std::uint64_t state = 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(b + 1);
+      auto next = [&state]() {
+        std::uint64_t x = (state += 0x9E3779B97F4A7C15ULL);
+        x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+        x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+        return x ^ (x >> 31);
+      };
+      // next() % n: the bias is below n / 2^64, nothing next to the bootstrap's own scatter.
+      for (std::size_t i = 0; i < la.size(); ++i) zb[i] = model[i] + resid[next() % count];
+      const Best bb = scan(la, zb, linear, own, 0);
+      if (bb.rss >= 1e300) continue;
+      const double br = std::exp(bb.lac);
+      tally->sum += br;
+      tally->sum2 += br * br;
+      ++tally->ok;
+    }
+  };
+  Tally first_half, second_half;
+  const int half = bootstrap / 2;
+  std::thread helper(resamples, 0, half, &first_half);
+  resamples(half, bootstrap, &second_half);
+  helper.join();
+  const double sum = first_half.sum + second_half.sum, sum2 = first_half.sum2 + second_half.sum2;
+  const int ok = first_half.ok + second_half.ok;
   r.break_a_se = ok > 1 ? std::sqrt(std::max(0.0, (sum2 - sum * sum / ok) / (ok - 1))) : 0.0;
   return r;
 }
