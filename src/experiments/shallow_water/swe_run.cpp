@@ -18,7 +18,8 @@ RunResult runColumn(const Parameters& p, double h0, double x0, const RunOptions&
   grid.cells = static_cast<int>(std::ceil(grid.length_m / x0 * o.cells_per_x0));
   grid.dry_depth_m = 1e-9 * h0;
   const double outputs = std::ceil(o.max_time_s / o.interval_s) + 1;
-  if (write && !(outputs * grid.cells <= kMaxProfileRows))
+  // Also without writing: the output times are the loop's stops, and 1e-300 s would never advance.
+  if (!(outputs * grid.cells <= kMaxProfileRows))
     throw std::invalid_argument("[swe] output_interval_s = " + std::to_string(o.interval_s) + " s over max_time_s = " +
                                 std::to_string(o.max_time_s) + " s on " + std::to_string(grid.cells) +
                                 " cells would write " + std::to_string(outputs * grid.cells) +
