@@ -14,6 +14,7 @@
 #include "output/csv_writer.hpp"
 #include "experiments/run_directory.hpp"
 #include "experiments/shallow_water/swe_run.hpp"
+#include "scene/table_reader.hpp"
 #include "experiments/shallow_water/swe_scene.hpp"
 #include "engine/units.hpp"
 
@@ -38,9 +39,14 @@ int main(int argc, char** argv) {
     const std::vector<double>& ratios = scene.aspect_ratios;
     gc::prepareOutputDirectory(out_dir);
     std::printf("swe: h0 = %g m, x0 = %g m, mu = %g, K = %g, g = %g m/s^2\n", h0, x0, p.mu, p.K, p.g_m_s2);
-    std::vector<gc::swe::RunResult> results = {gc::swe::runColumn(p, h0, x0, o, out_dir, true)};
-    for (double a : ratios)
-      results.push_back(gc::swe::runColumn(p, std::sqrt(h0 * x0 * a), std::sqrt(h0 * x0 / a), o, out_dir, false));
+    std::vector<gc::swe::RunResult> results;
+    try {
+      results.push_back(gc::swe::runColumn(p, h0, x0, o, out_dir, true));
+      for (double a : ratios)
+        results.push_back(gc::swe::runColumn(p, std::sqrt(h0 * x0 * a), std::sqrt(h0 * x0 / a), o, out_dir, false));
+    } catch (const std::invalid_argument& e) {
+      throw gc::SceneError(scene_file + ": " + e.what());  // a setting of the scene, named with its file
+    }
     gc::CsvWriter sum(out_dir + "/summary.csv", {"shape", "a", "h0_m", "x0_m", "mu", "K", "g_over_g0", "slope_deg",
                                                  "cells", "x_inf_m", "x_star", "h_inf_m", "h_inf_over_h0",
                                                  "h_inf_over_x0", "t_rest_s", "at_rest", "volume_error"});

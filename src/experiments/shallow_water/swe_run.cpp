@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 
 #include "output/csv_writer.hpp"
@@ -19,12 +20,13 @@ RunResult runColumn(const Parameters& p, double h0, double x0, const RunOptions&
   grid.dry_depth_m = 1e-9 * h0;
   const double outputs = std::ceil(o.max_time_s / o.interval_s) + 1;
   // Also without writing: the output times are the loop's stops, and 1e-300 s would never advance.
-  if (!(outputs * grid.cells <= kMaxProfileRows))
-    throw std::invalid_argument("[swe] output_interval_s = " + std::to_string(o.interval_s) + " s over max_time_s = " +
-                                std::to_string(o.max_time_s) + " s on " + std::to_string(grid.cells) +
-                                " cells would write " + std::to_string(outputs * grid.cells) +
-                                " rows to profiles.csv, above the 1e7 allowed: raise output_interval_s or lower "
-                                "cells_per_x0");
+  if (!(outputs * grid.cells <= kMaxProfileRows)) {
+    std::ostringstream s;
+    s << "[swe] output_interval_s = " << o.interval_s << " s over max_time_s = " << o.max_time_s << " s on "
+      << grid.cells << " cells would write " << outputs * grid.cells
+      << " rows to profiles.csv, above the 1e7 allowed: raise output_interval_s or lower cells_per_x0";
+    throw std::invalid_argument(s.str());
+  }
   const Solver solver(p, grid);
   State s = solver.column(h0, x0);
   const double volume0 = solver.volume(s);
