@@ -1,5 +1,6 @@
 #include "summary_table.hpp"
 
+#include <cstdio>
 #include <filesystem>
 
 #include "csv_columns.hpp"
@@ -12,11 +13,14 @@ std::vector<RunResult> readSummaries(const std::vector<std::string>& files) {
   std::vector<RunResult> out;
   const std::array<std::string, 9> names = {"a", "h_inf_over_h0", "h_inf_over_x0", "x_star", "mu",
                                            "g_over_g0", "shape", "run", "at_rest"};
-  const std::array<bool, 9> required = {true, true, true, true, true, true, true, false, false};
+  // h_inf/h0 and h_inf/x0 derive from each other through a = h0 / x0: one of them is enough.
+  const std::array<bool, 9> required = {true, false, false, true, true, true, true, false, false};
   fs::path last_path;
   bool last_exists = false;
   for (const std::string& file : files) {
     const fs::path dir = fs::path(file).parent_path();
+    int derived = 0;
+    std::string derived_name;
     for (const auto& row : readColumns<9>(file, names, required)) {
       RunResult r;
       r.source = file;
@@ -25,8 +29,21 @@ std::vector<RunResult> readSummaries(const std::vector<std::string>& files) {
       if (!(r.a > 0))
         throw CsvError(file + ", line " + std::to_string(row.line) + ", column 'a': " + row.fields[0] +
                        " is not > 0 (an aspect ratio)");
-      r.h_inf_over_h0 = num(1);
-      r.h_inf_over_x0 = num(2);
+      if (row.fields[1].empty() && row.fields[2].empty())
+        throw CsvError(file + ", line " + std::to_string(row.line) +
+                       ": neither h_inf_over_h0 nor h_inf_over_x0 is given (one of them derives the other)");
+      if (row.fields[1].empty()) {
+        r.h_inf_over_x0 = num(2);
+        r.h_inf_over_h0 = r.h_inf_over_x0 / r.a;
+        ++derived, derived_name = "h_inf_over_h0 = h_inf_over_x0 / a";
+      } else if (row.fields[2].empty()) {
+        r.h_inf_over_h0 = num(1);
+        r.h_inf_over_x0 = r.h_inf_over_h0 * r.a;
+        ++derived, derived_name = "h_inf_over_x0 = h_inf_over_h0 * a";
+      } else {
+        r.h_inf_over_h0 = num(1);
+        r.h_inf_over_x0 = num(2);
+      }
       r.x_star = num(3);
       r.mu = num(4);
       r.g_over_g0 = num(5);
@@ -41,6 +58,7 @@ std::vector<RunResult> readSummaries(const std::vector<std::string>& files) {
       if (last_exists) r.timeseries = ts.string();
       out.push_back(r);
     }
+    if (derived > 0) std::fprintf(stderr, "note: %s: derived %s for %d rows\n", file.c_str(), derived_name.c_str(), derived);
   }
   return out;
 }

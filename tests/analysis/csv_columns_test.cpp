@@ -51,5 +51,21 @@ TEST(CsvColumns, EmptyFileIsRefused) {
   expectMentions(errorOf(kHeader), {"summary.csv", "no data rows"});
 }
 
+TEST(CsvColumns, HeightOverX0DerivesFromHeightOverH0AndBack) {
+  // a = h0 / x0, so h_inf/x0 = h_inf/h0 * a: a summary with one of the two is enough.
+  const std::string dir = test::tempDir();
+  const std::string only_h0 =
+      test::writeFile(dir + "/h0.csv", "a,h_inf_over_h0,x_star,mu,g_over_g0,shape\n2.5,0.4,3.1,0.5,1,circle\n");
+  auto runs = readSummaries({only_h0});
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_DOUBLE_EQ(runs[0].h_inf_over_x0, 1.0);
+  const std::string only_x0 =
+      test::writeFile(dir + "/x0.csv", "a,h_inf_over_x0,x_star,mu,g_over_g0,shape\n2.5,1.0,3.1,0.5,1,circle\n");
+  runs = readSummaries({only_x0});
+  EXPECT_DOUBLE_EQ(runs[0].h_inf_over_h0, 0.4);
+  const std::string neither = test::writeFile(dir + "/none.csv", "a,x_star,mu,g_over_g0,shape\n2.5,3.1,0.5,1,circle\n");
+  EXPECT_THROW(readSummaries({neither}), CsvError);
+}
+
 }  // namespace
 }  // namespace gc::analysis
