@@ -78,10 +78,10 @@ bool plotGrains(const std::string& png_path, const std::vector<CircleSample>& ci
     << "set size ratio -1\nset xlabel 'x (m)'\nset ylabel 'y (m)'\n"
     << "set palette defined (0 '#2040ff', 0.35 '#20c0ff', 0.6 '#40e040', 0.8 '#ffd020', 1 '#ff2010')\n"
     << "set cbrange [0:" << (max_speed > 0 ? max_speed : 1e-3) << "]\nset cblabel 'speed (m/s)'\n"
-    << "set style fill solid noborder\n$grains << EOD\n";
+    << "set style fill solid 1.0 border rgb '#202020'\n$grains << EOD\n";  // thin outlines: contacts and voids show
   for (const CircleSample& c : circles)
     s << c.x_m << ' ' << c.y_m << ' ' << c.radius_m << ' ' << c.speed_m_s << '\n';
-  s << "EOD\nplot $grains using 1:2:3:4 with circles lc palette notitle\n";
+  s << "EOD\nplot $grains using 1:2:3:4 with circles lc palette lw 0.5 notitle\n";
   return runGnuplot(png_path, s.str());
 }
 
