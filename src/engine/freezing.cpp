@@ -12,8 +12,16 @@ bool Freezer::resting(const GrainStore& g, std::size_t b) const {
   return v2 < s_.speed_m_s * s_.speed_m_s && tip < s_.speed_m_s;
 }
 
+void Freezer::resize(std::size_t bodies) {
+  if (frozen_.size() == bodies) return;
+  frozen_.resize(bodies, 0);  // grains added since the last step start awake
+  still_.resize(bodies, 0);
+  disturbed_.resize(bodies, 0);
+}
+
 void Freezer::wake(const GrainStore& g, const PairList& p) {
   if (!s_.enabled || frozen_count_ == 0) return;
+  resize(g.bodyCount());
   const double wake2 = s_.wake_speed_m_s * s_.wake_speed_m_s;
   for (std::size_t k = 0; k < p.size(); ++k) {
     if (p.overlap_m[k] <= 0) continue;
@@ -32,11 +40,7 @@ void Freezer::wake(const GrainStore& g, const PairList& p) {
 void Freezer::freeze(GrainStore& g, const PairList& p, long long step) {
   if (!s_.enabled) return;
   const std::size_t n = g.bodyCount();
-  if (frozen_.size() != n) {
-    frozen_.resize(n, 0);
-    still_.resize(n, 0);
-    disturbed_.resize(n, 0);
-  }
+  resize(n);
   if (step % kInterval != 0) return;
   for (std::size_t b = 0; b < n; ++b) {
     if (frozen_[b]) continue;

@@ -30,6 +30,8 @@ class Freezer {
  public:
   explicit Freezer(const FreezeSettings& s) : s_(s) {}
 
+  /// Makes room for `bodies` grains (World::prepare calls it: grains added later start awake).
+  void resize(std::size_t bodies);
   /// Before the forces of a step: wakes frozen grains touched by fast ones.
   void wake(const GrainStore& g, const PairList& pairs);
   /// After a step: counts resting steps and freezes grains that qualify (every kInterval steps).

@@ -85,6 +85,7 @@ void World::bindLaw() {
 
 void World::prepare() {
   visitLaw(settings_.contact, [&](auto law) { bindLaw<decltype(law)>(); });
+  if (settings_.freeze.enabled) freezer_.resize(grains_.bodyCount());
   grains_.updateShapePositions();
   broadphase_->addShapes(grains_);
   broadphase_->update(grains_, pairs_);
