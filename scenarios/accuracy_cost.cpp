@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
     // Columns: the reference packing, 5 other seeds, N3 and capsule3 in the box of N3.
     std::vector<gc::StudyColumn> columns;
     auto addColumn = [&](const std::string& name, const std::function<void(gc::ColumnScene&)>& change) {
-      gc::StudyColumn c{name, base, out_dir + std::string("/") + gc::schema::kPackingsFolder + "/" + name + ".csv"};
+      gc::StudyColumn c{name, base, out_dir + "/" + gc::schema::kPackingsFolder + "/" + name + ".csv"};
       change(c.scene);
       columns.push_back(c);
     };
@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
     }
 
     std::vector<gc::CollapseSummary> results;
-    for (const gc::StudyRun& r : runs) results.push_back(gc::readSummary(out_dir + std::string("/") + gc::schema::kRunsFolder + "/" + r.name + std::string("/") + gc::schema::kSummaryFile));
+    for (const gc::StudyRun& r : runs) results.push_back(gc::readSummary(out_dir + "/" + gc::schema::kRunsFolder + "/" + r.name + "/" + gc::schema::kSummaryFile));
     const gc::CollapseSummary& ref = results[0];
     // The seed scatter: standard deviation over the reference and the 5 other seeds at the default dt.
     auto scatter = [&](double gc::CollapseSummary::*field) {

@@ -21,7 +21,6 @@ void Freezer::resize(std::size_t bodies) {
 
 void Freezer::wake(const GrainStore& g, const PairList& p) {
   if (!s_.enabled || frozen_count_ == 0) return;
-  resize(g.bodyCount());
   const double wake2 = s_.wake_speed_m_s * s_.wake_speed_m_s;
   for (std::size_t k = 0; k < p.size(); ++k) {
     if (p.overlap_m[k] <= 0) continue;
@@ -40,7 +39,6 @@ void Freezer::wake(const GrainStore& g, const PairList& p) {
 void Freezer::freeze(GrainStore& g, const PairList& p, long long step) {
   if (!s_.enabled) return;
   const std::size_t n = g.bodyCount();
-  resize(n);
   if (step % kInterval != 0) return;
   for (std::size_t b = 0; b < n; ++b) {
     if (frozen_[b]) continue;

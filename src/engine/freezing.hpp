@@ -30,7 +30,8 @@ class Freezer {
  public:
   explicit Freezer(const FreezeSettings& s) : s_(s) {}
 
-  /// Makes room for `bodies` grains (World::prepare calls it: grains added later start awake).
+  /// Makes room for `bodies` grains, awake; World::prepare calls it whenever grains were added,
+  /// before any phase reads the flags.
   void resize(std::size_t bodies);
   /// Before the forces of a step: wakes frozen grains touched by fast ones.
   void wake(const GrainStore& g, const PairList& pairs);

@@ -47,6 +47,7 @@ struct GrainStore {
   double endX(std::size_t s, int e) const { return shape_x_m[s] + (e == 0 ? -shape_hx_m[s] : shape_hx_m[s]); }
   double endY(std::size_t s, int e) const { return shape_y_m[s] + (e == 0 ? -shape_hy_m[s] : shape_hy_m[s]); }
   std::size_t wallSlot(std::size_t s, int e) const { return has_capsules ? 2 * s + e : s; }
+  std::size_t wallSlotCount() const { return has_capsules ? 2 * shapeCount() : shapeCount(); }
 
   std::size_t bodyCount() const { return x_m.size(); }
   std::size_t shapeCount() const { return shape_body.size(); }

@@ -25,6 +25,11 @@ Wall verticalWall(double x_m, bool grains_on_positive_side, std::string name);
 
 struct GrainStore;
 
+/// Overlap of a disc of radius r centred at (x, y) with the wall; > 0 when they touch.
+inline double planeOverlap(const Wall& w, double x_m, double y_m, double radius_m) {
+  return radius_m - (w.nx * x_m + w.ny * y_m - w.offset_m);
+}
+
 /// Overlap of end e of shape s (grain_store.hpp: a circle's centre, a capsule's core ends) with
 /// the wall; > 0 when they touch.
 double wallOverlap(const Wall& w, const GrainStore& g, std::size_t s, int e);

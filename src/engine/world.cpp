@@ -89,9 +89,7 @@ void World::prepare() {
   grains_.updateShapePositions();
   broadphase_->addShapes(grains_);
   broadphase_->update(grains_, pairs_);
-  std::size_t slots = 0;
-  for (std::size_t s = 0; s < grains_.shapeCount(); ++s) slots = std::max(slots, grains_.wallSlot(s, grains_.endCount(s) - 1) + 1);
-  walls_.resize(slots, pairs_.historySize());
+  walls_.resize(grains_.wallSlotCount(), pairs_.historySize());
   // The forces of the current state; the history stays as it is, so that step 1 advances it once.
   const std::vector<double> pair_history = pairs_.history;
   const std::vector<std::vector<double>> wall_history = walls_.history;

@@ -47,26 +47,25 @@ inline ContactPoints capsulePair(const GrainStore& g, int sa, int sb) {
                         {g.shape_x_m[sb], g.shape_y_m[sb]}, {g.shape_hx_m[sb], g.shape_hy_m[sb]}, g.shape_radius_m[sb]);
 }
 
-/// A circle (shape s, centred at its shape position) against a wall: the common case, without
-/// the capsule ends' arithmetic.
-inline bool planeCircle(const Wall& w, const GrainStore& g, std::size_t s, SingleContact* out) {
-  const double px = g.shape_x_m[s], py = g.shape_y_m[s];
-  const double overlap = g.shape_radius_m[s] - (w.nx * px + w.ny * py - w.offset_m);
+/// A disc of radius r at (px, py) against a wall; the normal points from the grain into the wall.
+/// False when they do not touch.
+inline bool planeAt(const Wall& w, double px, double py, double r, SingleContact* out) {
+  const double overlap = planeOverlap(w, px, py, r);
   if (overlap <= 0) return false;
   out->count = 1;
   out->point[0] = {{px, py}, {-w.nx, -w.ny}, overlap, 1.0};
   return true;
 }
 
-/// End e of shape s (a circle's centre, a capsule's core ends: grain_store.hpp) against a wall;
-/// the normal points from the grain into the wall. False when they do not touch.
+/// A circle (shape s, centred at its shape position) against a wall: the common case, without
+/// the capsule ends' arithmetic.
+inline bool planeCircle(const Wall& w, const GrainStore& g, std::size_t s, SingleContact* out) {
+  return planeAt(w, g.shape_x_m[s], g.shape_y_m[s], g.shape_radius_m[s], out);
+}
+
+/// End e of shape s (a circle's centre, a capsule's core ends: grain_store.hpp) against a wall.
 inline bool planeContact(const Wall& w, const GrainStore& g, std::size_t s, int e, SingleContact* out) {
-  const double px = g.endX(s, e), py = g.endY(s, e);
-  const double overlap = g.shape_radius_m[s] - (w.nx * px + w.ny * py - w.offset_m);
-  if (overlap <= 0) return false;
-  out->count = 1;
-  out->point[0] = {{px, py}, {-w.nx, -w.ny}, overlap, 1.0};
-  return true;
+  return planeAt(w, g.endX(s, e), g.endY(s, e), g.shape_radius_m[s], out);
 }
 
 }  // namespace gc

@@ -81,7 +81,7 @@ class CollapseMeter {
 };
 
 CollapseSummary summarise(const ColumnScene& scene, const Packing& packing, const World& world, const TimeStep& dt,
-                          const CollapseSample& last, double t_unit) {
+                          const CollapseSample& last) {
   const ColumnSpec& c = scene.column;
   CollapseSummary s;
   s.grains = static_cast<int>(packing.grains.size());
@@ -111,7 +111,6 @@ CollapseSummary summarise(const ColumnScene& scene, const Packing& packing, cons
   s.Edis_star = last.Edis_star();
   s.deposit_grains = last.deposit_grains;
   s.steps = world.steps();
-  s.tau_rest = s.t_rest_s / t_unit;
   return s;
 }
 
@@ -204,7 +203,7 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  CollapseSummary s = summarise(scene, packing, world, dt, last, t_unit);
+  CollapseSummary s = summarise(scene, packing, world, dt, last);
   s.at_rest = end_reason != "max_tau";
   s.end_reason = end_reason;
   s.t_rest_s = s.at_rest ? t_rest : world.time_s();

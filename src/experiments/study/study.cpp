@@ -117,6 +117,7 @@ StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<
   // 2. Collapses.
   std::vector<int> todo;
   auto runDir = [&](const StudyRun& r) { return out_dir + "/" + schema::kRunsFolder + "/" + r.name; };
+  std::vector<char> foreign(runs.size(), 0);  // finished runs made from other inputs: not collected
   for (int i = 0; i < static_cast<int>(runs.size()); ++i) {
     const std::string dir = runDir(runs[i]);
     if (!fs::exists(dir + "/" + schema::kSummaryFile)) {
@@ -128,6 +129,7 @@ StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<
     if (why.empty()) {
       ++report.skipped;
     } else {
+      foreign[i] = 1;
       report.failures.push_back("run " + runs[i].name + " in " + dir + " is not this study's: " + why +
                                 "; remove it or give the study another --out");
     }
@@ -166,9 +168,10 @@ StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<
   // 3. One table of every finished run.
   // Each run's summary is a header and one row: the header once, with a "run" column in front.
   std::string table;
-  for (const StudyRun& r : runs) {
-    if (!originMismatch(runDir(r) + "/origin.txt", r.scene, FingerprintScope::Collapse).empty()) continue;
-    std::ifstream in(out_dir + std::string("/") + schema::kRunsFolder + "/" + r.name + std::string("/") + schema::kSummaryFile);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (foreign[i]) continue;
+    const StudyRun& r = runs[i];
+    std::ifstream in(runDir(r) + "/" + schema::kSummaryFile);
     std::string line;
     for (bool header = true; std::getline(in, line); header = false) {
       if (header && table.empty()) table = "run," + line + "\n";
@@ -181,7 +184,7 @@ StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<
     for (const std::string& c : schema::summaryColumns()) table += "," + c;
     table += "\n";
   }
-  report.summary_csv = out_dir + std::string("/") + schema::kSummaryFile;
+  report.summary_csv = out_dir + "/" + schema::kSummaryFile;
   writeFileAtomically(report.summary_csv, table);
   return report;
 }

@@ -1,8 +1,9 @@
 #include "experiments/study/study_grid.hpp"
-#include "output/output_schema.hpp"
 
 #include <algorithm>
-#include <charconv>
+
+#include "output/number_format.hpp"
+#include "output/output_schema.hpp"
 
 #include "engine/units.hpp"
 #include "experiments/column/preparation.hpp"
@@ -11,11 +12,7 @@
 
 namespace gc {
 
-std::string gridLabel(const std::string& prefix, double v) {
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return prefix + std::string(buffer, r.ptr);
-}
+std::string gridLabel(const std::string& prefix, double v) { return prefix + shortestNumber(v); }
 
 void refuseDuplicates(const std::vector<double>& values, const std::string& key) {
   if (values.empty()) throw SceneError(key + " is empty: a study needs at least one value");
@@ -23,7 +20,7 @@ void refuseDuplicates(const std::vector<double>& values, const std::string& key)
   std::sort(sorted.begin(), sorted.end());
   const auto twice = std::adjacent_find(sorted.begin(), sorted.end());
   if (twice != sorted.end())
-    throw SceneError(key + " lists " + gridLabel("", *twice).substr(0) + " twice: each value is one set of runs");
+    throw SceneError(key + " lists " + shortestNumber(*twice) + " twice: each value is one set of runs");
 }
 
 StudyPlan gravityStudyPlan(const ColumnScene& base, const std::vector<double>& aspect_ratios,
@@ -35,7 +32,7 @@ StudyPlan gravityStudyPlan(const ColumnScene& base, const std::vector<double>& a
     c.name = gridLabel("a", a);
     c.scene = base;
     c.scene.column.aspect_ratio = a;
-    c.packing_path = out_dir + std::string("/") + schema::kPackingsFolder + "/" + c.name + ".csv";
+    c.packing_path = out_dir + "/" + schema::kPackingsFolder + "/" + c.name + ".csv";
     plan.columns.push_back(c);
     for (double mu : friction)
       for (double g : gravity_g0) {
@@ -69,7 +66,7 @@ StudyPlan shapeStudyPlan(const ColumnScene& base, const std::vector<GrainKind>& 
       ColumnSpec box = c.scene.column;
       box.grain = kind.gluedOfSameLength();
       c.scene.column.half_width_m = columnHalfWidth(box);
-      c.packing_path = out_dir + std::string("/") + schema::kPackingsFolder + "/" + c.name + ".csv";
+      c.packing_path = out_dir + "/" + schema::kPackingsFolder + "/" + c.name + ".csv";
       plan.columns.push_back(c);
       plan.runs.push_back({c.name, c.scene, c.packing_path});
     }
