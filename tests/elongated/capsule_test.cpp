@@ -81,7 +81,7 @@ TEST(CapsuleCollision, ElasticNearlyParallelCapsulesConserveEnergyThroughTheBlen
   // the bound during the contact and the kinetic energy after it equals that before.
   const Material m = test::thesisMaterial(1.0, 0.0);
   const test::Effective eff = test::sphereSphere(m, d);
-  const double tc = hertzContactTime_s(eff.mstar_kg, eff.Rstar_m, eff.Ystar_Pa, 0.2);
+  const double tc = eff.contactTime_s(0.2);
   World w(test::settings(m, 0.0, tc / 20));
   const double tilt = 4 * kPi / 180;
   w.addGrain(capsuleGrain(4, d), 0, 0, 0.0);

@@ -42,7 +42,7 @@ TEST_P(ContactKernel, AnObliqueCollisionConservesMomentumAndDissipates) {
   m.rolling_friction = k.rolling ? 0.1 : 0.0;
   const test::Effective eff = test::sphereSphere(m, d);
   const double v = 0.5;
-  WorldSettings s = test::settings(m, 0.0, hertzContactTime_s(eff.mstar_kg, eff.Rstar_m, eff.Ystar_Pa, v) / 20,
+  WorldSettings s = test::settings(m, 0.0, eff.contactTime_s(v) / 20,
                                    k.tangential ? TangentialLaw::History : TangentialLaw::None);
   s.contact.normal = k.normal;
   s.contact.rolling = k.rolling ? RollingLaw::ElasticPlastic : RollingLaw::None;
@@ -60,14 +60,7 @@ TEST_P(ContactKernel, AnObliqueCollisionConservesMomentumAndDissipates) {
   const double l0 = angularMomentum(w);
   const double p_scale = g.mass_kg[0] * v, l_scale = p_scale * d;
   const double e0 = w.translationalKineticEnergy_J() + w.rotationalKineticEnergy_J();
-  bool touched = false;
-  for (int i = 0; i < 200000; ++i) {
-    w.step();
-    const bool touching = !w.contacts().empty();
-    touched |= touching;
-    if (touched && !touching) break;
-  }
-  ASSERT_TRUE(touched) << "they must collide";
+  ASSERT_TRUE(test::stepThroughOneCollision(w, 200000)) << "they must collide";
   ASSERT_TRUE(w.contacts().empty()) << "and part";
   const double px1 = g.mass_kg[0] * g.vx_m_s[0] + g.mass_kg[1] * g.vx_m_s[1];
   const double py1 = g.mass_kg[0] * g.vy_m_s[0] + g.mass_kg[1] * g.vy_m_s[1];

@@ -11,10 +11,7 @@ namespace {
 
 const double d = test::kDiameter_m;
 
-double floorTimeStep(const Material& m, double v) {
-  const test::Effective eff = test::sphereWall(m, d);
-  return hertzContactTime_s(eff.mstar_kg, eff.Rstar_m, eff.Ystar_Pa, v) / 20;
-}
+double floorTimeStep(const Material& m, double v) { return test::sphereWall(m, d).contactTime_s(v) / 20; }
 
 // The reproduction: one capsule (elongation 5, d = 0.9 mm) released at y = 3 mm, angle
 // 0.5 rad, without friction, e = 0.5, g0, for 0.15 s. Normal forces at its end caps turn it, so

@@ -15,10 +15,7 @@ namespace {
 
 const double d = test::kDiameter_m;
 
-double stepFor(const Material& m, double v) {
-  const test::Effective e = test::sphereSphere(m, d);
-  return hertzContactTime_s(e.mstar_kg, e.Rstar_m, e.Ystar_Pa, v) / 20;
-}
+double stepFor(const Material& m, double v) { return test::sphereSphere(m, d).contactTime_s(v) / 20; }
 
 // Runs `steps` steps with the guard every 100 and checks that the total energy never exceeds
 // its initial value by more than `tolerance` of it.

@@ -66,17 +66,11 @@ Rebound integrated(const Material& mat, double vx0, double vy0) {
 
 Rebound simulated(const Material& mat, double vx0, double vy0, double steps_per_contact) {
   const test::Effective eff = test::sphereWall(mat, d);
-  const double tc = hertzContactTime_s(eff.mstar_kg, eff.Rstar_m, eff.Ystar_Pa, std::fabs(vy0));
+  const double tc = eff.contactTime_s(std::fabs(vy0));
   World w(test::settings(mat, 0.0, tc / steps_per_contact, TangentialLaw::History));
   w.addWall(floorWall(0.0));
   w.addGrain(circleGrain(d), 0, 0.5 * d + 1e-9, 0, vx0, vy0);
-  bool touched = false;
-  for (int i = 0; i < 100000; ++i) {
-    w.step();
-    const bool touching = !w.contacts().empty();
-    touched |= touching;
-    if (touched && !touching) break;
-  }
+  test::stepThroughOneCollision(w, 100000);
   const GrainStore& g = w.grains();
   return {g.vx_m_s[0], g.vy_m_s[0], g.omega_rad_s[0]};
 }

@@ -33,6 +33,8 @@ inline WorldSettings settings(const Material& m, double gravity_m_s2, double dt_
 /// a wall (m* = m, R* = d/2).
 struct Effective {
   double mstar_kg, Rstar_m, Ystar_Pa;
+  /// Hertz contact time of an impact at relative speed v.
+  double contactTime_s(double v_m_s) const { return hertzContactTime_s(mstar_kg, Rstar_m, Ystar_Pa, v_m_s); }
 };
 
 inline Effective sphereSphere(const Material& m, double d, MassModel model = MassModel::Sphere) {
@@ -43,6 +45,19 @@ inline Effective sphereSphere(const Material& m, double d, MassModel model = Mas
 inline Effective sphereWall(const Material& m, double d, MassModel model = MassModel::Sphere) {
   const double mass = massProperties(circleGrain(d), m.density_kg_m3, model).mass_kg;
   return {mass, 0.5 * d, combine(m, m).Ystar_Pa};
+}
+
+/// Steps `w` until its grains have touched (a grain or a wall) and parted again, at most
+/// `max_steps`; returns whether they touched.
+inline bool stepThroughOneCollision(World& w, int max_steps) {
+  bool touched = false;
+  for (int i = 0; i < max_steps; ++i) {
+    w.step();
+    const bool touching = !w.contacts().empty();
+    touched |= touching;
+    if (touched && !touching) break;
+  }
+  return touched;
 }
 
 }  // namespace gc::test
