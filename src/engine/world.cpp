@@ -39,9 +39,7 @@ World::World(const WorldSettings& settings)
       grain_pair_(combine(settings.grain, settings.grain)),
       wall_pair_(combine(settings.grain, settings.wall)),
       broadphase_(std::make_unique<Broadphase>(LengthScale{settings.length_unit_m})),
-      freezer_(settings.freeze) {
-  visitLaw(settings_.contact, [&](auto law) { pairs_.setHistorySize(decltype(law)::kHistory); });
-}
+      freezer_(settings.freeze) {}
 
 int World::addGrain(const GrainShape& shape, double x, double y, double angle, double vx, double vy,
                     double omega) {
@@ -80,6 +78,7 @@ void World::bindLaw() {
     force_kernel_ = rotation_ ? &World::forceKernel<Law, true> : &World::forceKernel<Law, false>;
   }
   elastic_energy_ = &World::elasticEnergyOf<Law>;
+  pairs_.setHistorySize(Law::kHistory);  // before the broadphase lists the first pair
   kernel_name_ = Law::name() + (rotation_ ? ", rotation" : ", no rotation");
 }
 
