@@ -40,6 +40,9 @@ const std::vector<Quantity> kQuantities = {
     {"h_inf_over_h0", "h∞ / h0", &RunResult::h_inf_over_h0},
     {"h_inf_over_x0", "h∞ / x0", &RunResult::h_inf_over_x0},
     {"x_star", "x* = (x∞ - x0) / x0", &RunResult::x_star},
+    // The run-out of the main contact cluster, trains touching the deposit included: fitted when the
+    // summaries have it, to show what the rollers would do to the law.
+    {"x_star_cluster", "x* of the main cluster", &RunResult::x_star_cluster},
 };
 
 std::string groupName(const char* key, double v) {
@@ -104,10 +107,15 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(out_dir);
 
     gc::CsvWriter points(out_dir + "/points.csv", {"run", "shape", "a", "mu", "g_over_g0", "h_inf_over_h0",
-                                                   "h_inf_over_x0", "x_star", "at_rest"});
+                                                   "h_inf_over_x0", "x_star", "at_rest", "x_star_cluster"});
     for (const RunResult& r : runs) {
       points << r.run << r.shape << r.a << r.mu << r.g_over_g0 << r.h_inf_over_h0 << r.h_inf_over_x0
              << r.x_star << (r.at_rest ? 1 : 0);
+      if (std::isnan(r.x_star_cluster)) {
+        points.empty();
+      } else {
+        points << r.x_star_cluster;
+      }
       points.endRow();
     }
     points.commit();
@@ -122,7 +130,9 @@ int main(int argc, char** argv) {
     for (const Quantity& q : kQuantities)
       for (const auto& [group, members] : by_group) {
         std::vector<double> a, y;
-        for (const RunResult* r : members) a.push_back(r->a), y.push_back(r->*q.field);
+        for (const RunResult* r : members)
+          if (!std::isnan(r->*q.field)) a.push_back(r->a), y.push_back(r->*q.field);
+        if (a.empty()) continue;  // a column none of the summaries has
         try {
           const PowerLawFit f = fitPowerLaw(a, y, q.name + " [" + group + "]", a_min, a_max);
           fitted[{q.name, group}] = f;
@@ -237,9 +247,19 @@ int main(int argc, char** argv) {
         auto it = fitted.find({q, "all"});
         return it == fitted.end() ? PowerLawFit{} : it->second;
       };
+      const StudyAxes axes = studyAxes(runs);
       for (const Quantity& q : kQuantities) {
+        if (fitted.find({q.name, "all"}) == fitted.end()) continue;  // nothing to draw
         const PowerLawFit f = fit_of(q.name);
-        plotScaling(out_dir + "/" + q.name + ".png", out_dir + "/points.csv", q.name, q.label, f.lambda, f.beta);
+        ScalingLines lines{f.lambda, f.beta};
+        for (const PublishedLaw& p : published)
+          if (p.quantity == q.name && p.group == "all" && p.lambda > 0) {
+            lines.published_lambda = p.lambda;
+            lines.published_beta = p.beta;
+            lines.published_source = p.source;
+            break;
+          }
+        plotScaling(out_dir + "/" + q.name + ".png", out_dir + "/points.csv", q.name, q.label, axes, lines);
       }
       plotHeightAgainstGravity(out_dir + "/height_vs_gravity.png", out_dir + "/points.csv");
       plotTimeSeries(out_dir + "/energy.png", runs, {"Ep_star", "Ek_star", "Edis_star"}, "Ep*, Ek*, Edis* (of the initial total)", false, false);

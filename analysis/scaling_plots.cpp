@@ -8,18 +8,43 @@
 
 namespace gc::analysis {
 
+namespace {
+
+std::string colourScale(const StudyAxes& axes) {
+  std::ostringstream s;
+  s << "set palette defined (0 '#3050c0', 0.5 '#40b060', 1 '#e05020')\nset cblabel '" << axes.colour_label << "'\n";
+  if (axes.log_colour) s << "set logscale cb\n";
+  return s.str();
+}
+
+std::string fixedTitle(const StudyAxes& axes, const std::string& what) {
+  return gnuplotString(axes.fixed.empty() ? what : what + "   (" + axes.fixed + ")");
+}
+
+}  // namespace
+
 void plotScaling(const std::string& png, const std::string& points_csv, const std::string& quantity,
-                 const std::string& ylabel, double lambda, double beta) {
+                 const std::string& ylabel, const StudyAxes& axes, const ScalingLines& lines) {
   std::ostringstream s;
   s << "set datafile separator ','\nset datafile columnheaders\nset logscale xy\nset grid\n"
-    << "set xlabel 'a = h0 / x0'\nset ylabel '" << ylabel << "'\nset key left top\n"
-    << "plot " << gnuplotString(points_csv) << " using (column('a')):(column('" << quantity
-    << "')):(column('mu')) with points pt 7 ps 1.2 lc palette title 'runs (colour: mu)'";
-  if (lambda > 0) {
-    char fit[160];
-    std::snprintf(fit, sizeof fit, ", %.6g * x**%.6g with lines lw 2 lc rgb 'black' title 'fit %.3g a^%.3f'",
-                  lambda, beta, lambda, beta);
-    s << fit;
+    << "set title " << fixedTitle(axes, ylabel + " against a") << "\n" << colourScale(axes)
+    << "set xlabel 'a = h0 / x0'\nset ylabel '" << ylabel << "'\nset key left top box opaque\n"
+    << "plot " << gnuplotString(points_csv) << " using (column('a')):(column('" << quantity << "')):(column('"
+    << axes.colour_column << "')) with points pt 7 ps 1.3 lc palette title 'runs (colour: " << axes.colour_label
+    << ")'";
+  char line[200];
+  if (lines.lambda > 0) {
+    std::snprintf(line, sizeof line, ", %.6g * x**%.6g with lines lw 2 lc rgb 'black' title 'fit: %.3g a^{%+.3f}'",
+                  lines.lambda, lines.beta, lines.lambda, lines.beta);
+    s << line;
+  }
+  if (lines.published_lambda > 0) {
+    std::snprintf(line, sizeof line, ", %.6g * x**%.6g with lines lw 2 dt 2 lc rgb '#804000' title ",
+                  lines.published_lambda, lines.published_beta);
+    char key[160];
+    std::snprintf(key, sizeof key, "%s: %.3g a^{%+.3f}", lines.published_source.c_str(), lines.published_lambda,
+                  lines.published_beta);
+    s << line << gnuplotString(key);
   }
   s << "\n";
   runGnuplot(png, s.str());
@@ -30,24 +55,32 @@ void plotTimeSeries(const std::string& png, const std::vector<RunResult>& runs,
                     bool free_fall) {
   std::vector<const RunResult*> with;
   for (const RunResult& r : runs)
-    if (!r.timeseries.empty() && with.size() < 8) with.push_back(&r);
+    if (!r.timeseries.empty()) with.push_back(&r);
   if (with.empty()) return;
+  const StudyAxes axes = studyAxes(runs);
   std::ostringstream s;
-  s << "set datafile separator ','\nset datafile columnheaders\nset grid\nset key outside right\n"
-    << "set xlabel 'τ = t / √(2 h0 / g)'\nset ylabel '" << ylabel << "'\n";
+  s << "set datafile separator ','\nset datafile columnheaders\nset grid\nset key left top box opaque\n"
+    << "set title " << fixedTitle(axes, ylabel + ", " + std::to_string(with.size()) + " runs") << "\n"
+    << colourScale(axes) << "set xlabel 'τ = t / √(2 h0 / g)'\nset ylabel '" << ylabel << "'\n";
   if (log_y) s << "set logscale xy\n";
+  // The colour range is set from the runs so that the colour bar shows even for one run.
+  double lo = 1e300, hi = -1e300;
+  for (const RunResult* r : with) lo = std::min(lo, colourValue(axes, *r)), hi = std::max(hi, colourValue(axes, *r));
+  if (hi > lo) s << "set cbrange [" << lo << ":" << hi << "]\n";
   s << "plot ";
   bool first = true;
-  int colour = 1;
   for (const RunResult* r : with) {
-    const std::string name = r->run.empty() ? r->source : r->run;
     int dash = 1;
     for (const std::string& c : columns) {
       s << (first ? "" : ", ") << gnuplotString(r->timeseries) << " using (column('tau')):(column('" << c
-        << "')) with lines lw 2 lc " << colour << " dt " << dash++ << " title " << gnuplotString(name + " " + c);
+        << "')) with lines lw 1.5 dt " << dash++ << " lc palette cb " << colourValue(axes, *r) << " notitle";
       first = false;
     }
-    ++colour;
+  }
+  // One key entry per quantity (its dash), none per run: the colour says which run.
+  if (columns.size() > 1) {
+    int dash = 1;
+    for (const std::string& c : columns) s << ", NaN with lines lw 2 dt " << dash++ << " lc rgb 'black' title '" << c << "'";
   }
   if (free_fall) s << ", x**2 with lines lw 2 dt 2 lc rgb 'red' title 'free fall τ²'";
   s << "\n";

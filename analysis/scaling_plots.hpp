@@ -4,16 +4,26 @@
 #include <string>
 #include <vector>
 
+#include "study_axes.hpp"
 #include "summary_table.hpp"
 
 namespace gc::analysis {
 
-/// `quantity` of every run against a, log-log, one point style per value of `group_column`
-/// (a column of points.csv), with the fitted power law of group "all" when there is one.
-void plotScaling(const std::string& png, const std::string& points_csv, const std::string& quantity,
-                 const std::string& ylabel, double lambda, double beta);
+/// The lines drawn beside the points of a scaling plot, with their values in the key (a lambda of
+/// 0: not drawn).
+struct ScalingLines {
+  double lambda = 0, beta = 0;                      // the fit over all runs
+  double published_lambda = 0, published_beta = 0;  // the published law, where it gives lambda
+  std::string published_source;
+};
 
-/// One curve per run of `column` against tau, from each run's timeseries.csv (at most 8 runs).
+/// `quantity` of every run against a, log-log, coloured by what varies (study_axes.hpp), the
+/// title saying what is fixed.
+void plotScaling(const std::string& png, const std::string& points_csv, const std::string& quantity,
+                 const std::string& ylabel, const StudyAxes& axes, const ScalingLines& lines);
+
+/// Every run's `columns` against tau from its timeseries.csv, coloured by what varies across the
+/// runs, one dash per column.
 void plotTimeSeries(const std::string& png, const std::vector<RunResult>& runs,
                     const std::vector<std::string>& columns, const std::string& ylabel, bool log_y,
                     bool free_fall);

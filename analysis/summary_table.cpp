@@ -11,17 +11,17 @@ namespace gc::analysis {
 std::vector<RunResult> readSummaries(const std::vector<std::string>& files) {
   namespace fs = std::filesystem;
   std::vector<RunResult> out;
-  const std::array<std::string, 9> names = {"a", "h_inf_over_h0", "h_inf_over_x0", "x_star", "mu",
-                                           "g_over_g0", "shape", "run", "at_rest"};
+  const std::array<std::string, 10> names = {"a", "h_inf_over_h0", "h_inf_over_x0", "x_star", "mu",
+                                            "g_over_g0", "shape", "run", "at_rest", "x_star_cluster"};
   // h_inf/h0 and h_inf/x0 derive from each other through a = h0 / x0: one of them is enough.
-  const std::array<bool, 9> required = {true, false, false, true, true, true, true, false, false};
+  const std::array<bool, 10> required = {true, false, false, true, true, true, true, false, false, false};
   fs::path last_path;
   bool last_exists = false;
   for (const std::string& file : files) {
     const fs::path dir = fs::path(file).parent_path();
     int derived = 0;
     std::string derived_name;
-    for (const auto& row : readColumns<9>(file, names, required)) {
+    for (const auto& row : readColumns<10>(file, names, required)) {
       RunResult r;
       r.source = file;
       auto num = [&](int i) { return toNumber(row.fields[i], file, row.line, names[i]); };
@@ -50,6 +50,7 @@ std::vector<RunResult> readSummaries(const std::vector<std::string>& files) {
       r.shape = row.fields[6];
       r.run = row.fields[7];
       r.at_rest = row.fields[8].empty() || num(8) != 0;
+      if (!row.fields[9].empty()) r.x_star_cluster = num(9);
       // gravity_study: runs/<run>/timeseries.csv beside the summary; collapse: timeseries.csv.
       const fs::path ts = r.run.empty() ? dir / schema::kTimeSeriesFile
                                         : dir / schema::kRunsFolder / r.run / schema::kTimeSeriesFile;

@@ -1,6 +1,7 @@
 // The runs of one or more summary.csv files (from collapse, gravity_study or the shape study).
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,9 @@ struct RunResult {
   std::string shape;
   double a = 0, mu = 0, g_over_g0 = 0;
   double h_inf_over_h0 = 0, h_inf_over_x0 = 0, x_star = 0;
+  // x* of the main contact cluster (trains touching the deposit included), NaN where the summary
+  // has no such column (runs of versions before the deposit was told from the rollers).
+  double x_star_cluster = std::numeric_limits<double>::quiet_NaN();
   bool at_rest = true;
   std::string timeseries;  // its timeseries.csv, when that file exists
 };

@@ -4,7 +4,9 @@
 #include "output/command_line.hpp"
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <cstdio>
+#include <optional>
 #include <filesystem>
 
 #include "experiments/column/collapse_run.hpp"
@@ -22,6 +24,12 @@ int main(int argc, char** argv) {
   app.add_option("--out", out_dir, "output folder (created if needed)")->required();
   app.add_option("--packing", packing_file, "start from this packing.csv instead of preparing one "
                                             "(overrides [column] packing_file)");
+  std::optional<std::uint64_t> seed;
+  std::optional<double> run_to_tau;
+  app.add_option("--seed", seed, "the seed of the packing (overrides [simulation] seed)");
+  app.add_option("--run-to-tau", run_to_tau, "go on to this tau whether or not the deposit is at rest "
+                                             "(overrides [run] max_tau and stop_at_rest)")
+      ->check(CLI::PositiveNumber);
   app.add_flag("--quiet", quiet, "no progress lines");
   app.add_flag("--no-pictures", no_pictures, "write CSV files only");
   GC_PARSE(app, argc, argv);
@@ -29,6 +37,11 @@ int main(int argc, char** argv) {
   return gc::runReportingErrors(out_dir, [&]() {
     gc::ColumnScene scene = gc::loadColumnScene(scene_file);
     if (!packing_file.empty()) scene.column.packing_file = packing_file;
+    if (seed) scene.engine.seed = *seed;
+    if (run_to_tau) {
+      scene.run.max_tau = *run_to_tau;
+      scene.run.stop_at_rest = false;
+    }
     if (quiet) scene.run.progress = false;
     if (no_pictures) scene.run.pictures = false;
     std::printf("%s: %d %s grains, %s\n", scene_file.c_str(), scene.column.grains, scene.column.grain.name().c_str(),
@@ -66,11 +79,16 @@ int main(int argc, char** argv) {
     gc::writeManifest(out_dir, scene_file, scene.engine.seed, s.time_step,
                       "packing = " + (scene.column.packing_file.empty() ? std::string("prepared")
                                                                         : scene.column.packing_file));
-    std::printf("%s after %.3f s (tau = %.2f), %lld steps in %.1f s (%.3f us per grain-step)\n",
-                s.at_rest ? "at rest" : "NOT at rest (stopped at max_tau)", s.t_rest_s, s.tau_rest,
-                s.steps, s.wall_s, s.us_per_grain_step);
+    if (s.at_rest)
+      std::printf("deposit at rest from %.3f s (tau = %.2f); stopped at %.3f s", s.t_rest_s, s.tau_rest, s.t_end_s);
+    else
+      std::printf("NOT at rest: stopped at max_tau (%.3f s)", s.t_end_s);
+    std::printf(", %lld steps in %.1f s (%.3f us per grain-step)\n", s.steps, s.wall_s, s.us_per_grain_step);
     std::printf("h_inf/h0 = %.4f   h_inf/x0 = %.4f   x* = %.4f   Edis* = %.4f\n", s.h_inf_over_h0,
                 s.h_inf_over_x0, s.x_star, s.Edis_star);
+    std::printf("outside the deposit: %d grains (%.2f%% of the mass); x* of the main cluster %.4f, of the "
+                "farthest grain %.4f\n", s.escaped_grains, 100 * s.escaped_mass_fraction, s.x_star_cluster,
+                s.x_star_farthest);
     std::printf("files: %s/summary.csv, timeseries.csv, packing.csv, snapshots/, height_runout.png\n",
                 out_dir.c_str());
   });

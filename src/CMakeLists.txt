@@ -14,7 +14,8 @@ target_link_libraries(gc_engine PUBLIC box2d::box2d)
 # Output with no physics in it (CSV written atomically and read back, number format, progress lines,
 # gnuplot pictures, the output schema): shared by the experiments and analysis/, which must not
 # link the engine.
-add_library(gc_output output/csv_writer.cpp output/progress.cpp output/figures.cpp output/paraview_writer.cpp)
+add_library(gc_output output/csv_writer.cpp output/progress.cpp output/figures.cpp output/grain_frame.cpp
+  output/paraview_writer.cpp)
 target_include_directories(gc_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(gc_output SYSTEM PUBLIC ${FCCP_INCLUDE_DIR})
 
@@ -27,9 +28,11 @@ target_link_libraries(gc_scene PUBLIC gc_engine toml11::toml11)
 add_library(gc_experiments
   experiments/run_directory.cpp experiments/command_errors.cpp
   experiments/column/column_scene.cpp experiments/column/packing.cpp experiments/column/preparation.cpp
-  experiments/column/column_world.cpp experiments/column/deposit.cpp experiments/column/collapse_run.cpp
+  experiments/column/column_world.cpp experiments/column/deposit.cpp experiments/column/surface_profile.cpp
+  experiments/column/rest_test.cpp experiments/column/collapse_run.cpp
   experiments/column/collapse_summary.cpp experiments/column/observers/timeseries_csv.cpp
   experiments/column/observers/snapshot_files.cpp experiments/column/observers/paraview_frames.cpp
+  experiments/column/observers/grain_circles.cpp experiments/column/observers/movie_frames.cpp
   experiments/column/observers/progress_report.cpp experiments/column/observers/guard_check.cpp
   experiments/column/observers/summary_files.cpp experiments/column/scene_fingerprint.cpp experiments/column/memory_estimate.cpp
   experiments/study/study.cpp experiments/study/study_grid.cpp

@@ -4,6 +4,8 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -47,42 +49,103 @@ int spawnGnuplot(const std::string& script, const std::string& log) {
 
 }  // namespace
 
-bool runGnuplot(const std::string& png_path, const std::string& script) {
-  const std::string gp = png_path.substr(0, png_path.size() - 4) + ".gp";
+namespace {
+
+// Writes the script (terminal line, output to a .part file, then `script`) beside the output,
+// runs it, and renames the output into place; the script is kept pointing at the final name.
+bool runGnuplotTo(const std::string& out_path, const std::string& terminal, const std::string& script) {
+  const std::string gp = out_path.substr(0, out_path.size() - 4) + ".gp";
   std::ostringstream full;
-  // noenhanced: run names and column names are shown as written (no _ subscripts).
-  full << "set terminal pngcairo size 1400,700 font 'sans,12' noenhanced\n"
-       << "set output " << gnuplotString(png_path + ".part") << "\n"
-       << script;
+  full << terminal << "\nset output " << gnuplotString(out_path + ".part") << "\n" << script;
   writeFileAtomically(gp, full.str());
   if (spawnGnuplot(gp, gp + ".log") != 0) {
     std::fprintf(stderr, "warning: gnuplot could not draw %s (see %s.log; is gnuplot-nox installed?)\n",
-                 png_path.c_str(), gp.c_str());
+                 out_path.c_str(), gp.c_str());
     return false;
   }
   std::error_code ec;
   std::filesystem::remove(gp + ".log", ec);
-  std::filesystem::rename(png_path + ".part", png_path);
-  // The script is kept pointing at the final name, for users who re-run it.
+  std::filesystem::rename(out_path + ".part", out_path);
   std::string text = full.str();
-  const std::string from = gnuplotString(png_path + ".part");
-  text.replace(text.find(from), from.size(), gnuplotString(png_path));
+  const std::string from = gnuplotString(out_path + ".part");
+  text.replace(text.find(from), from.size(), gnuplotString(out_path));
   writeFileAtomically(gp, text);
   return true;
 }
 
-bool plotGrains(const std::string& png_path, const std::vector<CircleSample>& circles,
-                const std::string& title, double max_speed) {
+}  // namespace
+
+bool runGnuplot(const std::string& png_path, const std::string& script, int width_px, int height_px) {
+  // noenhanced: run names and column names are shown as written (no _ subscripts).
+  return runGnuplotTo(png_path, "set terminal pngcairo size " + std::to_string(width_px) + "," +
+                                    std::to_string(height_px) + " font 'sans,12' noenhanced",
+                      script);
+}
+
+bool runGnuplotAnimation(const std::string& gif_path, const std::string& script, int width_px, int height_px,
+                         int delay_cs) {
+  return runGnuplotTo(gif_path, "set terminal gif animate delay " + std::to_string(delay_cs) + " optimize size " +
+                                    std::to_string(width_px) + "," + std::to_string(height_px) +
+                                    " font 'sans,11' noenhanced",
+                      script);
+}
+
+Beyond grainsBeyond(const std::vector<CircleSample>& circles, const FrameBox& frame) {
+  Beyond b;
+  int last = -1;
+  for (const CircleSample& c : circles) {
+    if (frame.containsX(c.x_m)) continue;
+    if (c.grain != last) ++b.grains;  // a grain's circles come together
+    last = c.grain;
+    b.farthest_m = std::max(b.farthest_m, std::fabs(c.x_m));
+  }
+  return b;
+}
+
+std::string grainPlotSetup(const FrameLayout& l, double max_speed) {
   std::ostringstream s;
-  s << "set title " << gnuplotString(title) << "\n"
-    << "set size ratio -1\nset xlabel 'x (m)'\nset ylabel 'y (m)'\n"
+  const double W = l.canvas_width_px, H = l.canvas_height_px;
+  // The plot area in screen fractions: exactly plot_width_px x plot_height_px, so that both axes
+  // have the same scale.
+  s << "set lmargin at screen " << FrameLayout::kLeft_px / W << "\nset rmargin at screen "
+    << (FrameLayout::kLeft_px + l.plot_width_px) / W << "\nset bmargin at screen " << FrameLayout::kBottom_px / H
+    << "\nset tmargin at screen " << (FrameLayout::kBottom_px + l.plot_height_px) / H << "\n"
+    << "set xrange [" << l.box.x_lo_m << ":" << l.box.x_hi_m << "]\nset yrange [" << l.box.y_lo_m << ":"
+    << l.box.y_hi_m << "]\nset xlabel 'x (m)'\nset ylabel 'y (m)'\nset xtics out nomirror\nset ytics out nomirror\n"
     << "set palette defined (0 '#2040ff', 0.35 '#20c0ff', 0.6 '#40e040', 0.8 '#ffd020', 1 '#ff2010')\n"
     << "set cbrange [0:" << (max_speed > 0 ? max_speed : 1e-3) << "]\nset cblabel 'speed (m/s)'\n"
-    << "set style fill solid 1.0 border rgb '#202020'\n$grains << EOD\n";  // thin outlines: contacts and voids show
+    << "set colorbox user origin screen " << (FrameLayout::kLeft_px + l.plot_width_px + 25) / W << ", screen "
+    << FrameLayout::kBottom_px / H << " size screen " << 18 / W << ", screen " << l.plot_height_px / H << "\n"
+    << "set style fill solid 1.0 border rgb '#202020'\n";  // thin outlines: contacts and voids show
+  return s.str();
+}
+
+std::string grainData(const std::vector<CircleSample>& circles, const FrameBox& box) {
+  std::ostringstream s;
   for (const CircleSample& c : circles)
-    s << c.x_m << ' ' << c.y_m << ' ' << c.radius_m << ' ' << c.speed_m_s << '\n';
-  s << "EOD\nplot $grains using 1:2:3:4 with circles lc palette lw 0.5 notitle\n";
-  return runGnuplot(png_path, s.str());
+    if (box.containsX(c.x_m)) s << c.x_m << ' ' << c.y_m << ' ' << c.radius_m << ' ' << c.speed_m_s << '\n';
+  return s.str();
+}
+
+bool plotGrains(const std::string& png_path, const GrainPicture& p) {
+  const FrameLayout l = frameLayout(p.frame, p.margin_m);
+  std::ostringstream s;
+  s << "set title " << gnuplotString(p.title) << "\n" << grainPlotSetup(l, p.max_speed_m_s);
+  const Beyond beyond = grainsBeyond(p.circles, l.box);
+  if (beyond.grains > 0) {
+    char note[128];
+    std::snprintf(note, sizeof note, "%d grain%s beyond the frame, farthest at |x| = %.3g m", beyond.grains,
+                  beyond.grains == 1 ? "" : "s", beyond.farthest_m);
+    s << "set label 1 " << gnuplotString(note) << " at graph 0.99, graph 0.96 right front\n";
+  }
+  s << "$grains << EOD\n" << grainData(p.circles, l.box) << "EOD\n$beyond << EOD\n";
+  // A mark at the frame's edge, at the height of each grain beyond it.
+  for (const CircleSample& c : p.circles)
+    if (!l.box.containsX(c.x_m)) s << (c.x_m < l.box.x_lo_m ? l.box.x_lo_m : l.box.x_hi_m) << ' ' << c.y_m << '\n';
+  s << "EOD\nplot $grains using 1:2:3:4 with circles lc palette lw 0.5 notitle";
+  if (beyond.grains > 0) s << ", $beyond using 1:2 with points pt 9 ps 0.8 lc rgb '#c00000' notitle";
+  s << "\n";
+  return runGnuplot(png_path, s.str(), l.canvas_width_px, l.canvas_height_px);
 }
 
 bool plotHeightAndRunout(const std::string& png_path, const std::string& csv, const std::string& title) {

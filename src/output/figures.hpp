@@ -6,15 +6,42 @@
 #include <string>
 #include <vector>
 
+#include "output/grain_frame.hpp"
+
 namespace gc {
 
 struct CircleSample {
   double x_m, y_m, radius_m, speed_m_s;
+  int grain = 0;  // the grain it belongs to (a glued grain or a capsule is drawn as several)
 };
 
-/// Grains coloured by speed (the thesis's Fig. 4.3). Returns false (after a warning) on failure.
-bool plotGrains(const std::string& png_path, const std::vector<CircleSample>& circles,
-                const std::string& title, double max_speed_m_s);
+/// A picture of grains: those inside `frame` drawn to scale and coloured by speed (the thesis's
+/// Fig. 4.3) on a fixed scale, those beyond it counted and marked at the frame's edge.
+struct GrainPicture {
+  std::vector<CircleSample> circles;
+  FrameBox frame;              // what must be seen (grain_frame.hpp adds the margin and the aspect)
+  double margin_m = 0;
+  std::string title;
+  double max_speed_m_s = 1e-3;  // the top of the colour scale
+};
+
+/// Returns false (after a warning) on failure.
+bool plotGrains(const std::string& png_path, const GrainPicture& picture);
+
+/// The grains of `circles` with a circle beyond the frame's x range: how many, and the farthest
+/// |x| of their circles (0 when none).
+struct Beyond {
+  int grains = 0;
+  double farthest_m = 0;
+};
+Beyond grainsBeyond(const std::vector<CircleSample>& circles, const FrameBox& frame);
+
+/// The gnuplot settings of a grain picture on `layout` (ranges, margins for equal scales, palette,
+/// colour bar). Shared by pictures and movie frames.
+std::string grainPlotSetup(const FrameLayout& layout, double max_speed_m_s);
+
+/// The rows "x y r speed" of the circles whose centres lie within the box's x range.
+std::string grainData(const std::vector<CircleSample>& circles, const FrameBox& box);
 
 /// h*(tau) and x*(tau) from a timeseries.csv, side by side.
 bool plotHeightAndRunout(const std::string& png_path, const std::string& timeseries_csv,
@@ -25,8 +52,13 @@ bool plotHeightAndRunout(const std::string& png_path, const std::string& timeser
 /// std::invalid_argument for line breaks, which a gnuplot string cannot hold.
 std::string gnuplotString(const std::string& text);
 
-/// Runs `script` with gnuplot, writing to png_path via a .part file. gnuplot is started with an
-/// argument vector (posix_spawnp), never through a shell. Returns false (after a warning) on failure.
-bool runGnuplot(const std::string& png_path, const std::string& script);
+/// Runs `script` with gnuplot, writing to png_path via a .part file on a canvas of the given size.
+/// gnuplot is started with an argument vector (posix_spawnp), never through a shell. Returns false
+/// (after a warning) on failure.
+bool runGnuplot(const std::string& png_path, const std::string& script, int width_px = 1400, int height_px = 700);
+
+/// The same for an animated GIF of `script`'s plots, `delay_cs` hundredths of a second apart.
+bool runGnuplotAnimation(const std::string& gif_path, const std::string& script, int width_px, int height_px,
+                         int delay_cs);
 
 }  // namespace gc

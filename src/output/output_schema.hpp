@@ -25,7 +25,8 @@ inline const std::vector<std::string>& summaryColumns() {
       "N", "shape", "spheres", "elongation", "d_m", "polydispersity", "release", "x0_m", "h0_m", "a", "mu", "e",
       "g_over_g0", "dt_s", "seed", "h_inf_m", "h_inf_over_h0", "h_inf_over_x0", "x_inf_m", "x_star",
       "t_rest_s", "tau_rest", "at_rest", "end_reason", "Ep_star_final", "Ek_star_final",
-      "Edis_star_final", "deposit_grains", "steps", "wall_s", "us_per_grain_step"};
+      "Edis_star_final", "deposit_grains", "escaped_grains", "escaped_mass_fraction", "x_star_cluster",
+      "x_star_farthest", "t_end_s", "steps", "wall_s", "us_per_grain_step"};
   return c;
 }
 
@@ -33,7 +34,9 @@ inline const std::vector<std::string>& summaryColumns() {
 inline const std::vector<std::string>& timeSeriesColumns() {
   static const std::vector<std::string> c = {
       "t_s", "tau", "h_m_m", "h_star", "dh_star", "x_front_m", "x_star", "x_front_right_m", "x_front_left_m",
-      "Ep_star", "Ek_star", "Eel_star", "Edis_star", "I", "contacts", "max_overlap_over_d", "deposit_grains"};
+      "Ep_star", "Ek_star", "Eel_star", "Edis_star", "I", "contacts", "max_overlap_over_d", "deposit_grains",
+      "escaped_grains", "escaped_mass_fraction", "moving_fraction", "x_cluster_m", "x_star_cluster",
+      "x_farthest_m", "x_star_farthest"};
   return c;
 }
 

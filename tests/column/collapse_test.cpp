@@ -22,6 +22,7 @@ grains = 200
 aspect_ratio = 2.0
 [run]
 snapshot_tau = [0.0, 0.5]
+max_tau = 4.0
 [output]
 pictures = false
 progress = false
@@ -40,19 +41,30 @@ std::vector<std::vector<double>> readSeries(const std::string& path) {
   return rows;
 }
 
-TEST(Collapse, SmallColumnEndToEnd) {
+// The default column (scenarios/scenes/default_column.toml: 1000 thesis grains, a = 2, both walls
+// removed) end to end. Columns of a few hundred disks without rolling resistance break up into
+// slabs that roll for tau > 20 (6 of 12 seeds of a 300-grain column did, measured with the deposit
+// rest test), so the end of a collapse is tested at the default size.
+TEST(Collapse, DefaultColumnEndToEndComesToRestInTime) {
   const std::string dir = test::tempDir();
-  const ColumnScene scene = smallScene(dir);
+  ColumnScene scene = loadColumnScene(std::string(GC_SOURCE_DIR) + "/scenarios/scenes/default_column.toml");
+  scene.run.pictures = false;
+  scene.run.progress = false;
   const Packing p = prepareColumn(scene);
-  ASSERT_EQ(p.grains.size(), 200u);
-  EXPECT_NEAR(p.aspectRatio(), 2.0, 0.5) << "the target a is met roughly; the measured one is reported";
+  ASSERT_EQ(p.grains.size(), 1000u);
+  EXPECT_NEAR(p.aspectRatio(), 2.0, 0.1) << "the target a is met roughly; the measured one is reported";
   const CollapseSummary s = runCollapse(scene, p, dir);
-  EXPECT_TRUE(s.at_rest) << s.end_reason;
-  // Regression against the stored result of this column (seed 3): h_inf/h0 = 0.2425, x* = 1.841,
-  // with the seed scatter as tolerance, measured over seeds 1-12 of the same scene: sd 0.045 for
-  // h_inf/h0 and 0.72 for x* (mean 0.266 and 2.39). A frictionless collapse gives 0.071.
-  EXPECT_NEAR(s.h_inf_over_h0, 0.2425, 0.045);
-  EXPECT_NEAR(s.x_star, 1.841, 0.72);
+  ASSERT_TRUE(s.at_rest) << s.end_reason;
+  EXPECT_EQ(s.end_reason, "deposit");
+  // Seeds 1-12 of this scene (README "The end of a collapse"): 11 came to rest, ending at
+  // t = 0.51 ... 1.28 s; seed 1 ends at 1.054 s.
+  EXPECT_LT(s.t_end_s, 1.3) << "ends before the stated time";
+  // Regression against the stored result of seed 1 (h_inf/h0 = 0.3699, x* = 4.069), the tolerance
+  // the seed scatter of seeds 1-12: sd 0.035 for h_inf/h0 and 0.31 for x* (means 0.397 and 3.77).
+  EXPECT_NEAR(s.h_inf_over_h0, 0.3699, 0.035);
+  EXPECT_NEAR(s.x_star, 4.069, 0.31);
+  EXPECT_GT(s.escaped_grains, 0) << "grains rolled away from this column";
+  EXPECT_LT(s.escaped_mass_fraction, 0.2);
   const auto rows = readSeries(dir + "/timeseries.csv");
   ASSERT_GT(rows.size(), 20u);
   EXPECT_GT(rows.front()[1], 0.99) << "Ep* starts near 1 (the rest is elastic energy)";
@@ -61,7 +73,7 @@ TEST(Collapse, SmallColumnEndToEnd) {
     EXPECT_LE(rows[i][1], 1.0 + 1e-6) << "Ep* above its initial value at tau = " << rows[i][0];
   }
   for (const char* f : {"summary.csv", "timeseries.csv", "snapshots/grains_tau_0.00.csv",
-                        "snapshots/grains_tau_0.50.csv", "snapshots/grains_final.csv"})
+                        "snapshots/grains_tau_0.60.csv", "snapshots/grains_final.csv"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
   for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
     EXPECT_NE(e.path().extension(), ".part") << "left incomplete: " << e.path();

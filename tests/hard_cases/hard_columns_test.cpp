@@ -2,7 +2,9 @@
 // test asserts: every value finite (the CSVs parse, the guard did not stop the run), the largest
 // overlap below 0.1 d, the total energy never above its initial value by more than 0.1% of it
 // (Edis* never falls), no grain through the floor (the guard's y >= 0 bound), and the deposit at
-// rest, lower than the column.
+// rest, lower than the column. The columns have 300 grains: 150-grain columns of disks break up into
+// multi-layer slabs that roll for longer than max_tau = 40 (ten_g0, polydisperse and e_0_05 did,
+// measured with the deposit rest test of issue 18).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -41,7 +43,7 @@ const char* kBase = R"(
 [simulation]
 seed = 5
 [column]
-grains = 150
+grains = 300
 aspect_ratio = 2.0
 [run]
 snapshot_tau = []
@@ -88,7 +90,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"capsule8", [](ColumnScene& s) { s.column.grain = GrainKind::capsule(8), s.column.grains = 60; }},
                       Case{"polydisperse", [](ColumnScene& s) { s.column.polydispersity = 0.1; }},
                       Case{"e_0_05", [](ColumnScene& s) { material(s, 0.05, 0.5); }},
-                      Case{"e_1", [](ColumnScene& s) { material(s, 1.0, 0.5); }, false},
+                      // Elastic grains do not settle as a 300-grain column within settle_max_time_s.
+                      Case{"e_1", [](ColumnScene& s) { material(s, 1.0, 0.5), s.column.grains = 150; }, false},
                       Case{"mu_0_95", [](ColumnScene& s) { material(s, 0.5, 0.95); }}),
     [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
 

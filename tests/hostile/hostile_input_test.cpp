@@ -46,7 +46,8 @@ TEST(Hostile, NoPathOrTitleReachesAShellOrEndsAGnuplotString) {
   // gnuplot's own strings (gnuplot's system() runs a shell).
   const std::string evil = dir + "/x';system('touch " + dir + "/PWNED');'";
   fs::create_directories(evil);
-  const bool drawn = plotGrains(evil + "/grains.png", {{0, 0, 1e-3, 0.1}}, "t';system('touch " + dir + "/PWNED2');'", 1);
+  GrainPicture pic{{{0, 0, 1e-3, 0.1}}, {-0.01, 0.01, 0, 0.01}, 1e-3, "t';system('touch " + dir + "/PWNED2');'", 1};
+  const bool drawn = plotGrains(evil + "/grains.png", pic);
   EXPECT_FALSE(fs::exists(dir + "/PWNED"));
   EXPECT_FALSE(fs::exists(dir + "/PWNED2"));
   if (drawn) EXPECT_TRUE(fs::exists(evil + "/grains.png")) << "gnuplot drew it under its odd name";

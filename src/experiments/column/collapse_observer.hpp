@@ -35,12 +35,18 @@ struct CollapseContext {
 struct CollapseSample {
   double t_s = 0, tau = 0;
   double h_m = 0;                             // top of the grains near the axis
-  double x_front_m = 0, x_right_m = 0, x_left_m = 0;
+  double x_front_m = 0;                       // the deposit's front x_f (deposit.hpp)
+  double x_right_m = 0, x_left_m = 0;         // the deposit's edges
+  double deposit_top_m = 0;                   // the highest point of the deposit's grains
+  double x_cluster_m = 0;                     // the front of the main cluster, rollers included
+  double x_farthest_m = 0;                    // the front of all grains
   double Ep_star = 0, Ek_star = 0, Eel_star = 0;
-  std::optional<double> I;                    // Eq. 7; undefined before the front moves
+  std::optional<double> I;                    // Eq. 7 with x_front_m; undefined before the front moves
   int contacts = 0;
   double max_overlap_over_d = 0;
-  int deposit_grains = 0;
+  int deposit_grains = 0, escaped_grains = 0;   // in the deposit, outside it (deposit.hpp)
+  double escaped_mass_fraction = 0;
+  double moving_fraction = 0;                 // of the deposit's grains faster than the rest speed
   double Edis_star() const { return 1 - Ep_star - Ek_star - Eel_star; }
 };
 

@@ -12,7 +12,9 @@
 #include "experiments/column/deposit.hpp"
 #include "experiments/column/inertial_number.hpp"
 #include "experiments/column/memory_estimate.hpp"
+#include "experiments/column/rest_test.hpp"
 #include "experiments/column/observers/guard_check.hpp"
+#include "experiments/column/observers/movie_frames.hpp"
 #include "experiments/column/observers/paraview_frames.hpp"
 #include "experiments/column/observers/progress_report.hpp"
 #include "experiments/column/observers/snapshot_files.hpp"
@@ -32,7 +34,7 @@ std::string tauName(double tau) {
 // The measurements of one sample (README "Definitions").
 class CollapseMeter {
  public:
-  CollapseMeter(const ColumnScene& scene, const Packing& packing, const World& world) : world_(world) {
+  CollapseMeter(const ColumnScene& scene, const Packing& packing, const World& world, double t_unit) : world_(world) {
     const GrainStore& g = world.grains();
     for (std::size_t s = 0; s < g.shapeCount(); ++s)
       solid_area_ += kPi * g.shape_radius_m[s] * g.shape_radius_m[s] + 4 * g.shape_half_length_m[s] * g.shape_radius_m[s];
@@ -45,21 +47,27 @@ class CollapseMeter {
     h0_ = packing.height_m();
     x0_ = packing.half_width_m;
     g_ = scene.engine.world.gravity_m_s2;
+    // Grains closer than 0.05 d count as connected: it keeps the front of a flowing deposit from
+    // flickering as its grains touch and part. The rest speed is given in sqrt(g d), the escape
+    // time in tau.
+    tracker_ = DepositTracker({0.05 * d_, scene.run.rest_speed * std::sqrt(g_ * d_), scene.run.escape_time_tau * t_unit,
+                               scene.run.rest_moving_fraction});
   }
 
-  CollapseSample measure(double t_unit, std::vector<int>* cluster) const {
+  /// One sample; `state` receives what the rest test reads of it.
+  CollapseSample measure(double t_unit, DepositState* state) {
     const World& w = world_;
     CollapseSample s;
     s.t_s = w.time_s();
     s.tau = s.t_s / t_unit;
     s.h_m = topNearAxis(w, 0.0, 2 * d_);
-    // Grains closer than 0.05 d count as connected when finding the main deposit (deposit.hpp).
-    *cluster = mainCluster(w, 0.05 * d_);
-    const Fronts f = clusterFronts(w, *cluster);
-    s.x_right_m = f.right_m;
-    s.x_left_m = f.left_m;
+    const Deposit dep = tracker_.update(w);
     // Both walls removed: the column spreads to both sides; the front is the half extent.
-    s.x_front_m = symmetric_ ? 0.5 * (f.right_m - f.left_m) : f.right_m;
+    s.x_right_m = dep.deposit.right_m;
+    s.x_left_m = dep.deposit.left_m;
+    s.x_front_m = dep.deposit.front_m(symmetric_);
+    s.x_cluster_m = dep.cluster.front_m(symmetric_);
+    s.x_farthest_m = dep.all.front_m(symmetric_);
     s.Ep_star = w.potentialEnergy_J() / e0_;
     s.Ek_star = (w.translationalKineticEnergy_J() + w.rotationalKineticEnergy_J()) / e0_;
     s.Eel_star = w.elasticEnergy_J() / e0_;
@@ -70,12 +78,18 @@ class CollapseMeter {
         ++s.contacts;
         s.max_overlap_over_d = std::max(s.max_overlap_over_d, p.overlap_m[k] / d_);
       }
-    s.deposit_grains = static_cast<int>(cluster->size());
+    s.deposit_grains = static_cast<int>(dep.bodies.size());
+    s.escaped_grains = dep.escaped_grains;
+    s.escaped_mass_fraction = dep.escaped_mass_fraction;
+    s.moving_fraction = dep.moving_fraction;
+    *state = {s.t_s, s.h_m, s.x_front_m, s.moving_fraction, surfaceProfile(w, dep.bodies, d_)};
+    for (double top : state->profile.top_m) s.deposit_top_m = std::max(s.deposit_top_m, top);
     return s;
   }
 
  private:
   const World& world_;
+  DepositTracker tracker_{DepositRule{}};
   double solid_area_ = 0, e0_ = 0, d_ = 0, d_eff_ = 0, h0_ = 0, x0_ = 0, g_ = 0;
   bool symmetric_ = false;
 };
@@ -110,6 +124,11 @@ CollapseSummary summarise(const ColumnScene& scene, const Packing& packing, cons
   s.Ek_star = last.Ek_star;
   s.Edis_star = last.Edis_star();
   s.deposit_grains = last.deposit_grains;
+  s.escaped_grains = last.escaped_grains;
+  s.escaped_mass_fraction = last.escaped_mass_fraction;
+  s.x_star_cluster = (last.x_cluster_m - s.x0_m) / s.x0_m;
+  s.x_star_farthest = (last.x_farthest_m - s.x0_m) / s.x0_m;
+  s.t_end_s = world.time_s();
   s.steps = world.steps();
   return s;
 }
@@ -138,19 +157,17 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
   own.push_back(std::make_unique<TimeSeriesCsv>());
   own.push_back(std::make_unique<SnapshotFiles>(run.pictures));
   if (run.paraview) own.push_back(std::make_unique<ParaViewFrames>());
+  if (run.movie && run.pictures) own.push_back(std::make_unique<MovieFrames>(run.movie_interval_tau));
   if (run.progress) own.push_back(std::make_unique<ProgressReport>(label));
   own.push_back(std::make_unique<SummaryFiles>(run.pictures));
   std::vector<CollapseObserver*> observers;
   for (auto& o : own) observers.push_back(o.get());
   observers.insert(observers.end(), extra.begin(), extra.end());
 
-  const CollapseMeter meter(scene, packing, world);
-  double mass = 0;
-  for (double m : world.grains().mass_kg) mass += m;
-  RestDetector rest(run.rest_energy * mass * g * c.diameter_m, run.rest_duration_tau * t_unit);
-  ShapeRestDetector shape_rest(run.rest_top_tolerance_d * c.diameter_m, run.rest_front_tolerance_d * c.diameter_m,
-                               run.rest_shape_window_tau * t_unit);
-  const bool shape_criterion = run.rest_top_tolerance_d > 0 && run.rest_front_tolerance_d > 0;
+  CollapseMeter meter(scene, packing, world, t_unit);
+  const double d = c.diameter_m;
+  DepositRestTest rest({run.rest_window_tau * t_unit, run.rest_profile_tolerance_d * d, run.rest_top_tolerance_d * d,
+                        run.rest_front_tolerance_d * d, run.rest_moving_fraction});
   long long max_steps = 0;
   try {
     max_steps = checkedStepCount(run.max_tau * t_unit, dt.dt_s,
@@ -172,41 +189,38 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
 
   const auto start = std::chrono::steady_clock::now();
   for (CollapseObserver* o : observers) o->start(context);
-  std::vector<int> cluster;
-  CollapseSample last = meter.measure(t_unit, &cluster);
+  DepositState state;
+  CollapseSample last = meter.measure(t_unit, &state);
   emit(last);
   frames(0.0);
-  std::string end_reason = "max_tau";
-  double t_rest = 0;
+  bool at_rest = false;
+  double rest_since_s = 0;
   while (world.steps() < max_steps) {
     world.step();
     for (CollapseObserver* o : observers)
       if (o->checkInterval() > 0 && world.steps() % o->checkInterval() == 0) o->check(context);
     frames(context.tau());
     if (world.steps() % every != 0) continue;
-    last = meter.measure(t_unit, &cluster);
+    last = meter.measure(t_unit, &state);
     emit(last);
     // The column cannot be at rest before its top had time to fall (tau = 1).
-    if (last.tau <= 1) continue;
-    const bool still = rest.update(world.time_s(), translationalKineticEnergy_J(world, cluster));
-    const bool set = shape_rest.update(world.time_s(), last.h_m, last.x_front_m);
-    if (still || (shape_criterion && set)) {
-      end_reason = still ? "energy" : "shape";
-      t_rest = still ? rest.since_s() : shape_rest.since_s();
-      break;
+    if (!at_rest && last.tau > 1 && rest.update(std::move(state))) {
+      at_rest = true;
+      rest_since_s = rest.since_s();
+      if (run.stop_at_rest) break;
     }
   }
   for (CollapseObserver* o : observers) o->frame(context, "final");  // the deposit
   if (world.steps() % every != 0) {
-    last = meter.measure(t_unit, &cluster);
+    last = meter.measure(t_unit, &state);
     emit(last);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   CollapseSummary s = summarise(scene, packing, world, dt, last);
-  s.at_rest = end_reason != "max_tau";
-  s.end_reason = end_reason;
-  s.t_rest_s = s.at_rest ? t_rest : world.time_s();
+  s.at_rest = at_rest;
+  s.end_reason = at_rest ? "deposit" : "max_tau";
+  s.t_rest_s = at_rest ? rest_since_s : world.time_s();
   s.tau_rest = s.t_rest_s / t_unit;
   s.wall_s = wall;
   s.us_per_grain_step = 1e6 * wall / (static_cast<double>(world.steps()) * s.grains);

@@ -10,7 +10,8 @@ void writeSummaryRow(CsvWriter& w, const CollapseSummary& s) {
     << s.h0_m << s.a << s.mu << s.e << s.g_over_g0 << s.dt_s << static_cast<long long>(s.seed)
     << s.h_inf_m << s.h_inf_over_h0 << s.h_inf_over_x0 << s.x_inf_m << s.x_star << s.t_rest_s
     << s.tau_rest << (s.at_rest ? 1 : 0) << s.end_reason << s.Ep_star << s.Ek_star << s.Edis_star
-    << s.deposit_grains << s.steps << s.wall_s << s.us_per_grain_step;
+    << s.deposit_grains << s.escaped_grains << s.escaped_mass_fraction << s.x_star_cluster << s.x_star_farthest
+    << s.t_end_s << s.steps << s.wall_s << s.us_per_grain_step;
   w.endRow();
 }
 

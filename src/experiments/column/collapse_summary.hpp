@@ -24,9 +24,12 @@ struct CollapseSummary {
   double h_inf_m = 0, h_inf_over_h0 = 0, h_inf_over_x0 = 0, x_inf_m = 0, x_star = 0;
   double t_rest_s = 0, tau_rest = 0;
   bool at_rest = false;
-  std::string end_reason;  // "energy" or "shape" (the rest criterion met, deposit.hpp), or "max_tau"
+  std::string end_reason;  // "deposit" (the deposit at rest, rest_test.hpp) or "max_tau"
   double Ep_star = 0, Ek_star = 0, Edis_star = 0;
-  int deposit_grains = 0;
+  int deposit_grains = 0, escaped_grains = 0;
+  double escaped_mass_fraction = 0;
+  double x_star_cluster = 0, x_star_farthest = 0;  // x* of the main cluster's and of the farthest grain's front
+  double t_end_s = 0;      // when the run stopped: t_rest_s + the rest window, or max_tau
   double wall_s = 0;
   long long steps = 0;
   double us_per_grain_step = 0;

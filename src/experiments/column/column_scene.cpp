@@ -44,11 +44,14 @@ ColumnScene readColumnScene(TableReader& r) {
   TableReader run = r.table("run");
   u.max_tau = run.number("max_tau", u.max_tau, Range::positive());
   u.output_interval_tau = run.number("output_interval_tau", u.output_interval_tau, Range::positive());
-  u.rest_energy = run.number("rest_energy", u.rest_energy, Range::positive());
-  u.rest_duration_tau = run.number("rest_duration_tau", u.rest_duration_tau, Range::nonNegative());
-  u.rest_top_tolerance_d = run.number("rest_top_tolerance_d", u.rest_top_tolerance_d, Range::nonNegative());
-  u.rest_front_tolerance_d = run.number("rest_front_tolerance_d", u.rest_front_tolerance_d, Range::nonNegative());
-  u.rest_shape_window_tau = run.number("rest_shape_window_tau", u.rest_shape_window_tau, Range::positive());
+  u.rest_speed = run.number("rest_speed", u.rest_speed, Range::positive());
+  u.escape_time_tau = run.number("escape_time_tau", u.escape_time_tau, Range::positive());
+  u.rest_moving_fraction = run.number("rest_moving_fraction", u.rest_moving_fraction, Range::closed(0, 1));
+  u.rest_window_tau = run.number("rest_window_tau", u.rest_window_tau, Range::positive());
+  u.rest_profile_tolerance_d = run.number("rest_profile_tolerance_d", u.rest_profile_tolerance_d, Range::positive());
+  u.rest_top_tolerance_d = run.number("rest_top_tolerance_d", u.rest_top_tolerance_d, Range::positive());
+  u.rest_front_tolerance_d = run.number("rest_front_tolerance_d", u.rest_front_tolerance_d, Range::positive());
+  u.stop_at_rest = run.flag("stop_at_rest", u.stop_at_rest);
   u.snapshot_tau = run.numbers("snapshot_tau", u.snapshot_tau, Range::nonNegative());
   run.rejectUnknownKeys();
 
@@ -56,6 +59,8 @@ ColumnScene readColumnScene(TableReader& r) {
   u.pictures = out.flag("pictures", u.pictures);
   u.progress = out.flag("progress", u.progress);
   u.paraview = out.flag("paraview", u.paraview);
+  u.movie = out.flag("movie", u.movie);
+  u.movie_interval_tau = out.number("movie_interval_tau", u.movie_interval_tau, Range::positive());
   out.rejectUnknownKeys();
 
   if (s.engine.gravity_g0 <= 0)

@@ -29,17 +29,24 @@ struct ColumnSpec {
 };
 
 struct RunSpec {
-  double max_tau = 20;              // stop at this tau = t / sqrt(2 h0 / g) at the latest
+  // Stop at this tau = t / sqrt(2 h0 / g) at the latest: about twice the latest end measured on
+  // thesis columns (tau 16.0 over 12 seeds of the default column, 14.0 over the 10-column study).
+  double max_tau = 30;
   double output_interval_tau = 0.02;
-  double rest_energy = 1e-6;        // main deposit at rest: translational energy < this x N m g d
-  double rest_duration_tau = 0.5;   // ... for this long
-  // Shape criterion (deposit.hpp): top and front move less than these (in mean diameters) over
-  // rest_shape_window_tau. 0 disables it, leaving the energy criterion alone.
-  double rest_top_tolerance_d = 0.2;
-  double rest_front_tolerance_d = 0.5;
-  double rest_shape_window_tau = 1.0;
+  // The end of the run (rest_test.hpp, deposit.hpp), in dimensionless terms so that one test
+  // holds at every gravity and column size.
+  double rest_speed = 0.01;              // a grain is still below this speed, in sqrt(g d)
+  double escape_time_tau = 0.5;          // outside the deposit for this long: escaped (deposit.hpp)
+  double rest_moving_fraction = 0.05;    // at most this fraction of the deposit's grains moves ...
+  double rest_window_tau = 1.0;          // ... over a window this long, in which
+  double rest_profile_tolerance_d = 0.5; // its profile h(x) moves by at most this (in d) in any bin,
+  double rest_top_tolerance_d = 0.1;     // its top near the axis by at most this
+  double rest_front_tolerance_d = 0.5;   // and its front by at most this
+  bool stop_at_rest = true;              // false: go on to max_tau (the summary still says when it came to rest)
   std::vector<double> snapshot_tau = {0, 0.3, 0.6, 1.5, 3};
   bool pictures = true;
+  bool movie = false;               // collapse.gif (observers/movie_frames.hpp)
+  double movie_interval_tau = 0.1;  // ... one frame this often
   bool paraview = false;  // ParaView frames at the snapshot times (observers/paraview_frames.hpp)
   bool progress = true;
 };

@@ -21,13 +21,49 @@ double topNearAxis(const World& w, double axis_m, double half_band_m) {
 
 namespace {
 
-int findRoot(std::vector<int>& parent, int i) {
-  while (parent[i] != i) {
-    parent[i] = parent[parent[i]];
-    i = parent[i];
+// Union-find over bodies: the groups connected through contacts.
+class Groups {
+ public:
+  explicit Groups(int n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
+  int root(int i) {
+    while (parent_[i] != i) {
+      parent_[i] = parent_[parent_[i]];
+      i = parent_[i];
+    }
+    return i;
   }
-  return i;
-}
+  void join(int a, int b) {
+    a = root(a);
+    b = root(b);
+    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+  }
+  /// The number of members of each body's group (every body counted).
+  std::vector<int> groupSizes() {
+    const int n = static_cast<int>(parent_.size());
+    std::vector<int> size(n, 0), of(n);
+    for (int i = 0; i < n; ++i) ++size[root(i)];
+    for (int i = 0; i < n; ++i) of[i] = size[root(i)];
+    return of;
+  }
+  /// The members of the largest group among the bodies for which `counts` is true.
+  template <class Counts>
+  std::vector<int> largest(Counts counts) {
+    const int n = static_cast<int>(parent_.size());
+    std::vector<int> size(n, 0);
+    for (int i = 0; i < n; ++i)
+      if (counts(i)) ++size[root(i)];
+    const int biggest = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
+    std::vector<int> members;
+    if (n == 0 || size[biggest] == 0) return members;
+    members.reserve(size[biggest]);
+    for (int i = 0; i < n; ++i)
+      if (counts(i) && root(i) == biggest) members.push_back(i);
+    return members;
+  }
+
+ private:
+  std::vector<int> parent_;
+};
 
 bool withinGap(const GrainStore& g, int a, int b, double gap_m) {
   const double reach = g.shape_radius_m[a] + g.shape_radius_m[b] + gap_m;
@@ -38,31 +74,9 @@ bool withinGap(const GrainStore& g, int a, int b, double gap_m) {
 
 }  // namespace
 
-std::vector<int> mainCluster(const World& w, double gap_m) {
+Extent extentOf(const World& w, const std::vector<int>& bodies) {
   const GrainStore& g = w.grains();
-  const PairList& p = w.pairs();
-  const int n = static_cast<int>(g.bodyCount());
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    if (gap_m <= 0 ? p.overlap_m[k] <= 0 : !withinGap(g, p.shape_a[k], p.shape_b[k], gap_m)) continue;
-    const int a = findRoot(parent, g.shape_body[p.shape_a[k]]);
-    const int b = findRoot(parent, g.shape_body[p.shape_b[k]]);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-  std::vector<int> size(n, 0);
-  for (int i = 0; i < n; ++i) ++size[findRoot(parent, i)];
-  const int biggest = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
-  std::vector<int> members;
-  members.reserve(size[biggest]);
-  for (int i = 0; i < n; ++i)
-    if (findRoot(parent, i) == biggest) members.push_back(i);
-  return members;
-}
-
-Fronts clusterFronts(const World& w, const std::vector<int>& bodies) {
-  const GrainStore& g = w.grains();
-  Fronts f{1e300, -1e300};
+  Extent f{1e300, -1e300};
   for (int b : bodies)
     for (int s = g.first_shape[b]; s < g.first_shape[b] + g.shape_count[b]; ++s) {
       const double reach = std::fabs(g.shape_hx_m[s]) + g.shape_radius_m[s];
@@ -72,34 +86,80 @@ Fronts clusterFronts(const World& w, const std::vector<int>& bodies) {
   return f;
 }
 
-double translationalKineticEnergy_J(const World& w, const std::vector<int>& bodies) {
+Deposit DepositTracker::update(const World& w) {
   const GrainStore& g = w.grains();
-  double e = 0;
-  for (int b : bodies) e += 0.5 * g.mass_kg[b] * (g.vx_m_s[b] * g.vx_m_s[b] + g.vy_m_s[b] * g.vy_m_s[b]);
-  return e;
-}
+  const PairList& p = w.pairs();
+  const int n = static_cast<int>(g.bodyCount());
+  const double t = w.time_s();
+  outside_since_s_.resize(n, -1.0);  // grains added since the last sample have not been outside yet
+  escaped_.resize(n, 0);
 
-bool RestDetector::update(double t, double energy) {
-  if (energy >= threshold_J_) {
-    since_s_ = -1;
-    return false;
+  const double v2 = rule_.rest_speed_m_s * rule_.rest_speed_m_s;
+  auto moving = [&](int b) { return g.vx_m_s[b] * g.vx_m_s[b] + g.vy_m_s[b] * g.vy_m_s[b] > v2; };
+  // The grains that may be the deposit: all but the escaped ones, unless, while the deposit flows
+  // (again), an escaped grain is still and pressed against (overlapping) a grain that has not
+  // escaped: the flow buried it. Once the deposit has stopped nothing comes back: trains that stop
+  // against its tip or lean on it are not the deposit.
+  std::vector<char> candidate(n);
+  for (int b = 0; b < n; ++b) candidate[b] = !escaped_[b];
+  for (std::size_t k = 0; k < p.size() && !stopped_; ++k) {
+    if (p.overlap_m[k] <= 0) continue;
+    const int a = g.shape_body[p.shape_a[k]], b = g.shape_body[p.shape_b[k]];
+    if (escaped_[a] && !escaped_[b] && !moving(a)) candidate[a] = 1;
+    if (escaped_[b] && !escaped_[a] && !moving(b)) candidate[b] = 1;
   }
-  if (since_s_ < 0) since_s_ = t;
-  return t - since_s_ >= hold_s_;
-}
 
-}  // namespace gc
-
-namespace gc {
-
-bool ShapeRestDetector::update(double t, double top, double front) {
-  if (since_s_ < 0 || std::fabs(top - top_) > top_tol_ || std::fabs(front - front_) > front_tol_) {
-    since_s_ = t;
-    top_ = top;
-    front_ = front;
-    return false;
+  Groups all_grains(n), candidates(n);
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    if (p.overlap_m[k] <= 0 && !withinGap(g, p.shape_a[k], p.shape_b[k], rule_.gap_m)) continue;
+    const int a = g.shape_body[p.shape_a[k]], b = g.shape_body[p.shape_b[k]];
+    if (a == b) continue;
+    all_grains.join(a, b);
+    if (candidate[a] && candidate[b]) candidates.join(a, b);
   }
-  return t - since_s_ >= hold_s_;
+  const std::vector<int> cluster = all_grains.largest([](int) { return true; });
+  Deposit d;
+  d.bodies = candidates.largest([&](int b) { return candidate[b] != 0; });
+  for (int b : d.bodies) d.moving_grains += moving(b);
+  d.moving_fraction = d.bodies.empty() ? 1.0 : static_cast<double>(d.moving_grains) / d.bodies.size();
+  // Once the deposit has stopped, a grain of it that moves is a train pulling away from its tip or
+  // a grain a train knocked: the deposit is then its still grains. (The still grains beyond a
+  // knocked one stay: they have not left, and nothing that left can come back, see above.)
+  d.stopped = d.moving_fraction <= rule_.stopped_fraction;
+  stopped_ = d.stopped;
+  if (d.stopped) d.bodies.erase(std::remove_if(d.bodies.begin(), d.bodies.end(), moving), d.bodies.end());
+
+  // Who is in, who has been out long enough to have escaped. Only grains in a small group (a train
+  // or a lone grain) leave: a large piece of a thin deposit that parted from the main one is still
+  // the deposit's.
+  std::vector<char> in(n, 0);
+  for (int b : d.bodies) in[b] = 1;
+  const std::vector<int> group = all_grains.groupSizes();
+  const int small = std::max(rule_.small_group_grains, static_cast<int>(rule_.small_group_fraction * n));
+  for (int b = 0; b < n; ++b) {
+    // While the deposit flows nothing leaves it for good: a tall column's falling grains and a
+    // thin current part and touch again; only once it has stopped do grains roll away from it.
+    if (in[b] || group[b] > small || !d.stopped) {
+      outside_since_s_[b] = -1;
+      if (in[b]) escaped_[b] = 0;
+    } else {
+      if (outside_since_s_[b] < 0) outside_since_s_[b] = t;
+      if (t - outside_since_s_[b] >= rule_.escape_time_s) escaped_[b] = 1;
+    }
+  }
+
+  std::vector<int> everyone(n);
+  std::iota(everyone.begin(), everyone.end(), 0);
+  d.all = extentOf(w, everyone);
+  d.cluster = extentOf(w, cluster);
+  d.deposit = extentOf(w, d.bodies);
+  d.cluster_grains = static_cast<int>(cluster.size());
+  d.escaped_grains = n - static_cast<int>(d.bodies.size());
+  double total = 0, kept = 0;
+  for (int b = 0; b < n; ++b) total += g.mass_kg[b];
+  for (int b : d.bodies) kept += g.mass_kg[b];
+  d.escaped_mass_fraction = total > 0 ? 1 - kept / total : 0;
+  return d;
 }
 
 }  // namespace gc

@@ -1,8 +1,26 @@
-// Measuring the deposit: its top near the axis, its main cluster and fronts, whether it is at rest.
+// Measuring the deposit: its top near the axis, which grains are the deposit and which left it,
+// and its fronts.
 //
-// Without rolling resistance, grains that leave the front roll on the floor for a very long time,
-// so the run-out and the end of the run are defined on the main deposit: the largest cluster of
-// grains connected by touching contacts, not on the farthest grain.
+// Without rolling resistance disks that leave the front roll on the floor for ever, alone or as
+// trains (often two layers: floor grains with grains in their hollows, counter-rotating like gears
+// and slipping, so that two-layer trains slow down and stop), and trains join and leave the main
+// contact cluster as they brush its tip, knock its grains or stop against it (issue 18). So the
+// deposit is followed in time, sample after sample (DepositTracker):
+//   - grains closer than a gap (0.05 d) are connected; while the deposit flows it is the largest
+//     connected group of the grains that have not escaped (during the flow nothing escapes: a tall
+//     column's falling grains and a thin current part and touch again);
+//   - it has stopped when at most `stopped_fraction` of its grains are faster than the rest speed;
+//     its grains that still move are then trains pulling away from its tip or grains a train
+//     knocked, and are taken out of it (the still grains beyond a knocked one stay in it);
+//   - once it has stopped, a grain outside it in a small group (a train or a lone grain: at most 1%
+//     of the grains or 20) for longer than the escape time (0.5 tau) has escaped: a train that
+//     touches the tip later, stops against it or leans on it does not count, nor does anything
+//     beyond it;
+//   - if the deposit flows again (a knock), an escaped grain that is still and pressed against
+//     (overlapping) a grain of the deposit is buried in it and comes back.
+// Everything that is not the deposit is reported (number, mass fraction, farthest edge), and the
+// main cluster's front (the front of earlier versions, with whatever touches it) is kept for
+// comparison.
 #pragma once
 
 #include <vector>
@@ -15,49 +33,53 @@ namespace gc {
 /// `half_band_m` of x = axis_m; 0 when none does.
 double topNearAxis(const World& world, double axis_m, double half_band_m);
 
-/// Bodies of the largest cluster of grains connected by grain-grain contacts, where two circles
-/// count as in contact when their gap is below `gap_m`. A small gap (the default collapse uses
-/// 0.05 d) keeps the front of a flowing deposit from flickering as its grains touch and part;
-/// with gap_m = 0 only touching grains connect.
-std::vector<int> mainCluster(const World& world, double gap_m = 0);
-
-struct Fronts {
-  double left_m = 0, right_m = 0;  // outermost circle edges of the cluster
+struct DepositRule {
+  double gap_m = 0;           // grains closer than this are connected (the collapse uses 0.05 d)
+  double rest_speed_m_s = 0;  // a grain slower than this is still
+  double escape_time_s = 0;   // outside the deposit for longer than this: escaped
+  double stopped_fraction = 0;  // at most this fraction of the deposit moves: it has stopped
+  // Only grains in groups of at most max(small_group_grains, small_group_fraction N) grains can
+  // leave: trains and lone grains, not a piece of a thin deposit that parted from the main one.
+  int small_group_grains = 20;
+  double small_group_fraction = 0.01;
 };
-Fronts clusterFronts(const World& world, const std::vector<int>& bodies);
 
-/// Translational kinetic energy of the listed bodies.
-double translationalKineticEnergy_J(const World& world, const std::vector<int>& bodies);
+/// The left and right outermost grain edges of a group of grains.
+struct Extent {
+  double left_m = 0, right_m = 0;
+  /// The front measured from x0 = 0: the half extent when the column spread to both sides, the
+  /// right edge when it spread from a wall at x = 0 (gate release).
+  double front_m(bool symmetric) const { return symmetric ? 0.5 * (right_m - left_m) : right_m; }
+};
 
-/// The rest criterion: energy below a threshold continuously for a given time.
-class RestDetector {
+struct Deposit {
+  std::vector<int> bodies;  // the deposit's grains (body indices, ascending)
+  Extent deposit;           // its edges: the run-out x_f
+  Extent cluster;           // the largest connected group of all grains, escaped ones included
+  Extent all;               // every grain
+  int cluster_grains = 0;
+  int escaped_grains = 0;   // grains not in the deposit
+  double escaped_mass_fraction = 0;
+  int moving_grains = 0;    // grains of the deposit (before the moving ones are taken out) faster than the rest speed
+  double moving_fraction = 1;  // ... and their fraction
+  bool stopped = false;     // moving_fraction <= stopped_fraction: the moving grains were taken out
+};
+
+/// Follows the deposit through a run: call update() at every sample, in time order.
+class DepositTracker {
  public:
-  RestDetector(double threshold_J, double hold_s) : threshold_J_(threshold_J), hold_s_(hold_s) {}
-  /// Feeds the energy at time t; returns true once it has stayed below the threshold for hold_s.
-  bool update(double t_s, double energy_J);
-  /// When the energy last went below the threshold (the time to rest once update() is true).
-  double since_s() const { return since_s_; }
+  explicit DepositTracker(const DepositRule& rule) : rule_(rule) {}
+  Deposit update(const World& world);
 
  private:
-  double threshold_J_, hold_s_;
-  double since_s_ = -1;
+  DepositRule rule_;
+  std::vector<double> outside_since_s_;  // per body: since when it is outside the deposit (< 0: in it)
+  std::vector<char> escaped_;
+  bool stopped_ = false;  // the deposit of the last sample had stopped
 };
 
-/// The shape criterion: the deposit's top and front have each stayed within a tolerance of their
-/// values at the start of a window for a given time. Without rolling resistance the edge grains of
-/// a 2D deposit of disks keep rolling for a very long time (slowly, in small trains on the floor)
-/// and its kinetic energy never falls below a strict threshold, while its shape has long stopped
-/// changing at the scale of a grain; this criterion ends such runs.
-class ShapeRestDetector {
- public:
-  ShapeRestDetector(double top_tolerance_m, double front_tolerance_m, double hold_s)
-      : top_tol_(top_tolerance_m), front_tol_(front_tolerance_m), hold_s_(hold_s) {}
-  bool update(double t_s, double top_m, double front_m);
-  double since_s() const { return since_s_; }
-
- private:
-  double top_tol_, front_tol_, hold_s_;
-  double since_s_ = -1, top_ = 0, front_ = 0;
-};
+/// The outermost grain edges of the listed bodies (every sphere of a glued grain, both caps of a
+/// capsule).
+Extent extentOf(const World& world, const std::vector<int>& bodies);
 
 }  // namespace gc

@@ -49,10 +49,12 @@ std::string sceneDescription(const ColumnScene& scene, FingerprintScope scope) {
   if (scope == FingerprintScope::Collapse) {
     const RunSpec& r = scene.run;
     s << "run.max_tau = " << n(r.max_tau) << "\nrun.output_interval_tau = " << n(r.output_interval_tau)
-      << "\nrun.rest_energy = " << n(r.rest_energy) << "\nrun.rest_duration_tau = " << n(r.rest_duration_tau)
+      << "\nrun.rest_speed = " << n(r.rest_speed) << "\nrun.escape_time_tau = " << n(r.escape_time_tau) << "\nrun.rest_moving_fraction = " << n(r.rest_moving_fraction)
+      << "\nrun.rest_window_tau = " << n(r.rest_window_tau)
+      << "\nrun.rest_profile_tolerance_d = " << n(r.rest_profile_tolerance_d)
       << "\nrun.rest_top_tolerance_d = " << n(r.rest_top_tolerance_d)
       << "\nrun.rest_front_tolerance_d = " << n(r.rest_front_tolerance_d)
-      << "\nrun.rest_shape_window_tau = " << n(r.rest_shape_window_tau) << "\nrun.snapshot_tau =";
+      << "\nrun.stop_at_rest = " << r.stop_at_rest << "\nrun.snapshot_tau =";
     for (double t : r.snapshot_tau) s << " " << n(t);
     s << "\n";
   }

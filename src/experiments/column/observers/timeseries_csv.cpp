@@ -17,7 +17,10 @@ void TimeSeriesCsv::sample(const CollapseContext& c, const CollapseSample& s) {
   } else {
     w.empty();
   }
-  w << s.contacts << s.max_overlap_over_d << s.deposit_grains;
+  auto star = [&](double x_m) { return (x_m - c.x0_m) / c.x0_m; };
+  w << s.contacts << s.max_overlap_over_d << s.deposit_grains << s.escaped_grains << s.escaped_mass_fraction
+    << s.moving_fraction << s.x_cluster_m << star(s.x_cluster_m) << s.x_farthest_m
+    << star(s.x_farthest_m);
   w.endRow();
 }
 

@@ -1,0 +1,39 @@
+#include "study_axes.hpp"
+
+#include <cstdio>
+#include <set>
+
+namespace gc::analysis {
+
+StudyAxes studyAxes(const std::vector<RunResult>& runs) {
+  std::set<double> a, mu, g;
+  std::set<std::string> shapes;
+  for (const RunResult& r : runs) {
+    a.insert(r.a);
+    mu.insert(r.mu);
+    g.insert(r.g_over_g0);
+    shapes.insert(r.shape);
+  }
+  StudyAxes x;
+  if (a.size() <= 1 && mu.size() > 1) {
+    x = {"mu", "μ", false, ""};
+  } else if (a.size() <= 1 && g.size() > 1) {
+    x = {"g_over_g0", "g / g0", true, ""};
+  }
+  std::vector<std::string> fixed;
+  char b[64];
+  if (mu.size() == 1) std::snprintf(b, sizeof b, "μ = %g", *mu.begin()), fixed.push_back(b);
+  if (g.size() == 1) std::snprintf(b, sizeof b, "g/g0 = %g", *g.begin()), fixed.push_back(b);
+  if (a.size() == 1) std::snprintf(b, sizeof b, "a = %.3g", *a.begin()), fixed.push_back(b);
+  if (shapes.size() == 1) fixed.push_back(*shapes.begin() + " grains");
+  for (std::size_t i = 0; i < fixed.size(); ++i) x.fixed += (i ? ", " : "") + fixed[i];
+  return x;
+}
+
+double colourValue(const StudyAxes& axes, const RunResult& r) {
+  if (axes.colour_column == "mu") return r.mu;
+  if (axes.colour_column == "g_over_g0") return r.g_over_g0;
+  return r.a;
+}
+
+}  // namespace gc::analysis

@@ -1,0 +1,27 @@
+// What varies across the runs of a study and what is held fixed: the study plots colour their
+// curves and points by the parameter that varies (a colour bar, not a legend entry per run) and
+// say in their title what is fixed.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "summary_table.hpp"
+
+namespace gc::analysis {
+
+struct StudyAxes {
+  std::string colour_column = "a";  // the points.csv column to colour by: a, mu or g_over_g0
+  std::string colour_label = "a";   // its name on the colour bar
+  bool log_colour = true;           // a and g span decades: a log colour scale
+  std::string fixed;                // "mu = 0.5, g/g0 = 1" for those with a single value
+};
+
+/// Colours by mu when mu varies and a does not, by g when only g varies, else by a; lists what
+/// has one value across the runs.
+StudyAxes studyAxes(const std::vector<RunResult>& runs);
+
+/// The value of `axes.colour_column` for a run.
+double colourValue(const StudyAxes& axes, const RunResult& r);
+
+}  // namespace gc::analysis

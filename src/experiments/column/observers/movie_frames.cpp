@@ -1,0 +1,49 @@
+#include "experiments/column/observers/movie_frames.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "experiments/column/observers/deposit_frame.hpp"
+#include "experiments/column/observers/grain_circles.hpp"
+#include "output/csv_writer.hpp"
+
+namespace gc {
+
+void MovieFrames::sample(const CollapseContext& c, const CollapseSample& s) {
+  const FrameBox b = depositFrame(s);
+  box_ = {std::min(box_.x_lo_m, b.x_lo_m), std::max(box_.x_hi_m, b.x_hi_m), 0.0, std::max(box_.y_hi_m, b.y_hi_m)};
+  if (s.tau + 1e-9 < next_tau_) return;
+  frames_.push_back({s.tau, grainCircles(c.world)});
+  next_tau_ = s.tau + interval_tau_;
+}
+
+void MovieFrames::finish(const CollapseContext& c, const CollapseSummary&) {
+  if (frames_.empty()) return;
+  const FrameLayout l = frameLayout(box_, 3 * c.scene.column.diameter_m);
+  std::fprintf(stderr, "writing the movie: %zu frames ...\n", frames_.size());
+  const std::string data = c.dir + "/collapse_movie.dat";
+  std::ostringstream d, titles;
+  titles << "array L[" << frames_.size() << "] = [";
+  for (std::size_t i = 0; i < frames_.size(); ++i) {
+    d << grainData(frames_[i].circles, l.box) << "\n\n";  // gnuplot's index i: blocks two blank lines apart
+    const Beyond beyond = grainsBeyond(frames_[i].circles, l.box);
+    char t[200];
+    std::snprintf(t, sizeof t, "%s  tau = %.2f%s", c.label.c_str(), frames_[i].tau,
+                  beyond.grains > 0 ? ("  (" + std::to_string(beyond.grains) + " grains beyond the frame)").c_str() : "");
+    titles << (i ? ", " : "") << gnuplotString(t);
+  }
+  titles << "]\n";
+  writeFileAtomically(data, d.str());
+  const double g = c.scene.engine.world.gravity_m_s2;
+  std::ostringstream s;
+  s << grainPlotSetup(l, 0.5 * std::sqrt(2 * g * c.h0_m)) << titles.str() << "do for [i=1:" << frames_.size()
+    << "] {\n  set title L[i]\n  plot " << gnuplotString(data)
+    << " index (i - 1) using 1:2:3:4 with circles lc palette lw 0.5 notitle\n}\n";
+  // A tenth of a second per frame: about ten frames per tau at the default interval.
+  if (runGnuplotAnimation(c.dir + "/collapse.gif", s.str(), l.canvas_width_px, l.canvas_height_px, 10))
+    std::fprintf(stderr, "movie: %s/collapse.gif\n", c.dir.c_str());
+}
+
+}  // namespace gc

@@ -1,0 +1,46 @@
+#include "experiments/column/surface_profile.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace gc {
+
+SurfaceProfile surfaceProfile(const World& w, const std::vector<int>& bodies, double bin_m) {
+  const GrainStore& g = w.grains();
+  SurfaceProfile p;
+  p.bin_m = bin_m;
+  if (bodies.empty()) return p;
+  int lo = 1 << 30, hi = -(1 << 30);
+  auto bin = [&](double x) { return static_cast<int>(std::floor(x / bin_m)); };
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1) {
+      p.first_bin = lo;
+      p.top_m.assign(hi - lo + 1, 0.0);
+    }
+    for (int b : bodies)
+      for (int s = g.first_shape[b]; s < g.first_shape[b] + g.shape_count[b]; ++s)
+        for (int e = 0; e < g.endCount(s); ++e) {
+          const int i = bin(g.endX(s, e));
+          if (pass == 0) {
+            lo = std::min(lo, i);
+            hi = std::max(hi, i);
+          } else {
+            double& top = p.top_m[i - lo];
+            top = std::max(top, g.endY(s, e) + g.shape_radius_m[s]);
+          }
+        }
+  }
+  return p;
+}
+
+double largestDifference_m(const SurfaceProfile& a, const SurfaceProfile& b) {
+  if (a.bin_m != b.bin_m) throw std::invalid_argument("largestDifference_m: profiles on different bins");
+  const int lo = std::min(a.first_bin, b.first_bin);
+  const int hi = std::max(a.first_bin + static_cast<int>(a.top_m.size()), b.first_bin + static_cast<int>(b.top_m.size()));
+  double worst = 0;
+  for (int i = lo; i < hi; ++i) worst = std::max(worst, std::fabs(a.at(i) - b.at(i)));
+  return worst;
+}
+
+}  // namespace gc
