@@ -13,7 +13,9 @@ namespace {
 std::string colourScale(const StudyAxes& axes) {
   std::ostringstream s;
   s << "set palette defined (0 '#3050c0', 0.5 '#40b060', 1 '#e05020')\nset cblabel '" << axes.colour_label << "'\n";
-  if (axes.log_colour) s << "set logscale cb\n";
+  if (axes.log_colour)
+    s << "set logscale cb\nset cbtics ('0.1' 0.1, '0.2' 0.2, '0.5' 0.5, '1' 1, '2' 2, '5' 5, '10' 10, '20' 20, "
+         "'50' 50)\n";
   return s.str();
 }
 
@@ -34,7 +36,7 @@ void plotScaling(const std::string& png, const std::string& points_csv, const st
     << ")'";
   char line[200];
   if (lines.lambda > 0) {
-    std::snprintf(line, sizeof line, ", %.6g * x**%.6g with lines lw 2 lc rgb 'black' title 'fit: %.3g a^{%+.3f}'",
+    std::snprintf(line, sizeof line, ", %.6g * x**%.6g with lines lw 2 lc rgb 'black' title 'fit: %.3g a^%+.3f'",
                   lines.lambda, lines.beta, lines.lambda, lines.beta);
     s << line;
   }
@@ -42,7 +44,7 @@ void plotScaling(const std::string& png, const std::string& points_csv, const st
     std::snprintf(line, sizeof line, ", %.6g * x**%.6g with lines lw 2 dt 2 lc rgb '#804000' title ",
                   lines.published_lambda, lines.published_beta);
     char key[160];
-    std::snprintf(key, sizeof key, "%s: %.3g a^{%+.3f}", lines.published_source.c_str(), lines.published_lambda,
+    std::snprintf(key, sizeof key, "%s: %.3g a^%+.3f", lines.published_source.c_str(), lines.published_lambda,
                   lines.published_beta);
     s << line << gnuplotString(key);
   }

@@ -102,8 +102,24 @@ Beyond grainsBeyond(const std::vector<CircleSample>& circles, const FrameBox& fr
   return b;
 }
 
+namespace {
+
+// A tick spacing of 1, 2 or 5 times a power of ten giving at most `count` intervals over `span`.
+double niceStep(double span, double count) {
+  const double raw = span / std::max(1.0, count);
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * p >= raw) return m * p;
+  return 10 * p;
+}
+
+}  // namespace
+
 std::string grainPlotSetup(const FrameLayout& l, double max_speed) {
   std::ostringstream s;
+  // Tick labels at least about 70 px apart, so that they never run into each other on a narrow plot.
+  s << "set xtics " << niceStep(l.box.width_m(), l.plot_width_px / 70.0) << "\nset ytics "
+    << niceStep(l.box.height_m(), l.plot_height_px / 60.0) << "\n";
   const double W = l.canvas_width_px, H = l.canvas_height_px;
   // The plot area in screen fractions: exactly plot_width_px x plot_height_px, so that both axes
   // have the same scale.

@@ -105,3 +105,33 @@ TEST(CollapseObservers, ParaViewFramesReadBackAsATimeSeries) {
 
 }  // namespace
 }  // namespace gc
+
+namespace gc {
+namespace {
+
+TEST(CollapseObservers, TheMovieHasAFrameEveryInterval) {
+  const std::string dir = test::tempDir();
+  ColumnScene s = test::smallColumnScene(60, 1.0);
+  s.run.max_tau = 2;
+  s.run.snapshot_tau = {};
+  s.run.pictures = true;
+  s.run.movie = true;
+  s.run.movie_interval_tau = 0.25;
+  runCollapse(s, prepareColumn(s), dir, "movie");
+  // A frame at the first sample at or after tau = 0, 0.25, ... 2 (the last one if the run has a
+  // sample at tau 2), each a data block of one file, and a title for each.
+  const std::string data = test::readFile(dir + "/collapse_movie.dat");
+  std::size_t frames = 0;
+  for (std::size_t at = data.find("\n\n\n"); at != std::string::npos; at = data.find("\n\n\n", at + 3)) ++frames;
+  EXPECT_GE(frames, 8u);
+  EXPECT_LE(frames, 9u);
+  const std::string gp = test::readFile(dir + "/collapse.gp");
+  EXPECT_NE(gp.find("array L[" + std::to_string(frames) + "]"), std::string::npos);
+  EXPECT_NE(gp.find("gif animate"), std::string::npos);
+  if (std::filesystem::exists(dir + "/collapse.gif")) {  // drawn where gnuplot is installed (CI)
+    EXPECT_GT(std::filesystem::file_size(dir + "/collapse.gif"), 1000u);
+  }
+}
+
+}  // namespace
+}  // namespace gc

@@ -16,7 +16,7 @@ void MovieFrames::sample(const CollapseContext& c, const CollapseSample& s) {
   box_ = {std::min(box_.x_lo_m, b.x_lo_m), std::max(box_.x_hi_m, b.x_hi_m), 0.0, std::max(box_.y_hi_m, b.y_hi_m)};
   if (s.tau + 1e-9 < next_tau_) return;
   frames_.push_back({s.tau, grainCircles(c.world)});
-  next_tau_ = s.tau + interval_tau_;
+  while (next_tau_ <= s.tau + 1e-9) next_tau_ += interval_tau_;  // frames on a fixed grid of tau
 }
 
 void MovieFrames::finish(const CollapseContext& c, const CollapseSummary&) {
