@@ -64,7 +64,9 @@ void plotTimeSeries(const std::string& png, const std::vector<RunResult>& runs,
   s << "set datafile separator ','\nset datafile columnheaders\nset grid\nset key left top box opaque\n"
     << "set title " << fixedTitle(axes, ylabel + ", " + std::to_string(with.size()) + " runs") << "\n"
     << colourScale(axes) << "set xlabel 'τ = t / √(2 h0 / g)'\nset ylabel '" << ylabel << "'\n";
-  if (log_y) s << "set logscale xy\n";
+  if (log_y) s << "set logscale xy\nset format x '%g'\nset format y '%g'\n";
+  if (free_fall) s << "set yrange [*:2]\n";  // dh* ends below 1; the free fall tau^2 goes on
+  if (columns.size() == 1 && !free_fall) s << "unset key\n";  // the colour bar says which run
   // The colour range is set from the runs so that the colour bar shows even for one run.
   double lo = 1e300, hi = -1e300;
   for (const RunResult* r : with) lo = std::min(lo, colourValue(axes, *r)), hi = std::max(hi, colourValue(axes, *r));
