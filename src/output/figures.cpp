@@ -173,7 +173,9 @@ bool plotHeightAndRunout(const std::string& png_path, const std::string& csv, co
     << "plot " << gnuplotString(csv) << " using (column('tau')):(column('h_star')) with lines lw 2 title 'h*', "
     << "1 - x**2 with lines dt 2 lc rgb 'gray' title 'free fall 1 - τ²'\n"
     << "set ylabel 'x* = (x_f - x0) / x0'\nset yrange [*:*]\n"
-    << "plot " << gnuplotString(csv) << " using (column('tau')):(column('x_star')) with lines lw 2 lc rgb '#c03020' title 'x*'\n"
+    << "plot " << gnuplotString(csv) << " using (column('tau')):(column('x_star')) with lines lw 2 lc rgb '#c03020' title 'x* (deposit)', "
+    << gnuplotString(csv) << " using (column('tau')):(column('x_star_cluster')) with lines lw 1 lc rgb '#909090' "
+    << "title 'x* of the main cluster (trains included)'\n"
     << "unset multiplot\n";
   return runGnuplot(png_path, s.str());
 }
