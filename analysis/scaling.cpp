@@ -243,15 +243,11 @@ int main(int argc, char** argv) {
                 out_dir.c_str());
 
     if (pictures) {
-      auto fit_of = [&](const std::string& q) {
-        auto it = fitted.find({q, "all"});
-        return it == fitted.end() ? PowerLawFit{} : it->second;
-      };
       const StudyAxes axes = studyAxes(runs);
       for (const Quantity& q : kQuantities) {
-        if (fitted.find({q.name, "all"}) == fitted.end()) continue;  // nothing to draw
-        const PowerLawFit f = fit_of(q.name);
-        ScalingLines lines{f.lambda, f.beta};
+        const auto it = fitted.find({q.name, "all"});
+        if (it == fitted.end()) continue;  // nothing to draw
+        ScalingLines lines{it->second.lambda, it->second.beta};
         for (const PublishedLaw& p : published)
           if (p.quantity == q.name && p.group == "all" && p.lambda > 0) {
             lines.published_lambda = p.lambda;

@@ -104,17 +104,25 @@ void place(World& w, const std::vector<int>& ids, double x_m) {
   w.prepare();
 }
 
+// The train rolls away from the still heap and stays away for the escape time: the tracker saw it
+// leave. Returns the deposit of the first sample away.
+Deposit sendAway(World& w, DepositTracker& tracker, const std::vector<int>& train) {
+  place(w, train, 8.5 * d);
+  const Deposit away = tracker.update(w);
+  const double from_s = w.time_s();
+  while (w.time_s() < from_s + 1.01 * kEscape_s) w.step();
+  tracker.update(w);
+  return away;
+}
+
 TEST(Deposit, ARollingTrainTouchingTheTipDoesNotMoveTheFront) {
   World w = staticWorld();
   addHeap(w);
   const std::vector<int> train = addTrain(w, 4);
-  place(w, train, 8.5 * d);  // the train rolled away from the heap ...
   DepositTracker tracker(kRule);
-  Deposit dep = tracker.update(w);
+  Deposit dep = sendAway(w, tracker, train);  // the train rolled away from the heap, stayed away ...
   EXPECT_EQ(dep.bodies.size(), 15u);
   EXPECT_EQ(dep.escaped_grains, 4);
-  while (w.time_s() < 1.01 * kEscape_s) w.step();  // ... stayed away for the escape time ...
-  tracker.update(w);
   place(w, train, 3.498 * d);  // ... and now touches the tip, rolling back against it
   roll(w, train, -3 * kRestSpeed_m_s);
   dep = tracker.update(w);
@@ -189,11 +197,8 @@ TEST(Deposit, AStillGrainBeyondAnEscapedTrainIsNotTheDeposit) {
   World w = staticWorld();
   addHeap(w);
   const std::vector<int> train = addTrain(w, 4);
-  place(w, train, 8.5 * d);
   DepositTracker tracker(kRule);
-  tracker.update(w);
-  while (w.time_s() < 1.01 * kEscape_s) w.step();
-  tracker.update(w);
+  sendAway(w, tracker, train);
   place(w, train, 3.498 * d);
   roll(w, {train[0], train[1], train[2]}, 3 * kRestSpeed_m_s);
   roll(w, {train[3]}, 0.0);  // the last one stopped, the others roll against the tip

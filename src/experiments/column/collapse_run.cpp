@@ -34,7 +34,8 @@ std::string tauName(double tau) {
 // The measurements of one sample (README "Definitions").
 class CollapseMeter {
  public:
-  CollapseMeter(const ColumnScene& scene, const Packing& packing, const World& world, double t_unit) : world_(world) {
+  CollapseMeter(const ColumnScene& scene, const Packing& packing, const World& world, double t_unit)
+      : world_(world), t_unit_(t_unit) {
     const GrainStore& g = world.grains();
     for (std::size_t s = 0; s < g.shapeCount(); ++s)
       solid_area_ += kPi * g.shape_radius_m[s] * g.shape_radius_m[s] + 4 * g.shape_half_length_m[s] * g.shape_radius_m[s];
@@ -55,11 +56,11 @@ class CollapseMeter {
   }
 
   /// One sample; `state` receives what the rest test reads of it.
-  CollapseSample measure(double t_unit, DepositState* state) {
+  CollapseSample measure(DepositState* state) {
     const World& w = world_;
     CollapseSample s;
     s.t_s = w.time_s();
-    s.tau = s.t_s / t_unit;
+    s.tau = s.t_s / t_unit_;
     s.h_m = topNearAxis(w, 0.0, 2 * d_);
     const Deposit dep = tracker_.update(w);
     // Both walls removed: the column spreads to both sides; the front is the half extent.
@@ -89,6 +90,7 @@ class CollapseMeter {
 
  private:
   const World& world_;
+  double t_unit_;  // sqrt(2 h0 / g)
   DepositTracker tracker_{DepositRule{}};
   double solid_area_ = 0, e0_ = 0, d_ = 0, d_eff_ = 0, h0_ = 0, x0_ = 0, g_ = 0;
   bool symmetric_ = false;
@@ -190,7 +192,7 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
   const auto start = std::chrono::steady_clock::now();
   for (CollapseObserver* o : observers) o->start(context);
   DepositState state;
-  CollapseSample last = meter.measure(t_unit, &state);
+  CollapseSample last = meter.measure(&state);
   emit(last);
   frames(0.0);
   bool at_rest = false;
@@ -201,7 +203,7 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
       if (o->checkInterval() > 0 && world.steps() % o->checkInterval() == 0) o->check(context);
     frames(context.tau());
     if (world.steps() % every != 0) continue;
-    last = meter.measure(t_unit, &state);
+    last = meter.measure(&state);
     emit(last);
     // The column cannot be at rest before its top had time to fall (tau = 1).
     if (!at_rest && last.tau > 1 && rest.update(std::move(state))) {
@@ -212,7 +214,7 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
   }
   for (CollapseObserver* o : observers) o->frame(context, "final");  // the deposit
   if (world.steps() % every != 0) {
-    last = meter.measure(t_unit, &state);
+    last = meter.measure(&state);
     emit(last);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

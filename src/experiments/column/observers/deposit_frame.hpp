@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 
 #include "experiments/column/collapse_observer.hpp"
 #include "output/grain_frame.hpp"
@@ -12,6 +13,15 @@ namespace gc {
 
 inline FrameBox depositFrame(const CollapseSample& s) {
   return {s.x_left_m, s.x_right_m, 0.0, std::max(s.deposit_top_m, s.h_m)};
+}
+
+/// The margin around the deposit in every picture and movie of a run: three grain diameters.
+inline double frameMargin_m(const CollapseContext& c) { return 3 * c.scene.column.diameter_m; }
+
+/// One colour scale for every picture and movie frame of a run, so that they compare: half the
+/// free-fall speed of the column top, sqrt(2 g h0) / 2; faster grains saturate at red.
+inline double speedScale_m_s(const CollapseContext& c) {
+  return 0.5 * std::sqrt(2 * c.scene.engine.world.gravity_m_s2 * c.h0_m);
 }
 
 }  // namespace gc

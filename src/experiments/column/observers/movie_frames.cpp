@@ -21,7 +21,7 @@ void MovieFrames::sample(const CollapseContext& c, const CollapseSample& s) {
 
 void MovieFrames::finish(const CollapseContext& c, const CollapseSummary&) {
   if (frames_.empty()) return;
-  const FrameLayout l = frameLayout(box_, 3 * c.scene.column.diameter_m);
+  const FrameLayout l = frameLayout(box_, frameMargin_m(c));
   std::fprintf(stderr, "writing the movie: %zu frames ...\n", frames_.size());
   const std::string data = c.dir + "/collapse_movie.dat";
   std::ostringstream d, titles;
@@ -36,9 +36,8 @@ void MovieFrames::finish(const CollapseContext& c, const CollapseSummary&) {
   }
   titles << "]\n";
   writeFileAtomically(data, d.str());
-  const double g = c.scene.engine.world.gravity_m_s2;
   std::ostringstream s;
-  s << grainPlotSetup(l, 0.5 * std::sqrt(2 * g * c.h0_m)) << titles.str() << "do for [i=1:" << frames_.size()
+  s << grainPlotSetup(l, speedScale_m_s(c)) << titles.str() << "do for [i=1:" << frames_.size()
     << "] {\n  set title L[i]\n  plot " << gnuplotString(data)
     << " index (i - 1) using 1:2:3:4 with circles lc palette lw 0.5 notitle\n}\n";
   // A tenth of a second per frame: about ten frames per tau at the default interval.

@@ -31,15 +31,12 @@ void SnapshotFiles::frame(const CollapseContext& c, const std::string& name) {
   if (!pictures_) return;
   char title[160];
   std::snprintf(title, sizeof title, "%s  tau = %.2f  (t = %.4f s)", c.label.c_str(), c.tau(), t);
-  // One colour scale for every picture of a run (half the free-fall speed of the column top), so
-  // that they compare; faster grains saturate at red.
-  const double g = c.scene.engine.world.gravity_m_s2;
   GrainPicture p;
   p.circles = grainCircles(c.world);
   p.frame = depositFrame(last_);
-  p.margin_m = 3 * c.scene.column.diameter_m;
+  p.margin_m = frameMargin_m(c);
   p.title = title;
-  p.max_speed_m_s = 0.5 * std::sqrt(2 * g * c.h0_m);
+  p.max_speed_m_s = speedScale_m_s(c);
   plotGrains(base + ".png", p);
 }
 
