@@ -247,6 +247,36 @@ TEST(Deposit, OnceStoppedItsMovingGrainsAreNotTheDeposit) {
   EXPECT_EQ(depositNow(w, rule).bodies.size(), 19u);
 }
 
+TEST(Deposit, AGrainThatRejoinsCountsForTheFrontOnlyOnceSettled) {
+  // A creeping tip sets its last grain moving for a sample and still the next: the front is that
+  // of the grains that stayed (the settle time), so it does not flicker with the tip.
+  World w = staticWorld();
+  addHeap(w);
+  const std::vector<int> tip = addTrain(w, 4);
+  w.prepare();
+  DepositRule rule = kRule;
+  rule.stopped_fraction = 0.1;
+  rule.settle_time_s = 2 * kEscape_s;
+  DepositTracker tracker(rule);
+  const double tip_edge = 7 * d - 0.002 * d, inner_edge = 6 * d - 0.002 * d;
+  EXPECT_NEAR(tracker.update(w).deposit.right_m, tip_edge, 1e-12) << "the column is settled from the start";
+  roll(w, {tip[3]}, 3 * kRestSpeed_m_s);
+  Deposit dep = tracker.update(w);
+  EXPECT_EQ(dep.bodies.size(), 18u);
+  EXPECT_NEAR(dep.deposit.right_m, inner_edge, 1e-12);
+  roll(w, {tip[3]}, 0.0);
+  dep = tracker.update(w);
+  EXPECT_EQ(dep.bodies.size(), 19u) << "still again and touching: in the deposit ...";
+  EXPECT_EQ(dep.settled_grains, 18);
+  EXPECT_NEAR(dep.deposit.right_m, inner_edge, 1e-12) << "... but not yet at its front";
+  const double back_s = w.time_s();
+  while (w.time_s() < back_s + 1.01 * rule.settle_time_s) w.step();
+  roll(w, {tip[3]}, 0.0);
+  dep = tracker.update(w);
+  EXPECT_EQ(dep.settled_grains, 19);
+  EXPECT_NEAR(dep.deposit.right_m, tip_edge, 1e-6 * d) << "settled: the front again";
+}
+
 TEST(SurfaceProfile, BinsOfOneDiameterHoldTheTopOfTheirGrains) {
   World w = staticWorld();
   addHeap(w);

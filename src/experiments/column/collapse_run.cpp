@@ -50,9 +50,9 @@ class CollapseMeter {
     g_ = scene.engine.world.gravity_m_s2;
     // Grains closer than 0.05 d count as connected: it keeps the front of a flowing deposit from
     // flickering as its grains touch and part. The rest speed is given in sqrt(g d), the escape
-    // time in tau.
+    // and settle times in tau.
     tracker_ = DepositTracker({0.05 * d_, scene.run.rest_speed * std::sqrt(g_ * d_), scene.run.escape_time_tau * t_unit,
-                               scene.run.rest_moving_fraction});
+                               scene.run.settle_time_tau * t_unit, scene.run.rest_moving_fraction});
   }
 
   /// One sample; `state` receives what the rest test reads of it.

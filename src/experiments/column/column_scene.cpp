@@ -46,6 +46,7 @@ ColumnScene readColumnScene(TableReader& r) {
   u.output_interval_tau = run.number("output_interval_tau", u.output_interval_tau, Range::positive());
   u.rest_speed = run.number("rest_speed", u.rest_speed, Range::positive());
   u.escape_time_tau = run.number("escape_time_tau", u.escape_time_tau, Range::positive());
+  u.settle_time_tau = run.number("settle_time_tau", u.settle_time_tau, Range::nonNegative());
   u.rest_moving_fraction = run.number("rest_moving_fraction", u.rest_moving_fraction, Range::closed(0, 1));
   u.rest_window_tau = run.number("rest_window_tau", u.rest_window_tau, Range::positive());
   u.rest_profile_tolerance_d = run.number("rest_profile_tolerance_d", u.rest_profile_tolerance_d, Range::positive());

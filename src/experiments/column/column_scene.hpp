@@ -37,6 +37,7 @@ struct RunSpec {
   // holds at every gravity and column size.
   double rest_speed = 0.01;              // a grain is still below this speed, in sqrt(g d)
   double escape_time_tau = 0.5;          // outside the deposit for this long: escaped (deposit.hpp)
+  double settle_time_tau = 0.5;          // in the deposit for this long: counts for the front (deposit.hpp)
   double rest_moving_fraction = 0.05;    // at most this fraction of the deposit's grains moves ...
   double rest_window_tau = 1.0;          // ... over a window this long, in which
   double rest_profile_tolerance_d = 0.5; // its profile h(x) moves by at most this (in d) in any bin,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "engine/geometry/segment_distance.hpp"
@@ -65,6 +66,9 @@ class Groups {
   std::vector<int> parent_;
 };
 
+constexpr double kOut = std::numeric_limits<double>::quiet_NaN();
+constexpr double kForever = 1e300;
+
 bool withinGap(const GrainStore& g, int a, int b, double gap_m) {
   const double reach = g.shape_radius_m[a] + g.shape_radius_m[b] + gap_m;
   const SegmentClosest c = closestPoints({g.endX(a, 0), g.endY(a, 0)}, {g.endX(a, 1), g.endY(a, 1)},
@@ -93,6 +97,7 @@ Deposit DepositTracker::update(const World& w) {
   const double t = w.time_s();
   outside_since_s_.resize(n, -1.0);  // grains added since the last sample have not been outside yet
   escaped_.resize(n, 0);
+  in_since_s_.resize(n, kOut);
 
   const double v2 = rule_.rest_speed_m_s * rule_.rest_speed_m_s;
   auto moving = [&](int b) { return g.vx_m_s[b] * g.vx_m_s[b] + g.vy_m_s[b] * g.vy_m_s[b] > v2; };
@@ -148,11 +153,27 @@ Deposit DepositTracker::update(const World& w) {
     }
   }
 
+  // The settled grains: in without a break for the settle time. The deposit of the first sample
+  // (the column) is settled from the start; while the deposit flows its clock runs on for a grain
+  // the largest group lost for a sample (a falling grain, a thin current that parted): only a
+  // stopped deposit's losses restart it.
+  for (int b = 0; b < n; ++b) {
+    if (in[b] && std::isnan(in_since_s_[b])) in_since_s_[b] = first_sample_ ? -kForever : t;
+    if (!in[b] && d.stopped) in_since_s_[b] = kOut;
+  }
+  first_sample_ = false;
+  std::vector<int> settled;
+  settled.reserve(d.bodies.size());
+  for (int b : d.bodies)
+    if (t - in_since_s_[b] >= rule_.settle_time_s) settled.push_back(b);
+  d.settled_grains = static_cast<int>(settled.size());
+
   std::vector<int> everyone(n);
   std::iota(everyone.begin(), everyone.end(), 0);
   d.all = extentOf(w, everyone);
   d.cluster = extentOf(w, cluster);
-  d.deposit = extentOf(w, d.bodies);
+  // (A deposit of grains that have all just arrived, which a test can build, has its whole edge.)
+  d.deposit = extentOf(w, settled.empty() ? d.bodies : settled);
   d.cluster_grains = static_cast<int>(cluster.size());
   d.escaped_grains = n - static_cast<int>(d.bodies.size());
   double total = 0, kept = 0;

@@ -17,7 +17,13 @@
 //     touches the tip later, stops against it or leans on it does not count, nor does anything
 //     beyond it;
 //   - if the deposit flows again (a knock), an escaped grain that is still and pressed against
-//     (overlapping) a grain of the deposit is buried in it and comes back.
+//     (overlapping) a grain of the deposit is buried in it and comes back;
+//   - the front x_f is the edge of the deposit's settled grains: those that have been in it without
+//     a break for the settle time (0.5 tau) once it had stopped (the grains of the flow count from
+//     the start). A train that stops against the tip or brushes it, and the tip grains that a
+//     creeping tip sets moving one sample and still the next, move the front only once they have
+//     stayed (issue 18: without it the front of a 2000-grain a = 6 column flickered by 4 d between
+//     samples while its tip crept, and the run ended on a front that later lost those grains).
 // Everything that is not the deposit is reported (number, mass fraction, farthest edge), and the
 // main cluster's front (the front of earlier versions, with whatever touches it) is kept for
 // comparison.
@@ -37,6 +43,7 @@ struct DepositRule {
   double gap_m = 0;           // grains closer than this are connected (the collapse uses 0.05 d)
   double rest_speed_m_s = 0;  // a grain slower than this is still
   double escape_time_s = 0;   // outside the deposit for longer than this: escaped
+  double settle_time_s = 0;   // in the deposit without a break for this long: counts for the front
   double stopped_fraction = 0;  // at most this fraction of the deposit moves: it has stopped
   // Only grains in groups of at most max(small_group_grains, small_group_fraction N) grains can
   // leave: trains and lone grains, not a piece of a thin deposit that parted from the main one.
@@ -54,7 +61,8 @@ struct Extent {
 
 struct Deposit {
   std::vector<int> bodies;  // the deposit's grains (body indices, ascending)
-  Extent deposit;           // its edges: the run-out x_f
+  Extent deposit;           // the edges of its settled grains: the run-out x_f
+  int settled_grains = 0;   // the grains of the deposit that count for its front
   Extent cluster;           // the largest connected group of all grains, escaped ones included
   Extent all;               // every grain
   int cluster_grains = 0;
@@ -75,6 +83,8 @@ class DepositTracker {
   DepositRule rule_;
   std::vector<double> outside_since_s_;  // per body: since when it is outside the deposit (< 0: in it)
   std::vector<char> escaped_;
+  std::vector<double> in_since_s_;  // per body: since when it is in the deposit without a break (NaN: out)
+  bool first_sample_ = true;
   bool stopped_ = false;  // the deposit of the last sample had stopped
 };
 

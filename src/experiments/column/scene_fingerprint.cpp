@@ -49,7 +49,7 @@ std::string sceneDescription(const ColumnScene& scene, FingerprintScope scope) {
   if (scope == FingerprintScope::Collapse) {
     const RunSpec& r = scene.run;
     s << "run.max_tau = " << n(r.max_tau) << "\nrun.output_interval_tau = " << n(r.output_interval_tau)
-      << "\nrun.rest_speed = " << n(r.rest_speed) << "\nrun.escape_time_tau = " << n(r.escape_time_tau) << "\nrun.rest_moving_fraction = " << n(r.rest_moving_fraction)
+      << "\nrun.rest_speed = " << n(r.rest_speed) << "\nrun.escape_time_tau = " << n(r.escape_time_tau) << "\nrun.settle_time_tau = " << n(r.settle_time_tau) << "\nrun.rest_moving_fraction = " << n(r.rest_moving_fraction)
       << "\nrun.rest_window_tau = " << n(r.rest_window_tau)
       << "\nrun.rest_profile_tolerance_d = " << n(r.rest_profile_tolerance_d)
       << "\nrun.rest_top_tolerance_d = " << n(r.rest_top_tolerance_d)
