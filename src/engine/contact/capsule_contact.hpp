@@ -18,11 +18,92 @@
 // weighted sums (contact_assembler.hpp).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include "engine/contact/contact_points.hpp"
 
 namespace gc {
 
+namespace capsule_detail {
+
+constexpr double kCos2Parallel = 0.96984631039295421;  // cos^2(10 degrees)
+
+// Crossing cores have no line of centres: then the normal is perpendicular to a's core, towards
+// b's centre. Only in that rare case, out of line (capsule_contact.cpp).
+[[gnu::cold]] Vec2 crossingNormal(Vec2 ca, Vec2 ha, Vec2 cb);
+
+// A contact point from a point of a's core to the closest point of b's core, with its blend weight
+// (renormalised by the caller). Inlined: it runs up to three times for every touching pair.
+[[gnu::always_inline]] inline void addPoint(ContactPoints& out, Vec2 on_a, Vec2 on_b, double rsum, double weight, Vec2 ca,
+                                            Vec2 ha, Vec2 cb) {
+  const Vec2 g = on_b - on_a;
+  const double d2 = dot(g, g);
+  if (d2 >= rsum * rsum || weight <= 0) return;
+  const double d = std::sqrt(d2);
+  const Vec2 n = d > 1e-12 * rsum ? (1.0 / d) * g : crossingNormal(ca, ha, cb);
+  out.add({on_a, n, rsum - d, weight});
+}
+
+// True when no point of b's core comes within rsum of a's core line: b's centre is farther from
+// that line than rsum plus b's own reach across it. |cross(ha, x)| / |ha| is the distance of x
+// from the line, so both sides are scaled by |ha| and squared (no square root). A circle (ha = 0)
+// never passes. Candidate pairs of elongated grains are mostly neighbours side by side or end to
+// end that do not touch; this drops the side-by-side ones before the closest points.
+[[gnu::always_inline]] inline bool apartAcross(Vec2 ha, double la2, Vec2 g, Vec2 hb, double rsum) {
+  const double gap = std::fabs(cross(ha, g)) - std::fabs(cross(ha, hb));
+  return gap > 0 && gap * gap >= rsum * rsum * la2;
+}
+
+}  // namespace capsule_detail
+
 /// Capsule a: core centre ca, half vector ha (the core is ca +- ha), radius ra; the same for b.
-ContactPoints capsuleContact(Vec2 ca, Vec2 ha, double ra, Vec2 cb, Vec2 hb, double rb);
+/// Inline: it runs for every candidate pair of elongated grains, and most are rejected in a few
+/// multiplications, before the result is built.
+[[gnu::noinline]] inline ContactPoints capsuleContact(Vec2 ca, Vec2 ha, double ra, Vec2 cb, Vec2 hb, double rb) {
+  const double rsum = ra + rb;
+  const double la2 = dot(ha, ha), lb2 = dot(hb, hb);
+  const Vec2 g = cb - ca;
+  if (capsule_detail::apartAcross(ha, la2, g, hb, rsum) || capsule_detail::apartAcross(hb, lb2, -1.0 * g, ha, rsum))
+    return {};
+  const Vec2 a0 = ca - ha, a1 = ca + ha, b0 = cb - hb, b1 = cb + hb;
+  const SegmentClosest c = closestPoints(a0, a1, b0, b1);
+  if (c.distance2 >= rsum * rsum) return {};  // the closest points are apart: so is everything
+  ContactPoints out;
+
+  // Most touching pairs are not nearly parallel: the comparison cos^2 > cos^2(10 deg), written
+  // without a division, sends them straight to the closest points.
+  double w = 0;
+  const double ab = dot(ha, hb);
+  if (la2 > 0 && lb2 > 0 && ab * ab > capsule_detail::kCos2Parallel * la2 * lb2) {
+    const double cos2 = ab * ab / (la2 * lb2);
+    w = std::min((cos2 - capsule_detail::kCos2Parallel) / (1 - capsule_detail::kCos2Parallel), 1.0);
+    // The stretch of a whose projection falls on b (parameters along a, a1 - a0 = 2 ha).
+    const double inv_a = 1 / (4 * la2), inv_b = 1 / (4 * lb2);
+    const Vec2 da = a1 - a0, db = b1 - b0;
+    const double s0 = dot(b0 - a0, da) * inv_a, s1 = dot(b1 - a0, da) * inv_a;
+    const double lo = std::max(0.0, std::min(s0, s1)), hi = std::min(1.0, std::max(s0, s1));
+    if (hi > lo) {
+      for (double s : {lo, hi}) {
+        const Vec2 p = a0 + s * da;
+        const Vec2 q = b0 + std::clamp(dot(p - b0, db) * inv_b, 0.0, 1.0) * db;  // closest to p on b
+        capsule_detail::addPoint(out, p, q, rsum, 0.5 * w, ca, ha, cb);
+      }
+    } else {
+      w = 0;  // end to end: no stretch, the closest points alone
+    }
+  }
+  capsule_detail::addPoint(out, c.c1, c.c2, rsum, 1 - w, ca, ha, cb);
+  if (out.count == 1) {
+    out.point[0].weight = 1;
+  } else if (out.count > 1) {
+    double sum = 0;
+    for (int i = 0; i < out.count; ++i) sum += out.point[i].weight * out.point[i].overlap_m;
+    const double inv_sum = 1 / sum;
+    for (int i = 0; i < out.count; ++i) out.point[i].weight *= out.point[i].overlap_m * inv_sum;
+  }
+  return out;
+}
+
 
 }  // namespace gc
