@@ -16,6 +16,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE) # libeigen3-dev: least squares in an
 find_package(toml11 3 REQUIRED)           # libtoml11-dev: scene files
 find_package(CLI11 2 REQUIRED)            # libcli11-dev: command lines
 find_package(Threads REQUIRED)
+# OpenMP (GCC's libgomp): the engine's force and integration loops on several threads.
+find_package(OpenMP REQUIRED)
 find_path(FCCP_INCLUDE_DIR libfccp/csv.h REQUIRED) # libfccp-dev: fast-cpp-csv-parser (header only)
 
 add_subdirectory(src)

@@ -30,6 +30,10 @@ int main(int argc, char** argv) {
   app.add_option("--run-to-tau", run_to_tau, "go on to this tau whether or not the deposit is at rest "
                                              "(overrides [run] max_tau and stop_at_rest)")
       ->check(CLI::PositiveNumber);
+  std::optional<int> threads;
+  app.add_option("--threads", threads, "threads for the contact forces (overrides [simulation] threads; "
+                                       "0: the cores available; default 1); the results do not depend on it")
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--quiet", quiet, "no progress lines");
   app.add_flag("--no-pictures", no_pictures, "write CSV files only");
   GC_PARSE(app, argc, argv);
@@ -42,6 +46,7 @@ int main(int argc, char** argv) {
       scene.run.max_tau = *run_to_tau;
       scene.run.stop_at_rest = false;
     }
+    if (threads) scene.engine.world.threads = *threads;
     if (quiet) scene.run.progress = false;
     if (no_pictures) scene.run.pictures = false;
     std::printf("%s: %d %s grains, %s\n", scene_file.c_str(), scene.column.grains, scene.column.grain.name().c_str(),

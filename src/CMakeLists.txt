@@ -9,7 +9,7 @@ add_library(gc_engine
   engine/freezing.cpp engine/grain_kind.cpp engine/contact/contact_model.cpp engine/contact/capsule_contact.cpp
 )
 target_include_directories(gc_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gc_engine PUBLIC box2d::box2d)
+target_link_libraries(gc_engine PUBLIC box2d::box2d OpenMP::OpenMP_CXX)
 
 # Output with no physics in it (CSV written atomically and read back, number format, progress lines,
 # gnuplot pictures, the output schema): shared by the experiments and analysis/, which must not

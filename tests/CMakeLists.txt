@@ -19,7 +19,9 @@ target_link_libraries(gc_tests PRIVATE gc_experiments gc_analysis GTest::gtest_m
 target_compile_definitions(gc_tests PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GC_BINARY_DIR="${PROJECT_BINARY_DIR}")
 # The executables the hostile-input tests run.
 add_dependencies(gc_tests collapse dem swe gravity_study shape_study scaling swe_vs_dem)
-gtest_discover_tests(gc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# Passive OpenMP waiting: ctest runs two tests at once on two cores, and spinning threads of a
+# multi-threaded test would then wait for a core the other test holds.
+gtest_discover_tests(gc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
 # Google Benchmark programs (not tests: run by hand, figures quoted in README.md).
 find_package(benchmark REQUIRED)

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <thread>
 
 #include "engine/contact/contact_assembler.hpp"
 #include "engine/contact/contact_law.hpp"
@@ -16,7 +17,7 @@ namespace {
 template <class Law, bool kRotation>
 [[gnu::noinline]] ContactForce capsulePairForce(const ContactAssembler<Law, kRotation>& assemble,
                                                 const typename Law::Params& gp, const GrainStore& g, int sa, int sb,
-                                                double* history, double* overlap) {
+                                                double* history, double* overlap, BodyForces* out) {
   const int a = g.shape_body[sa], b = g.shape_body[sb];
   const double ra = g.shape_radius_m[sa], rb = g.shape_radius_m[sb];
   const ContactPoints cp = capsulePair(g, sa, sb);
@@ -25,11 +26,11 @@ template <class Law, bool kRotation>
     SingleContact one;  // crossing capsules, a capsule and a circle: one point, the simple path
     one.add(cp.point[0]);
     *overlap = cp.point[0].overlap_m;
-    return assemble.template apply<false>(gp, a, b, ra, rb, one, history);
+    return assemble.template apply<false>(gp, a, b, ra, rb, one, history, out);
   }
   if (cp.count == 0) return {};
   for (int i = 0; i < cp.count; ++i) *overlap = std::max(*overlap, cp.point[i].overlap_m);
-  return assemble.template apply<false>(gp, a, b, ra, rb, cp, history);
+  return assemble.template apply<false>(gp, a, b, ra, rb, cp, history, out);
 }
 
 }  // namespace
@@ -39,7 +40,9 @@ World::World(const WorldSettings& settings)
       grain_pair_(combine(settings.grain, settings.grain)),
       wall_pair_(combine(settings.grain, settings.wall)),
       broadphase_(std::make_unique<Broadphase>(LengthScale{settings.length_unit_m})),
-      freezer_(settings.freeze) {}
+      freezer_(settings.freeze) {
+  if (settings_.threads <= 0) settings_.threads = std::max(1u, std::thread::hardware_concurrency());
+}
 
 int World::addGrain(const GrainShape& shape, double x, double y, double angle, double vx, double vy,
                     double omega) {
@@ -142,15 +145,17 @@ void World::forceKernel() {
   const char* frozen = freezer_.frozen();
   constexpr int H = Law::kHistory;
 
-  // Grain pairs, each through the narrow phase of its kind.
+  // Grain pairs, each through the narrow phase of its kind. contact(k) computes pair k's forces
+  // into `out` and returns whether it pushes; it touches only pair k's own slots (history,
+  // overlap, fn, ft), so pairs can be computed on several threads at once.
   const typename Law::Params gp = Law::params(grain_pair_, settings_.contact);
   PairList& p = pairs_;
   const std::size_t count = p.size();
-  for (std::size_t k = 0; k < count; ++k) {
+  auto contact = [&](std::size_t k, BodyForces* out) __attribute__((always_inline)) -> bool {
     const int sa = p.shape_a[k], sb = p.shape_b[k];
     const int a = g.shape_body[sa], b = g.shape_body[sb];
     // Two frozen grains: their contact keeps its last force and history.
-    if (frozen && frozen[a] && frozen[b]) continue;
+    if (frozen && frozen[a] && frozen[b]) return false;
     double* history = H ? &p.history[k * H] : nullptr;
     const double ra = g.shape_radius_m[sa], rb = g.shape_radius_m[sb];
     ContactForce f;
@@ -158,20 +163,40 @@ void World::forceKernel() {
     if (p.kind[k] == PairKind::CircleCircle) {
       SingleContact cp;
       if (circleCircle(g, sa, sb, &cp)) {
-        f = assemble.template apply<false>(gp, a, b, ra, rb, cp, history);
+        f = assemble.template apply<false>(gp, a, b, ra, rb, cp, history, out);
         overlap = cp.point[0].overlap_m;
       }
     } else {
-      f = capsulePairForce<Law, kRotation>(assemble, gp, g, sa, sb, history, &overlap);
+      f = capsulePairForce<Law, kRotation>(assemble, gp, g, sa, sb, history, &overlap, out);
     }
     if (overlap == 0) {
       // Not touching (fat AABBs still overlap): forget the history of this contact, once.
-      if (p.overlap_m[k] == 0) continue;
+      if (p.overlap_m[k] == 0) return false;
       for (int h = 0; h < H; ++h) history[h] = 0;
     }
     p.overlap_m[k] = overlap;
     p.fn_N[k] = f.fn_N;
     p.ft_N[k] = f.ft_N;
+    return overlap > 0;
+  };
+  const int threads = settings_.threads;
+  if (threads <= 1) {
+    for (std::size_t k = 0; k < count; ++k) {
+      BodyForces out;
+      if (contact(k, &out)) out.addTo(g, g.shape_body[p.shape_a[k]], g.shape_body[p.shape_b[k]], kRotation);
+    }
+  } else {
+    // The pairs in parallel, each into its own slot; then their forces added to the bodies in
+    // pair order, as the serial loop above adds them: the same sums for any number of threads.
+    pair_forces_.resize(count);
+    pair_pushes_.resize(count);
+    BodyForces* forces = pair_forces_.data();
+    char* pushes = pair_pushes_.data();
+    const long long n_pairs = static_cast<long long>(count);
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (long long k = 0; k < n_pairs; ++k) pushes[k] = contact(static_cast<std::size_t>(k), &forces[k]);
+    for (std::size_t k = 0; k < count; ++k)
+      if (pushes[k]) forces[k].addTo(g, g.shape_body[p.shape_a[k]], g.shape_body[p.shape_b[k]], kRotation);
   }
 
   // Walls: every end of every shape (a circle's centre, a capsule's two core ends), each end with
@@ -194,8 +219,10 @@ void World::forceKernel() {
         }
         return;
       }
+      BodyForces push;
       const ContactForce f = assemble.template apply<true>(wp, g.shape_body[s], -1, g.shape_radius_m[s], 0.0, cp,
-                                                           H ? history + slot * H : nullptr);
+                                                           H ? history + slot * H : nullptr, &push);
+      push.addTo(g, g.shape_body[s], -1, kRotation);
       overlap_out[slot] = cp.point[0].overlap_m;
       fn_out[slot] = f.fn_N;
       ft_out[slot] = f.ft_N;

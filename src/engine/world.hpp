@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/broadphase.hpp"
+#include "engine/contact/body_forces.hpp"
 #include "engine/contact/contact_model.hpp"
 #include "engine/freezing.hpp"
 #include "engine/grain_store.hpp"
@@ -31,6 +32,9 @@ struct WorldSettings {
   double dt_s = 1e-6;
   double length_unit_m = 1e-3;  // the mean grain diameter: Box2D's length unit
   FreezeSettings freeze;         // freezing resting grains (off by default), freezing.hpp
+  // Threads for the contact forces (OpenMP); 0: the cores available. Any count gives bit-identical
+  // results (world.cpp: pairs computed in parallel, added to the grains in pair order).
+  int threads = 1;
 };
 
 /// One touching contact, for output.
@@ -112,6 +116,8 @@ class World {
   double (World::*elastic_energy_)() const = nullptr;
   std::string kernel_name_;
   Freezer freezer_;
+  std::vector<BodyForces> pair_forces_;  // per pair, when threads > 1 (world.cpp)
+  std::vector<char> pair_pushes_;
   bool rotation_ = false;
   bool ready_ = false;
   double time_s_ = 0;

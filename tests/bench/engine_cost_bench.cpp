@@ -38,8 +38,9 @@ const Packing& settled(int grains) {
   return it->second;
 }
 
-std::unique_ptr<World> settledWorld(int grains, bool released) {
-  const ColumnScene s = columnScene(grains);
+std::unique_ptr<World> settledWorld(int grains, bool released, int threads = 1) {
+  ColumnScene s = columnScene(grains);
+  s.engine.world.threads = threads;
   const Packing& p = settled(grains);
   const TimeStep dt = sceneTimeStep(s.engine, s.column.diameter_m, std::sqrt(2 * kG0_m_s2 * p.height_m()));
   auto w = std::make_unique<World>(makeColumnWorld(s, p, dt.dt_s, kG0_m_s2, !released));
@@ -61,7 +62,7 @@ void BM_StepResting(benchmark::State& state) {
 }
 
 void BM_StepJustReleased(benchmark::State& state) {
-  auto w = settledWorld(static_cast<int>(state.range(0)), true);
+  auto w = settledWorld(static_cast<int>(state.range(0)), true, static_cast<int>(state.range(1)));
   for (auto _ : state) w->step();
   perGrain(state, static_cast<int>(state.range(0)));
 }
@@ -73,7 +74,7 @@ void BM_Broadphase(benchmark::State& state) {
 }
 
 void BM_Forces(benchmark::State& state) {
-  auto w = settledWorld(static_cast<int>(state.range(0)), false);
+  auto w = settledWorld(static_cast<int>(state.range(0)), false, static_cast<int>(state.range(1)));
   for (auto _ : state) w->computeForces();
   perGrain(state, static_cast<int>(state.range(0)));
 }
@@ -88,9 +89,10 @@ void BM_Integration(benchmark::State& state) {
 }
 
 BENCHMARK(BM_StepResting)->Arg(2000)->Arg(5000)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_StepJustReleased)->Arg(2000)->Arg(5000)->Unit(benchmark::kMicrosecond);
+// Args: grains, threads (the results do not depend on the threads: thread_count_test.cpp).
+BENCHMARK(BM_StepJustReleased)->Args({2000, 1})->Args({2000, 2})->Args({5000, 1})->Args({5000, 2})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Broadphase)->Arg(2000)->Arg(5000)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Forces)->Arg(2000)->Arg(5000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Forces)->Args({2000, 1})->Args({2000, 2})->Args({5000, 1})->Args({5000, 2})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Integration)->Arg(2000)->Arg(5000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include <cmath>
 
+#include "engine/contact/body_forces.hpp"
 #include "engine/contact/contact_input.hpp"
 #include "engine/contact/contact_points.hpp"
 #include "engine/grain_store.hpp"
@@ -21,6 +22,7 @@ struct ContactForce {
   double fn_N = 0, ft_N = 0;
 };
 
+
 template <class Law, bool kRotation>
 class ContactAssembler {
   using N = typename Law::Normal;
@@ -28,13 +30,14 @@ class ContactAssembler {
   using R = typename Law::Rolling;
 
  public:
-  ContactAssembler(GrainStore& g, double dt_s) : g_(g), dt_(dt_s) {}
+  ContactAssembler(const GrainStore& g, double dt_s) : g_(g), dt_(dt_s) {}
 
-  /// Contact between body a (shape radius ra) and body b (rb); b < 0 is a wall.
+  /// Contact between body a (shape radius ra) and body b (rb); b < 0 is a wall. The forces on the
+  /// bodies go to `out` (the caller adds them: BodyForces::addTo); the history is advanced.
   template <bool kWall, int kMax>
   [[gnu::always_inline]] inline ContactForce apply(const typename Law::Params& lp, int a, int b, double ra, double rb,
-                     const ContactPointSet<kMax>& cp, double* history) const {
-    GrainStore& g = g_;
+                     const ContactPointSet<kMax>& cp, double* history, BodyForces* out) const {
+    const GrainStore& g = g_;
     ContactInput c;
     c.Rstar_m = kWall ? ra : ra * rb / (ra + rb);
     c.mstar_kg = kWall ? g.mass_kg[a] : 1.0 / (g.inv_mass_1_kg[a] + g.inv_mass_1_kg[b]);
@@ -61,15 +64,13 @@ class ContactAssembler {
       }
     };
     // Force (fx, fy) on a at (px, py), its opposite on b; `couple` is a pure torque on a.
+    BodyForces& f = *out;
+    f = BodyForces{};
     auto push = [&](double px, double py, double fx, double fy, double couple) {
-      g.fx_N[a] += fx;
-      g.fy_N[a] += fy;
-      if (kRotation) g.torque_N_m[a] += (px - g.x_m[a]) * fy - (py - g.y_m[a]) * fx + couple;
-      if (!kWall) {
-        g.fx_N[b] -= fx;
-        g.fy_N[b] -= fy;
-        if (kRotation) g.torque_N_m[b] -= (px - g.x_m[b]) * fy - (py - g.y_m[b]) * fx + couple;
-      }
+      f.fx_N += fx;
+      f.fy_N += fy;
+      if (kRotation) f.torque_a_N_m += (px - g.x_m[a]) * fy - (py - g.y_m[a]) * fx + couple;
+      if (kRotation && !kWall) f.torque_b_N_m += (px - g.x_m[b]) * fy - (py - g.y_m[b]) * fx + couple;
     };
     // The contact point of a point: along the normal from a's core, in the middle of the overlap.
     auto place = [&](const ContactPoint& q, double* px, double* py) {
@@ -140,7 +141,7 @@ class ContactAssembler {
   }
 
  private:
-  GrainStore& g_;
+  const GrainStore& g_;
   double dt_;
 };
 

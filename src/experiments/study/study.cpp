@@ -2,6 +2,7 @@
 #include "output/output_schema.hpp"
 
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -80,6 +81,12 @@ StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
 
+  // Several tasks at once share the threads: each gets what is left when `threads` tasks run
+  // side by side (the engine's results do not depend on its thread count).
+  auto threadsPerTask = [&](std::size_t tasks) {
+    return std::max(1, threads / std::max(1, std::min(threads, static_cast<int>(tasks))));
+  };
+
   // 1. Columns: each prepared once, every collapse of it starts from the same packing.
   parallelFor(
       static_cast<int>(columns.size()), threads,
@@ -97,6 +104,7 @@ StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<
         }
         ColumnScene quiet = c.scene;
         quiet.run.progress = false;
+        quiet.engine.world.threads = threadsPerTask(columns.size());
         PreparationReport prep;
         const Packing p = prepareColumn(quiet, &prep);
         fs::create_directories(fs::path(c.packing_path).parent_path());
@@ -143,6 +151,7 @@ StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<
         const StudyRun& r = runs[todo[k]];
         ColumnScene scene = r.scene;
         scene.run.progress = false;
+        scene.engine.world.threads = threadsPerTask(todo.size());
         const Packing packing = loadPacking(r.packing_path, scene.column);
         const std::string dir = runDir(r);
         prepareOutputDirectory(dir);
