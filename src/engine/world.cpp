@@ -14,10 +14,10 @@ namespace gc {
 namespace {
 
 // A pair with a capsule, kept out of the circle-circle loop so that the common path stays small.
-template <class Law, bool kRotation>
+template <class Law, bool kRotation, class Out>
 [[gnu::noinline]] ContactForce capsulePairForce(const ContactAssembler<Law, kRotation>& assemble,
                                                 const typename Law::Params& gp, const GrainStore& g, int sa, int sb,
-                                                double* history, double* overlap, BodyForces* out) {
+                                                double* history, double* overlap, const Out& out) {
   const int a = g.shape_body[sa], b = g.shape_body[sb];
   const double ra = g.shape_radius_m[sa], rb = g.shape_radius_m[sb];
   const ContactPoints cp = capsulePair(g, sa, sb);
@@ -31,6 +31,57 @@ template <class Law, bool kRotation>
   if (cp.count == 0) return {};
   for (int i = 0; i < cp.count; ++i) *overlap = std::max(*overlap, cp.point[i].overlap_m);
   return assemble.template apply<false>(gp, a, b, ra, rb, cp, history, out);
+}
+
+// Grain pair k through the narrow phase of its kind: its forces go to `out` (body_forces.hpp) and
+// it returns whether it pushes. It touches only pair k's own slots (history, overlap, fn, ft), so
+// pairs can be computed on several threads at once. A free function, not a lambda of the kernel:
+// a lambda shared with an OpenMP loop makes the serial loop keep its captures in memory (4% more
+// instructions per circle step, measured with callgrind).
+template <class Law, bool kRotation, class Out>
+[[gnu::always_inline]] inline bool pairContact(const ContactAssembler<Law, kRotation>& assemble,
+                                               const typename Law::Params& gp, const GrainStore& g, PairList& p,
+                                               const char* frozen, std::size_t k, int a, int b, const Out& out) {
+  constexpr int H = Law::kHistory;
+  const int sa = p.shape_a[k], sb = p.shape_b[k];
+  // Two frozen grains: their contact keeps its last force and history.
+  if (frozen && frozen[a] && frozen[b]) return false;
+  double* history = H ? &p.history[k * H] : nullptr;
+  const double ra = g.shape_radius_m[sa], rb = g.shape_radius_m[sb];
+  ContactForce f;
+  double overlap = 0;
+  if (p.kind[k] == PairKind::CircleCircle) {
+    SingleContact cp;
+    if (circleCircle(g, sa, sb, &cp)) {
+      f = assemble.template apply<false>(gp, a, b, ra, rb, cp, history, out);
+      overlap = cp.point[0].overlap_m;
+    }
+  } else {
+    f = capsulePairForce<Law, kRotation>(assemble, gp, g, sa, sb, history, &overlap, out);
+  }
+  if (overlap == 0) {
+    // Not touching (fat AABBs still overlap): forget the history of this contact, once.
+    if (p.overlap_m[k] == 0) return false;
+    for (int h = 0; h < H; ++h) history[h] = 0;
+  }
+  p.overlap_m[k] = overlap;
+  p.fn_N[k] = f.fn_N;
+  p.ft_N[k] = f.ft_N;
+  return overlap > 0;
+}
+
+// The pairs on several threads, each into its own slot (KeepInSlot); the caller then adds them
+// to the bodies in pair order. Out of line, so that the serial loop is compiled apart from it.
+template <class Law, bool kRotation>
+[[gnu::noinline]] void parallelPairContacts(const ContactAssembler<Law, kRotation>& assemble,
+                                            const typename Law::Params& gp, const GrainStore& g, PairList& p,
+                                            const char* frozen, int threads, BodyForces* forces, char* pushes) {
+  const long long n_pairs = static_cast<long long>(p.size());
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (long long k = 0; k < n_pairs; ++k) {
+    const int a = g.shape_body[p.shape_a[k]], b = g.shape_body[p.shape_b[k]];
+    pushes[k] = pairContact(assemble, gp, g, p, frozen, static_cast<std::size_t>(k), a, b, KeepInSlot{forces[k]});
+  }
 }
 
 }  // namespace
@@ -145,58 +196,24 @@ void World::forceKernel() {
   const char* frozen = freezer_.frozen();
   constexpr int H = Law::kHistory;
 
-  // Grain pairs, each through the narrow phase of its kind. contact(k) computes pair k's forces
-  // into `out` and returns whether it pushes; it touches only pair k's own slots (history,
-  // overlap, fn, ft), so pairs can be computed on several threads at once.
+  // Grain pairs, each through the narrow phase of its kind (pairContact).
   const typename Law::Params gp = Law::params(grain_pair_, settings_.contact);
   PairList& p = pairs_;
   const std::size_t count = p.size();
-  auto contact = [&](std::size_t k, BodyForces* out) __attribute__((always_inline)) -> bool {
-    const int sa = p.shape_a[k], sb = p.shape_b[k];
-    const int a = g.shape_body[sa], b = g.shape_body[sb];
-    // Two frozen grains: their contact keeps its last force and history.
-    if (frozen && frozen[a] && frozen[b]) return false;
-    double* history = H ? &p.history[k * H] : nullptr;
-    const double ra = g.shape_radius_m[sa], rb = g.shape_radius_m[sb];
-    ContactForce f;
-    double overlap = 0;
-    if (p.kind[k] == PairKind::CircleCircle) {
-      SingleContact cp;
-      if (circleCircle(g, sa, sb, &cp)) {
-        f = assemble.template apply<false>(gp, a, b, ra, rb, cp, history, out);
-        overlap = cp.point[0].overlap_m;
-      }
-    } else {
-      f = capsulePairForce<Law, kRotation>(assemble, gp, g, sa, sb, history, &overlap, out);
-    }
-    if (overlap == 0) {
-      // Not touching (fat AABBs still overlap): forget the history of this contact, once.
-      if (p.overlap_m[k] == 0) return false;
-      for (int h = 0; h < H; ++h) history[h] = 0;
-    }
-    p.overlap_m[k] = overlap;
-    p.fn_N[k] = f.fn_N;
-    p.ft_N[k] = f.ft_N;
-    return overlap > 0;
-  };
   const int threads = settings_.threads;
   if (threads <= 1) {
     for (std::size_t k = 0; k < count; ++k) {
-      BodyForces out;
-      if (contact(k, &out)) out.addTo(g, g.shape_body[p.shape_a[k]], g.shape_body[p.shape_b[k]], kRotation);
+      const int a = g.shape_body[p.shape_a[k]], b = g.shape_body[p.shape_b[k]];
+      pairContact(assemble, gp, g, p, frozen, k, a, b, AddToBodies<kRotation>{g, a, b});
     }
   } else {
     // The pairs in parallel, each into its own slot; then their forces added to the bodies in
     // pair order, as the serial loop above adds them: the same sums for any number of threads.
     pair_forces_.resize(count);
     pair_pushes_.resize(count);
-    BodyForces* forces = pair_forces_.data();
-    char* pushes = pair_pushes_.data();
-    const long long n_pairs = static_cast<long long>(count);
-#pragma omp parallel for num_threads(threads) schedule(static)
-    for (long long k = 0; k < n_pairs; ++k) pushes[k] = contact(static_cast<std::size_t>(k), &forces[k]);
+    parallelPairContacts(assemble, gp, g, p, frozen, threads, pair_forces_.data(), pair_pushes_.data());
     for (std::size_t k = 0; k < count; ++k)
-      if (pushes[k]) forces[k].addTo(g, g.shape_body[p.shape_a[k]], g.shape_body[p.shape_b[k]], kRotation);
+      if (pair_pushes_[k]) pair_forces_[k].addTo(g, g.shape_body[p.shape_a[k]], g.shape_body[p.shape_b[k]], kRotation);
   }
 
   // Walls: every end of every shape (a circle's centre, a capsule's two core ends), each end with
@@ -219,10 +236,10 @@ void World::forceKernel() {
         }
         return;
       }
-      BodyForces push;
-      const ContactForce f = assemble.template apply<true>(wp, g.shape_body[s], -1, g.shape_radius_m[s], 0.0, cp,
-                                                           H ? history + slot * H : nullptr, &push);
-      push.addTo(g, g.shape_body[s], -1, kRotation);
+      const int body = g.shape_body[s];
+      const ContactForce f = assemble.template apply<true>(wp, body, -1, g.shape_radius_m[s], 0.0, cp,
+                                                           H ? history + slot * H : nullptr,
+                                                           AddToBodies<kRotation, true>{g, body, -1});
       overlap_out[slot] = cp.point[0].overlap_m;
       fn_out[slot] = f.fn_N;
       ft_out[slot] = f.ft_N;

@@ -27,4 +27,27 @@ struct BodyForces {
   }
 };
 
+/// Where a contact's forces go: straight onto its bodies (the serial loop) ...
+template <bool kRotation, bool kWall = false>
+struct AddToBodies {
+  GrainStore& g;
+  int a, b;  // b is not read for a wall
+  void take(const BodyForces& f) const {
+    g.fx_N[a] += f.fx_N;
+    g.fy_N[a] += f.fy_N;
+    if constexpr (kRotation) g.torque_N_m[a] += f.torque_a_N_m;
+    if constexpr (!kWall) {
+      g.fx_N[b] -= f.fx_N;
+      g.fy_N[b] -= f.fy_N;
+      if constexpr (kRotation) g.torque_N_m[b] -= f.torque_b_N_m;
+    }
+  }
+};
+
+/// ... or into the pair's slot, added later in pair order (several threads).
+struct KeepInSlot {
+  BodyForces& slot;
+  void take(const BodyForces& f) const { slot = f; }
+};
+
 }  // namespace gc

@@ -33,10 +33,11 @@ class ContactAssembler {
   ContactAssembler(const GrainStore& g, double dt_s) : g_(g), dt_(dt_s) {}
 
   /// Contact between body a (shape radius ra) and body b (rb); b < 0 is a wall. The forces on the
-  /// bodies go to `out` (the caller adds them: BodyForces::addTo); the history is advanced.
-  template <bool kWall, int kMax>
+  /// bodies go to `out.take(BodyForces)` once (body_forces.hpp: added to the bodies at once, or
+  /// kept in the pair's slot to be added later); the history is advanced.
+  template <bool kWall, int kMax, class Out>
   [[gnu::always_inline]] inline ContactForce apply(const typename Law::Params& lp, int a, int b, double ra, double rb,
-                     const ContactPointSet<kMax>& cp, double* history, BodyForces* out) const {
+                     const ContactPointSet<kMax>& cp, double* history, const Out& out) const {
     const GrainStore& g = g_;
     ContactInput c;
     c.Rstar_m = kWall ? ra : ra * rb / (ra + rb);
@@ -64,13 +65,20 @@ class ContactAssembler {
       }
     };
     // Force (fx, fy) on a at (px, py), its opposite on b; `couple` is a pure torque on a.
-    BodyForces& f = *out;
-    f = BodyForces{};
+    // A single point hands its forces over as they are; the points of a multi-point contact are
+    // summed first, and the sum handed over once.
+    BodyForces f;
     auto push = [&](double px, double py, double fx, double fy, double couple) {
-      f.fx_N += fx;
-      f.fy_N += fy;
-      if (kRotation) f.torque_a_N_m += (px - g.x_m[a]) * fy - (py - g.y_m[a]) * fx + couple;
-      if (kRotation && !kWall) f.torque_b_N_m += (px - g.x_m[b]) * fy - (py - g.y_m[b]) * fx + couple;
+      const double ta = kRotation ? (px - g.x_m[a]) * fy - (py - g.y_m[a]) * fx + couple : 0.0;
+      const double tb = kRotation && !kWall ? (px - g.x_m[b]) * fy - (py - g.y_m[b]) * fx + couple : 0.0;
+      if constexpr (kMax == 1) {
+        out.take(BodyForces{fx, fy, ta, tb});
+      } else {
+        f.fx_N += fx;
+        f.fy_N += fy;
+        f.torque_a_N_m += ta;
+        f.torque_b_N_m += tb;
+      }
     };
     // The contact point of a point: along the normal from a's core, in the middle of the overlap.
     auto place = [&](const ContactPoint& q, double* px, double* py) {
@@ -125,6 +133,7 @@ class ContactAssembler {
       const double ft = T::force(history, c, sum, lp.friction);
       const double mr = R::torque(history + Law::kRollingOffset, c, sum, lp.rolling_friction);
       push(cx, cy, ft * tx, ft * ty, mr);
+      out.take(f);
       return {sum.fn_N, ft};
     }
   }
