@@ -213,7 +213,8 @@ void World::forceKernel() {
     pair_pushes_.resize(count);
     parallelPairContacts(assemble, gp, g, p, frozen, threads, pair_forces_.data(), pair_pushes_.data());
     for (std::size_t k = 0; k < count; ++k)
-      if (pair_pushes_[k]) pair_forces_[k].addTo(g, g.shape_body[p.shape_a[k]], g.shape_body[p.shape_b[k]], kRotation);
+      if (pair_pushes_[k])
+        AddToBodies<kRotation>{g, g.shape_body[p.shape_a[k]], g.shape_body[p.shape_b[k]]}.take(pair_forces_[k]);
   }
 
   // Walls: every end of every shape (a circle's centre, a capsule's two core ends), each end with

@@ -58,8 +58,9 @@ constexpr double kCos2Parallel = 0.96984631039295421;  // cos^2(10 degrees)
 }  // namespace capsule_detail
 
 /// Capsule a: core centre ca, half vector ha (the core is ca +- ha), radius ra; the same for b.
-/// Inline: it runs for every candidate pair of elongated grains, and most are rejected in a few
-/// multiplications, before the result is built.
+/// It runs for every candidate pair of elongated grains, and most are rejected in a few
+/// multiplications, before the result is built. Defined here, but kept out of line: inlined into
+/// the pair loop it measured no faster.
 [[gnu::noinline]] inline ContactPoints capsuleContact(Vec2 ca, Vec2 ha, double ra, Vec2 cb, Vec2 hb, double rb) {
   const double rsum = ra + rb;
   const double la2 = dot(ha, ha), lb2 = dot(hb, hb);
@@ -104,6 +105,5 @@ constexpr double kCos2Parallel = 0.96984631039295421;  // cos^2(10 degrees)
   }
   return out;
 }
-
 
 }  // namespace gc

@@ -22,7 +22,6 @@ struct ContactForce {
   double fn_N = 0, ft_N = 0;
 };
 
-
 template <class Law, bool kRotation>
 class ContactAssembler {
   using N = typename Law::Normal;
