@@ -4,6 +4,9 @@
 // core; finished runs are skipped, so an interrupted study resumes. DIR/summary.csv collects one
 // row per run.
 //
+// --plan, --task ID and --collect run the same study as independent tasks (a Slurm job array:
+// scenarios/slurm/); study_command_line.hpp lists the modes.
+//
 // The grid is the [study] table of the scene; without one it is the thesis's Table 4.1, and with
 // --quick a small grid for a first look.
 #include "output/command_line.hpp"
@@ -55,9 +58,10 @@ int main(int argc, char** argv) {
     gc::refuseDuplicates(friction, study.name("friction"));
     gc::refuseDuplicates(gravity, study.name("gravity_g0"));
     const gc::StudyPlan plan = gc::gravityStudyPlan(base, aspect, friction, gravity, out_dir);
-    std::printf("%zu columns x %zu mu x %zu g = %zu runs, %d at a time\n", aspect.size(), friction.size(),
-                gravity.size(), plan.runs.size(), threads);
-    return gc::printStudyReport(gc::runStudy(plan.columns, plan.runs, out_dir, threads));
+    if (!cmd.plan && cmd.task < 0 && !cmd.collect)
+      std::printf("%zu columns x %zu mu x %zu g = %zu runs, %d at a time\n", aspect.size(), friction.size(),
+                  gravity.size(), plan.runs.size(), threads);
+    return cmd.run(plan);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

@@ -1,7 +1,8 @@
 // shape_study SCENE --out DIR: the PRE article's study of elongated grains. Columns of several
 // grain types (N1 circles, N3, N5, N8 glued spheres, capsules of elongation 3, 5, 8) over a range
 // of aspect ratios, one collapse each, one per core, resumable; DIR/summary.csv collects one row
-// per run (collapse's columns, with shape and elongation) for `scaling`.
+// per run (collapse's columns, with shape and elongation) for `scaling`. --plan, --task ID and
+// --collect run it as independent tasks (a Slurm job array: scenarios/slurm/).
 //
 // N_k grains and capsules of the same elongation are poured into the same box: the same N and
 // the same x0 (the x0 that N_k grains need for the target a), so that they compare directly;
@@ -70,9 +71,10 @@ int main(int argc, char** argv) {
         if (kinds[k] == kinds.back()) throw gc::SceneError(study.name("shapes") + " lists " + s + " twice");
     }
     const gc::StudyPlan plan = gc::shapeStudyPlan(base, kinds, aspect, out_dir);
-    std::printf("%zu grain types x %zu aspect ratios = %zu runs, %d at a time\n", shapes.size(), aspect.size(),
-                plan.runs.size(), threads);
-    return gc::printStudyReport(gc::runStudy(plan.columns, plan.runs, out_dir, threads));
+    if (!cmd.plan && cmd.task < 0 && !cmd.collect)
+      std::printf("%zu grain types x %zu aspect ratios = %zu runs, %d at a time\n", shapes.size(), aspect.size(),
+                  plan.runs.size(), threads);
+    return cmd.run(plan);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

@@ -36,6 +36,7 @@ add_library(gc_experiments
   experiments/column/observers/progress_report.cpp experiments/column/observers/guard_check.cpp
   experiments/column/observers/summary_files.cpp experiments/column/scene_fingerprint.cpp experiments/column/memory_estimate.cpp
   experiments/study/study.cpp experiments/study/study_grid.cpp
+  experiments/study/study_tasks.cpp experiments/study/file_lock.cpp
   experiments/accuracy/restitution_probe.cpp experiments/accuracy/energy_drift_probe.cpp
   experiments/shallow_water/shallow_water.cpp experiments/shallow_water/dam_break_solutions.cpp
   experiments/shallow_water/swe_scene.cpp experiments/shallow_water/swe_run.cpp

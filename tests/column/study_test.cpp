@@ -7,23 +7,13 @@
 
 #include "experiments/study/study.hpp"
 #include "experiments/run_directory.hpp"
+#include "support/summary_rows.hpp"
 #include "support/temp_files.hpp"
 
 namespace gc {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The rows without their last two fields (wall_s, us_per_grain_step), which are measured times.
-std::string withoutTimings(const std::string& csv) {
-  std::string out, line;
-  std::istringstream in(csv);
-  while (std::getline(in, line)) {
-    for (int k = 0; k < 2; ++k) line = line.substr(0, line.rfind(','));
-    out += line + "\n";
-  }
-  return out;
-}
 
 TEST(Study, AnInterruptedStudyResumesWithoutRedoingFinishedRuns) {
   const std::string dir = test::tempDir();
@@ -53,7 +43,7 @@ TEST(Study, AnInterruptedStudyResumesWithoutRedoingFinishedRuns) {
   EXPECT_EQ(second.skipped, 1);
   EXPECT_EQ(second.ran, 1);
   EXPECT_EQ(fs::last_write_time(kept), stamp) << "a finished run was redone";
-  EXPECT_EQ(withoutTimings(test::readFile(second.summary_csv)), withoutTimings(summary))
+  EXPECT_EQ(test::withoutTimings(test::readFile(second.summary_csv)), test::withoutTimings(summary))
       << "same packing, same physics: same rows";
   EXPECT_EQ(std::count(summary.begin(), summary.end(), '\n'), 3) << "header and one row per run";
 }

@@ -1,45 +1,17 @@
 #include "experiments/study/study.hpp"
-#include "output/output_schema.hpp"
-
+#include "experiments/study/study_tasks.hpp"
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <functional>
 #include <mutex>
 #include <thread>
 
-#include "output/csv_writer.hpp"
-#include "experiments/run_directory.hpp"
-#include "experiments/column/collapse_run.hpp"
-#include "experiments/column/scene_fingerprint.hpp"
-#include "experiments/column/packing.hpp"
-#include "experiments/column/preparation.hpp"
-
 namespace gc {
 
 namespace {
-
-namespace fs = std::filesystem;
-
-// Beside every packing (<packing>.origin.txt) and in every run folder (origin.txt): the
-// fingerprint of the inputs it was made from, then their description.
-std::string originText(const ColumnScene& scene, FingerprintScope scope) {
-  return "fingerprint = " + sceneFingerprint(scene, scope) + "\n" + sceneDescription(scene, scope);
-}
-
-// "" when `path` holds the origin of `scene`, else why not.
-std::string originMismatch(const std::string& path, const ColumnScene& scene, FingerprintScope scope) {
-  std::ifstream in(path);
-  std::string first;
-  if (!in || !std::getline(in, first)) return "it has no " + fs::path(path).filename().string() + " saying what it was made from";
-  if (first != "fingerprint = " + sceneFingerprint(scene, scope))
-    return "it was made from other inputs (" + path + " lists them)";
-  return "";
-}
 
 // Runs task(i) for i in [0, n) on `threads` threads; each task's exception is caught and reported.
 void parallelFor(int n, int threads, const std::function<void(int)>& task,
@@ -72,10 +44,10 @@ int printStudyReport(const StudyReport& rep) {
 
 StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<StudyRun>& runs,
                      const std::string& out_dir, int threads, bool verbose) {
+  const StudyPlan plan{columns, runs};
   StudyReport report;
   std::mutex lock;
-  prepareOutputDirectory(out_dir);
-  fs::create_directories(out_dir + "/runs");
+  writeTaskList(plan, out_dir);  // the same plan a cluster runs, task by task
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&]() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -86,61 +58,32 @@ StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<
   auto threadsPerTask = [&](std::size_t tasks) {
     return std::max(1, threads / std::max(1, std::min(threads, static_cast<int>(tasks))));
   };
+  std::vector<std::string> column_failures;
 
   // 1. Columns: each prepared once, every collapse of it starts from the same packing.
+  const int n_columns = static_cast<int>(columns.size());
   parallelFor(
-      static_cast<int>(columns.size()), threads,
+      n_columns, threads,
       [&](int i) {
-        const StudyColumn& c = columns[i];
-        const std::string origin = c.packing_path + ".origin.txt";
-        if (fs::exists(c.packing_path)) {
-          const std::string why = originMismatch(origin, c.scene, FingerprintScope::Preparation);
-          if (!why.empty())
-            throw std::runtime_error("the packing " + c.packing_path + " cannot be reused: " + why +
-                                     "; remove it or give the study another --out");
-          std::lock_guard<std::mutex> g(lock);
-          ++report.columns_reused;
-          return;
-        }
-        ColumnScene quiet = c.scene;
-        quiet.run.progress = false;
-        quiet.engine.world.threads = threadsPerTask(columns.size());
-        PreparationReport prep;
-        const Packing p = prepareColumn(quiet, &prep);
-        fs::create_directories(fs::path(c.packing_path).parent_path());
-        writeFileAtomically(origin, originText(c.scene, FingerprintScope::Preparation));
-        savePacking(p, c.packing_path);
+        const TaskResult t = runStudyTask(plan, out_dir, i, threadsPerTask(columns.size()));
         std::lock_guard<std::mutex> g(lock);
-        ++report.prepared;
-        if (verbose)
-          std::printf("[%7.1f s] column %s prepared: a = %.3f, x0 = %.4g m, %.2f s simulated in %.1f s\n",
-                      elapsed(), c.name.c_str(), p.aspectRatio(), p.half_width_m, prep.settle_time_s,
-                      prep.wall_s);
+        ++(t.outcome == TaskOutcome::Prepared ? report.prepared : report.columns_reused);
+        if (verbose && t.outcome == TaskOutcome::Prepared) std::printf("[%7.1f s] %s\n", elapsed(), t.line.c_str());
       },
       [&](int i, const std::string& what) {
         std::lock_guard<std::mutex> g(lock);
-        report.failures.push_back("column " + columns[i].name + ": " + what);
+        column_failures.push_back("column " + columns[i].name + ": " + what);
       });
 
-  // 2. Collapses.
+  // 2. Collapses not done yet (one made from other inputs is refused by its task and named by collect).
+  const std::vector<StudyTask> tasks = studyTasks(plan);
   std::vector<int> todo;
-  auto runDir = [&](const StudyRun& r) { return out_dir + "/" + schema::kRunsFolder + "/" + r.name; };
-  std::vector<char> foreign(runs.size(), 0);  // finished runs made from other inputs: not collected
-  for (int i = 0; i < static_cast<int>(runs.size()); ++i) {
-    const std::string dir = runDir(runs[i]);
-    if (!fs::exists(dir + "/" + schema::kSummaryFile)) {
-      todo.push_back(i);
-      continue;
-    }
-    // Done, but only counted as this study's result when made from the same inputs.
-    const std::string why = originMismatch(dir + "/origin.txt", runs[i].scene, FingerprintScope::Collapse);
-    if (why.empty()) {
+  for (const StudyTask& t : tasks) {
+    if (t.kind != StudyTask::Kind::Collapse) continue;
+    if (taskDone(plan, out_dir, t.id))
       ++report.skipped;
-    } else {
-      foreign[i] = 1;
-      report.failures.push_back("run " + runs[i].name + " in " + dir + " is not this study's: " + why +
-                                "; remove it or give the study another --out");
-    }
+    else
+      todo.push_back(t.id);
   }
   if (verbose && report.skipped > 0)
     std::printf("%d of %zu runs already done: skipped\n", report.skipped, runs.size());
@@ -148,53 +91,26 @@ StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<
   parallelFor(
       static_cast<int>(todo.size()), threads,
       [&](int k) {
-        const StudyRun& r = runs[todo[k]];
-        ColumnScene scene = r.scene;
-        scene.run.progress = false;
-        scene.engine.world.threads = threadsPerTask(todo.size());
-        const Packing packing = loadPacking(r.packing_path, scene.column);
-        const std::string dir = runDir(r);
-        prepareOutputDirectory(dir);
-        writeFileAtomically(dir + "/origin.txt", originText(r.scene, FingerprintScope::Collapse));
-        const CollapseSummary s = runCollapse(scene, packing, dir, r.name);
+        const TaskResult t = runStudyTask(plan, out_dir, todo[k], threadsPerTask(todo.size()));
         const int n = ++done;
         std::lock_guard<std::mutex> g(lock);
         ++report.ran;
         if (verbose) {
           const double left = elapsed() / n * (static_cast<double>(todo.size()) - n);
-          std::printf("[%7.1f s] %d/%zu %s: h_inf/h0 = %.4f, x* = %.3f, %s, %.1f s; about %.0f s left\n",
-                      elapsed(), n, todo.size(), r.name.c_str(), s.h_inf_over_h0, s.x_star,
-                      s.at_rest ? "at rest" : "max_tau", s.wall_s, left);
+          std::printf("[%7.1f s] %d/%zu %s; about %.0f s left\n", elapsed(), n, todo.size(), t.line.c_str(), left);
           std::fflush(stdout);
         }
       },
-      [&](int k, const std::string& what) {
-        std::lock_guard<std::mutex> g(lock);
-        report.failures.push_back("run " + runs[todo[k]].name + ": " + what);
-      });
-  report.failed = static_cast<int>(report.failures.size());
+      [&](int, const std::string&) {});  // failed.txt in the run's folder says why: collect reports it
 
-  // 3. One table of every finished run.
-  // Each run's summary is a header and one row: the header once, with a "run" column in front.
-  std::string table;
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    if (foreign[i]) continue;
-    const StudyRun& r = runs[i];
-    std::ifstream in(runDir(r) + "/" + schema::kSummaryFile);
-    std::string line;
-    for (bool header = true; std::getline(in, line); header = false) {
-      if (header && table.empty()) table = "run," + line + "\n";
-      if (!header) table += r.name + "," + line + "\n";
-    }
-  }
-  if (table.empty()) {
-    // No run finished: the header alone, so that the file says what it would hold.
-    table = schema::kRunColumn;
-    for (const std::string& c : schema::summaryColumns()) table += "," + c;
-    table += "\n";
-  }
-  report.summary_csv = out_dir + "/" + schema::kSummaryFile;
-  writeFileAtomically(report.summary_csv, table);
+  // 3. One table of every finished run; failed and foreign runs named.
+  const StudyReport collected = collectStudy(plan, out_dir);
+  report.collected = collected.collected;
+  report.missing = collected.missing;
+  report.summary_csv = collected.summary_csv;
+  report.failures = column_failures;
+  report.failures.insert(report.failures.end(), collected.failures.begin(), collected.failures.end());
+  report.failed = static_cast<int>(report.failures.size());
   return report;
 }
 

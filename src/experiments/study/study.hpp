@@ -1,6 +1,8 @@
-// A study: many collapses, one per core in parallel, each in its own folder. A run whose
-// summary.csv exists is done and skipped, so an interrupted study resumes where it stopped; the
-// summary rows of all runs are collected into one CSV.
+// A study: many collapses, each in its own folder, from columns prepared once. Locally they run one
+// per core (runStudy); on a cluster each is a task of a job array (study_tasks.hpp), and both go
+// through the same tasks, so they give the same rows. A run whose summary.csv exists is done and
+// skipped, so an interrupted study resumes where it stopped; the summary rows of all runs are
+// collected into one CSV.
 #pragma once
 
 #include <string>
@@ -23,9 +25,16 @@ struct StudyRun {
   std::string packing_path;  // the column it collapses
 };
 
+/// A study's columns and the collapses of them (study_grid.hpp makes the two studies' plans).
+struct StudyPlan {
+  std::vector<StudyColumn> columns;
+  std::vector<StudyRun> runs;
+};
+
 struct StudyReport {
   int prepared = 0, columns_reused = 0;
   int ran = 0, skipped = 0, failed = 0;
+  int collected = 0, missing = 0;  // rows in summary.csv; runs without one (not run, stopped or failed)
   std::vector<std::string> failures;
   std::string summary_csv;
 };

@@ -14,11 +14,6 @@
 
 namespace gc {
 
-struct StudyPlan {
-  std::vector<StudyColumn> columns;
-  std::vector<StudyRun> runs;
-};
-
 /// prefix + the shortest text of v that reads back to v ("mu" and 0.5: "mu0.5").
 std::string gridLabel(const std::string& prefix, double v);
 

@@ -1,0 +1,101 @@
+// A study run as separate tasks, the way a Slurm array runs it (no Slurm needed): --plan, every
+// --task in a shuffled order, one task twice and one killed half-way, then --collect. Its rows must
+// be the local (threaded) mode's, every column but the measured times. tests/slurm/ does the same
+// through a real Slurm.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/expect_mentions.hpp"
+#include "support/run_program.hpp"
+#include "support/summary_rows.hpp"
+#include "support/temp_files.hpp"
+
+namespace gc {
+namespace {
+
+namespace fs = std::filesystem;
+
+// 100-grain columns of a = 1 and 2 at 0.1 and 1 g0, run to tau = 30 (0.5 ... 2 s each here), so
+// that a task can be killed while its collapse runs.
+constexpr const char* kScene =
+    "[column]\ngrains = 100\n[run]\nsnapshot_tau = [0.0, 1.0]\nmax_tau = 30\nstop_at_rest = false\n"
+    "[output]\npictures = false\nprogress = false\n"
+    "[study]\naspect_ratios = [1.0, 2.0]\nfriction = [0.5]\ngravity_g0 = [0.1, 1.0]\n";
+
+TEST(StudyTasks, TasksInAnyOrderKilledOrRepeatedGiveTheLocalStudysRows) {
+  const std::string dir = test::tempDir();
+  const std::string scene = test::writeFile(dir + "/study.toml", kScene);
+  auto study = [&](const std::string& out, std::vector<std::string> args, double seconds = 120) {
+    args.insert(args.begin(), {scene, "--out", out});
+    return test::runProgram("scenarios/gravity_study", args, seconds, dir + "/log.txt");
+  };
+
+  const auto local = study(dir + "/local", {"--threads", "2"});
+  ASSERT_EQ(local.exit_code, 0) << local.output;
+
+  const std::string tasks = dir + "/tasks";
+  const auto plan = study(tasks, {"--plan"});
+  ASSERT_EQ(plan.exit_code, 0) << plan.output;
+  std::istringstream list(test::readFile(tasks + "/tasks.csv"));
+  std::string row;
+  std::getline(list, row);
+  EXPECT_EQ(row, "id,kind,name,depends_on,shape,grains,aspect_ratio,mu,g_over_g0,seed,output,memory_mb");
+  std::vector<int> ids;
+  while (std::getline(list, row)) ids.push_back(std::stoi(row));
+  ASSERT_EQ(ids.size(), 6u) << "2 preparations and 4 collapses";
+  EXPECT_EQ(test::readFile(tasks + "/todo.txt"), "prepare=0-1\ncollapse=2-5\n");
+
+  // Kill task 4 (a = 2 at 0.1 g0, the longest) a quarter second in: it must leave no result.
+  std::mt19937 shuffle(20261215);
+  std::shuffle(ids.begin(), ids.end(), shuffle);
+  const int killed = 4;
+  const std::string killed_dir = tasks + "/runs/a2_mu0.5_g0.1";
+  for (int id : ids) {
+    if (id == killed) {
+      const auto k = study(tasks, {"--task", std::to_string(id)}, 0.25);
+      ASSERT_TRUE(k.timed_out) << "task " << id << " finished within 0.25 s: make its run longer\n" << k.output;
+    } else {
+      const auto t = study(tasks, {"--task", std::to_string(id)});
+      ASSERT_EQ(t.exit_code, 0) << "task " << id << ": " << t.output;
+    }
+  }
+  EXPECT_FALSE(fs::exists(killed_dir + "/summary.csv")) << "a killed task left a finished-looking run";
+  const auto again = study(tasks, {"--task", "3"});
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  test::expectMentions(again.output, {"already done"});
+
+  // --collect names the missing task and fails; after it runs, the rows are the local study's.
+  const auto incomplete = study(tasks, {"--collect"});
+  EXPECT_EQ(incomplete.exit_code, 1) << incomplete.output;
+  test::expectMentions(incomplete.output, {"task 4", "a2_mu0.5_g0.1", "3 of 4 runs"});
+  EXPECT_EQ(test::readFile(tasks + "/todo.txt"), "prepare=0-1\ncollapse=2-5\n") << "todo.txt is --plan's";
+  const auto replan = study(tasks, {"--plan"});
+  ASSERT_EQ(replan.exit_code, 0) << replan.output;
+  EXPECT_EQ(test::readFile(tasks + "/todo.txt"), "prepare=\ncollapse=4\n") << "a new plan asks only for what is missing";
+  const auto rerun = study(tasks, {"--task", "4"});
+  ASSERT_EQ(rerun.exit_code, 0) << rerun.output;
+  const auto complete = study(tasks, {"--collect"});
+  ASSERT_EQ(complete.exit_code, 0) << complete.output;
+  EXPECT_EQ(test::withoutTimings(test::readFile(tasks + "/summary.csv")), test::withoutTimings(test::readFile(dir + "/local/summary.csv")));
+  EXPECT_EQ(test::readFile(tasks + "/tasks.csv"), test::readFile(dir + "/local/tasks.csv")) << "one plan for both modes";
+
+  // A task id outside the plan, and a scene changed since --plan, are refused.
+  const auto outside = study(tasks, {"--task", "6"});
+  EXPECT_EQ(outside.exit_code, 2);
+  test::expectMentions(outside.output, {"task 6", "0 ... 5"});
+  std::string changed_scene = kScene;
+  changed_scene.replace(changed_scene.find("[0.1, 1.0]"), 10, "[0.2, 1.0]");
+  test::writeFile(scene, changed_scene);
+  const auto changed = study(tasks, {"--task", "2"});
+  EXPECT_EQ(changed.exit_code, 2) << changed.output;
+  test::expectMentions(changed.output, {"tasks.csv", "another scene"});
+}
+
+}  // namespace
+}  // namespace gc
