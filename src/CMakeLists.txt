@@ -27,7 +27,7 @@ target_link_libraries(gc_scene PUBLIC gc_engine toml11::toml11)
 # the accuracy probes and the shallow-water model of chapter 5.
 add_library(gc_experiments
   experiments/run_directory.cpp experiments/command_errors.cpp
-  experiments/column/column_scene.cpp experiments/column/packing.cpp experiments/column/preparation.cpp
+  experiments/column/column_scene.cpp experiments/column/packing.cpp experiments/column/preparation.cpp experiments/column/random_pour.cpp experiments/column/packing_structure.cpp
   experiments/column/column_world.cpp experiments/column/deposit.cpp experiments/column/surface_profile.cpp
   experiments/column/rest_test.cpp experiments/column/collapse_run.cpp
   experiments/column/collapse_summary.cpp experiments/column/observers/timeseries_csv.cpp

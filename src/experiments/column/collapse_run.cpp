@@ -14,6 +14,7 @@
 #include "experiments/column/memory_estimate.hpp"
 #include "experiments/column/rest_test.hpp"
 #include "experiments/column/observers/guard_check.hpp"
+#include "experiments/column/packing_structure.hpp"
 #include "experiments/column/observers/movie_frames.hpp"
 #include "experiments/column/observers/paraview_frames.hpp"
 #include "experiments/column/observers/progress_report.hpp"
@@ -117,6 +118,7 @@ CollapseSummary summarise(const ColumnScene& scene, const Packing& packing, cons
   s.dt_s = dt.dt_s;
   s.time_step = dt;
   s.seed = scene.engine.seed;
+  s.solid_fraction = solidFraction(packing);
   s.h_inf_m = last.h_m;
   s.h_inf_over_h0 = last.h_m / s.h0_m;
   s.h_inf_over_x0 = last.h_m / s.x0_m;
@@ -151,6 +153,7 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
 
   World world = makeColumnWorld(scene, packing, dt.dt_s, g, /*walls_up=*/false);
   world.prepare();
+  const double psi6 = bondOrientationalOrder(world.contacts(), static_cast<int>(packing.grains.size()));
   const CollapseContext context{scene, packing, world, dir, label, h0, x0, t_unit, run.max_tau * t_unit};
 
   // The outputs the scene asks for, then the caller's observers.
@@ -220,6 +223,7 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   CollapseSummary s = summarise(scene, packing, world, dt, last);
+  s.psi6 = psi6;
   s.at_rest = at_rest;
   s.end_reason = at_rest ? "deposit" : "max_tau";
   s.t_rest_s = at_rest ? rest_since_s : world.time_s();

@@ -20,6 +20,8 @@ struct CollapseSummary {
   double x0_m = 0, h0_m = 0, a = 0;
   double mu = 0, e = 0, g_over_g0 = 0, dt_s = 0;
   std::uint64_t seed = 0;
+  // The column released (packing_structure.hpp): solid fraction and bond-orientational order psi_6.
+  double solid_fraction = 0, psi6 = 0;
   // Results.
   double h_inf_m = 0, h_inf_over_h0 = 0, h_inf_over_x0 = 0, x_inf_m = 0, x_star = 0;
   double t_rest_s = 0, tau_rest = 0;

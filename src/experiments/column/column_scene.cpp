@@ -29,6 +29,9 @@ ColumnScene readColumnScene(TableReader& r) {
   c.packing_fraction = t.number("packing_fraction", c.packing_fraction, {0, 0.91, true, false});
   c.release = t.choice("release", "both_walls", {"both_walls", "gate"}) == "gate" ? Release::Gate
                                                                                  : Release::BothWalls;
+  c.preparation = t.choice("preparation", "lattice", {"lattice", "random"}) == "random" ? Preparation::Random
+                                                                                     : Preparation::Lattice;
+  c.pour_height_ratio = t.number("pour_height_ratio", c.pour_height_ratio, Range::closed(1, 100));
   c.packing_file = t.text("packing_file", "");
   c.settle_energy = t.number("settle_energy", c.settle_energy, Range::positive());
   c.settle_max_time_s = t.number("settle_max_time_s", c.settle_max_time_s, Range::positive());

@@ -12,6 +12,12 @@
 
 namespace gc {
 
+/// How a column's grains are poured before they settle (preparation.hpp).
+enum class Preparation {
+  Lattice,  // one grain per cell of a square lattice, jittered (cells as wide as a grain's length)
+  Random,   // at random without overlap in a box pour_height_ratio times the column (random_pour.hpp)
+};
+
 struct ColumnSpec {
   int grains = 1000;
   double diameter_m = 0.9e-3;      // mean diameter (thesis: 0.9 mm)
@@ -21,6 +27,8 @@ struct ColumnSpec {
   double aspect_ratio = 2.0;       // target a = h0/x0 when half_width_m = 0
   double packing_fraction = 0.82;  // solid area fraction used to estimate x0 from a target a
   Release release = Release::BothWalls;
+  Preparation preparation = Preparation::Lattice;
+  double pour_height_ratio = 2.3;  // random: insertion box height / expected column height (LIGGGHTS decks)
   std::string packing_file;        // load this settled packing instead of preparing one
   double settle_energy = 1e-6;     // settled when translational energy < this x N m g d
   double settle_max_time_s = 3.0;

@@ -13,6 +13,7 @@
 #include "engine/units.hpp"
 #include "experiments/column/column_world.hpp"
 #include "experiments/column/memory_estimate.hpp"
+#include "experiments/column/random_pour.hpp"
 
 namespace gc {
 
@@ -24,30 +25,10 @@ double meanSolidArea(const ColumnSpec& c) {
   return c.grain.planeArea_m2(c.diameter_m) * (1 + p * p / 3);
 }
 
-}  // namespace
-
-double columnHalfWidth(const ColumnSpec& c) {
-  if (c.half_width_m > 0) return c.half_width_m;
-  // Solid area N A_grain = phi * width * h0 with h0 = a x0.
-  const double solid = c.grains * meanSolidArea(c);
-  return std::sqrt(solid / (ColumnGeometry{c.release, 1.0}.widthsPerX0() * c.packing_fraction * c.aspect_ratio));
-}
-
-Packing prepareColumn(const ColumnScene& scene, PreparationReport* report) {
-  const ColumnSpec& c = scene.column;
-  const std::string& file = scene.engine.file;
-  refuseColumnsBeyondMemory(c, file);
-  const ColumnGeometry column{c.release, columnHalfWidth(c)};
+std::vector<PackedGrain> latticePour(const ColumnSpec& c, const ColumnGeometry& column, const std::string& file,
+                                     std::mt19937_64& rng) {
   const double x0 = column.x0_m, width = column.width_m();
   const double dmax = c.diameter_m * (1 + c.polydispersity);
-  const double estimated_a = c.grains * meanSolidArea(c) / (c.packing_fraction * width) / x0;
-  if (estimated_a > c.max_aspect_ratio) {
-    std::ostringstream s;
-    s << file << ": [column] half_width_m = " << x0 << " m cannot hold " << c.grains
-      << " grains: they would stand as a column of aspect ratio about " << estimated_a
-      << ", above max_aspect_ratio = " << c.max_aspect_ratio << " (widen the column or pour fewer grains)";
-    throw SceneError(s.str());
-  }
   // Grains are placed one per cell of a square lattice, jittered at random inside their cell;
   // an elongated grain of length L gets an L x L cell, so any orientation fits.
   const double cell = dmax * c.grain.lengthInDiameters() * 1.02;
@@ -60,12 +41,8 @@ Packing prepareColumn(const ColumnScene& scene, PreparationReport* report) {
   }
   const double left = column.backWall_m();
   const double margin = 0.5 * (width - columns * cell);
-  std::mt19937_64 rng(scene.engine.seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-
-  Packing pour;
-  pour.half_width_m = x0;
-  pour.release = c.release;
+  std::vector<PackedGrain> grains;
   for (int i = 0; i < c.grains; ++i) {
     PackedGrain g;
     g.kind = c.grain;
@@ -75,9 +52,16 @@ Packing prepareColumn(const ColumnScene& scene, PreparationReport* report) {
     g.x_m = left + margin + (col + 0.5) * cell + free * (unit(rng) - 0.5);
     g.y_m = (row + 0.5) * cell + free * (unit(rng) - 0.5);
     g.angle_rad = g.kind.lengthInDiameters() > 1 ? kPi * unit(rng) : 0.0;  // random orientations
-    pour.grains.push_back(g);
+    grains.push_back(g);
   }
+  return grains;
+}
 
+// Settles the poured grains under gravity between the column's walls until their translational
+// energy is below settle_energy x N m g d.
+Packing settle(const ColumnScene& scene, const Packing& pour, PreparationReport* report) {
+  const ColumnSpec& c = scene.column;
+  const std::string& file = scene.engine.file;
   const double g_prepare = c.prepare_gravity_g0 * kG0_m_s2;
   const double pour_top = pour.height_m();
   const TimeStep dt = sceneTimeStep(scene.engine, c.diameter_m * (1 - c.polydispersity),
@@ -135,5 +119,41 @@ Packing prepareColumn(const ColumnScene& scene, PreparationReport* report) {
   }
   return packed;
 }
+
+}  // namespace
+
+double columnHalfWidth(const ColumnSpec& c) {
+  if (c.half_width_m > 0) return c.half_width_m;
+  // Solid area N A_grain = phi * width * h0 with h0 = a x0.
+  const double solid = c.grains * meanSolidArea(c);
+  return std::sqrt(solid / (ColumnGeometry{c.release, 1.0}.widthsPerX0() * c.packing_fraction * c.aspect_ratio));
+}
+
+Packing prepareColumn(const ColumnScene& scene, PreparationReport* report) {
+  const ColumnSpec& c = scene.column;
+  const std::string& file = scene.engine.file;
+  refuseColumnsBeyondMemory(c, file);
+  const ColumnGeometry column{c.release, columnHalfWidth(c)};
+  const double x0 = column.x0_m, width = column.width_m();
+  const double dmax = c.diameter_m * (1 + c.polydispersity);
+  const double estimated_a = c.grains * meanSolidArea(c) / (c.packing_fraction * width) / x0;
+  if (estimated_a > c.max_aspect_ratio) {
+    std::ostringstream s;
+    s << file << ": [column] half_width_m = " << x0 << " m cannot hold " << c.grains
+      << " grains: they would stand as a column of aspect ratio about " << estimated_a
+      << ", above max_aspect_ratio = " << c.max_aspect_ratio << " (widen the column or pour fewer grains)";
+    throw SceneError(s.str());
+  }
+  std::mt19937_64 rng(scene.engine.seed);
+  Packing pour;
+  pour.half_width_m = x0;
+  pour.release = c.release;
+  if (c.preparation == Preparation::Random)
+    pour.grains = randomPour(c, column.backWall_m(), width, randomPourHeight_m(c, width, c.pour_height_ratio), rng);
+  else
+    pour.grains = latticePour(c, column, file, rng);
+  return settle(scene, pour, report);
+}
+
 
 }  // namespace gc

@@ -43,6 +43,7 @@ std::string sceneDescription(const ColumnScene& scene, FingerprintScope scope) {
     << "\ncolumn.half_width_m = " << n(c.half_width_m) << "\ncolumn.aspect_ratio = " << n(c.aspect_ratio)
     << "\ncolumn.packing_fraction = " << n(c.packing_fraction)
     << "\ncolumn.release = " << (c.release == Release::Gate ? "gate" : "both_walls")
+    << "\ncolumn.preparation = " << (c.preparation == Preparation::Random ? "random " + n(c.pour_height_ratio) : "lattice")
     << "\ncolumn.packing_file = " << c.packing_file << "\ncolumn.settle_energy = " << n(c.settle_energy)
     << "\ncolumn.settle_max_time_s = " << n(c.settle_max_time_s)
     << "\ncolumn.prepare_gravity_g0 = " << n(c.prepare_gravity_g0) << "\n";
