@@ -22,6 +22,27 @@ struct PairCollector {
   }
 };
 
+// True when b2DynamicTree::MoveProxy (Box2D 2.4.1) would leave the proxy as it is: its fat box
+// still holds the grain's box, and is not larger than the box the move would make grown by 4 more
+// extensions. Nearly every grain stays in its fat box from one step to the next; deciding it here,
+// inline and with the same float arithmetic, saves a call into the shared library per grain and
+// step (about 95 instructions, an eighth of a circle's step under callgrind) and changes nothing:
+// the tree is left alone in both cases.
+bool proxyStays(const b2AABB& fat, const b2AABB& box, const b2Vec2& displacement) {
+  if (!fat.Contains(box)) return false;
+  const b2Vec2 r(b2_aabbExtension, b2_aabbExtension);
+  b2AABB moved;
+  moved.lowerBound = box.lowerBound - r;
+  moved.upperBound = box.upperBound + r;
+  const b2Vec2 d = b2_aabbMultiplier * displacement;
+  (d.x < 0.0f ? moved.lowerBound.x : moved.upperBound.x) += d.x;
+  (d.y < 0.0f ? moved.lowerBound.y : moved.upperBound.y) += d.y;
+  b2AABB huge;
+  huge.lowerBound = moved.lowerBound - 4.0f * r;
+  huge.upperBound = moved.upperBound + 4.0f * r;
+  return huge.Contains(fat);
+}
+
 }  // namespace
 
 b2AABB Broadphase::tightAabb(const GrainStore& g, int s) const {
@@ -57,7 +78,9 @@ void Broadphase::update(const GrainStore& grains, PairList& pairs, const char* f
     const b2Vec2 displacement(centre.x - last_x_[s], centre.y - last_y_[s]);
     last_x_[s] = centre.x;
     last_y_[s] = centre.y;
-    const b2Vec2 before = tree_.GetFatAABB(proxy_[s]).lowerBound;
+    const b2AABB& fat = tree_.GetFatAABB(proxy_[s]);
+    if (proxyStays(fat, box, displacement)) continue;
+    const b2Vec2 before = fat.lowerBound;
     tree_.MoveProxy(proxy_[s], box, displacement);
     const b2Vec2 after = tree_.GetFatAABB(proxy_[s]).lowerBound;
     // The fat AABB changes only when the proxy was re-inserted.
