@@ -63,8 +63,7 @@ struct StudyCommandLine {
   /// failed, or --collect found runs missing; exceptions (bad input: 2) are the caller's.
   int run(const StudyPlan& study) const {
     if (plan) {
-      writeTaskList(study, out_dir);
-      const TasksToDo todo = tasksToDo(study, out_dir);
+      const TasksToDo todo = writeTaskList(study, out_dir);
       std::printf("%s/tasks.csv: %zu preparations (tasks 0-%zu) and %zu collapses; to do: %d preparations [%s], "
                   "%d collapses [%s] (%s/todo.txt)\n",
                   out_dir.c_str(), study.columns.size(), study.columns.size() - 1, study.runs.size(),

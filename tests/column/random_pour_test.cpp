@@ -28,9 +28,10 @@ void expectNoOverlapInside(const std::vector<PackedGrain>& g, double left, doubl
 TEST(RandomPour, GrainsAreInsideTheBoxWithoutOverlap) {
   ColumnSpec c = test::smallColumnScene(800, 2.0).column;
   c.polydispersity = 0.1;
-  const double width = 0.04, height = randomPourHeight_m(c, width, 2.3);
-  // The box is 2.3 times the column the estimated packing fraction makes.
+  // The box is 2.3 times (the default pour_height_ratio) the column the estimated packing fraction makes.
+  const double width = 0.04;
   const double column = 800 * kPi * 0.25 * c.diameter_m * c.diameter_m * (1 + 0.01 / 3) / (0.82 * width);
+  const double height = randomPourHeight_m(c, width, column);
   EXPECT_NEAR(height, 2.3 * column, 1e-12);
   std::mt19937_64 rng(3);
   const auto grains = randomPour(c, -0.02, width, height, rng);
@@ -44,7 +45,9 @@ TEST(RandomPour, GrainsAreInsideTheBoxWithoutOverlap) {
 TEST(RandomPour, ElongatedGrainsGetABoxTheirBoundingCirclesFit) {
   ColumnSpec c = test::smallColumnScene(300, 2.0).column;
   c.grain = GrainKind::capsule(5);
-  const double width = 0.03, height = randomPourHeight_m(c, width, 2.3);
+  const double width = 0.03;
+  const double column = 300 * c.grain.planeArea_m2(c.diameter_m) / (0.82 * width);  // the 2.3 x of this is lower
+  const double height = randomPourHeight_m(c, width, column);
   EXPECT_NEAR(300 * kPi * 0.25 * 25 * c.diameter_m * c.diameter_m / (width * height), 0.40, 1e-12)
       << "the bounding circles fill 40% of the box";
   std::mt19937_64 rng(1);

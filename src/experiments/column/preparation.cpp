@@ -135,8 +135,8 @@ Packing prepareColumn(const ColumnScene& scene, PreparationReport* report) {
   refuseColumnsBeyondMemory(c, file);
   const ColumnGeometry column{c.release, columnHalfWidth(c)};
   const double x0 = column.x0_m, width = column.width_m();
-  const double dmax = c.diameter_m * (1 + c.polydispersity);
-  const double estimated_a = c.grains * meanSolidArea(c) / (c.packing_fraction * width) / x0;
+  const double expected_height = c.grains * meanSolidArea(c) / (c.packing_fraction * width);
+  const double estimated_a = expected_height / x0;
   if (estimated_a > c.max_aspect_ratio) {
     std::ostringstream s;
     s << file << ": [column] half_width_m = " << x0 << " m cannot hold " << c.grains
@@ -149,7 +149,7 @@ Packing prepareColumn(const ColumnScene& scene, PreparationReport* report) {
   pour.half_width_m = x0;
   pour.release = c.release;
   if (c.preparation == Preparation::Random)
-    pour.grains = randomPour(c, column.backWall_m(), width, randomPourHeight_m(c, width, c.pour_height_ratio), rng);
+    pour.grains = randomPour(c, column.backWall_m(), width, randomPourHeight_m(c, width, expected_height), rng);
   else
     pour.grains = latticePour(c, column, file, rng);
   return settle(scene, pour, report);

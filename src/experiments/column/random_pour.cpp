@@ -16,14 +16,12 @@ constexpr int kTriesPerGrain = 100000;
 
 }  // namespace
 
-double randomPourHeight_m(const ColumnSpec& c, double width_m, double height_ratio) {
+double randomPourHeight_m(const ColumnSpec& c, double width_m, double column_height_m) {
   const double p = c.polydispersity;
   const double mean_d2 = c.diameter_m * c.diameter_m * (1 + p * p / 3);  // E[d^2], d uniform in d (1 +- p)
-  const double solid = c.grains * c.grain.planeArea_m2(c.diameter_m) * (1 + p * p / 3);
-  const double column = solid / (c.packing_fraction * width_m);
   const double L = c.grain.lengthInDiameters();
   const double bounding = c.grains * kPi * 0.25 * L * L * mean_d2;
-  return std::max(height_ratio * column, bounding / (kMaxBoundingFraction * width_m));
+  return std::max(c.pour_height_ratio * column_height_m, bounding / (kMaxBoundingFraction * width_m));
 }
 
 std::vector<PackedGrain> randomPour(const ColumnSpec& c, double left_m, double width_m, double height_m,

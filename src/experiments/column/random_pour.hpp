@@ -1,8 +1,8 @@
 // The random insertion of a column's grains, as LIGGGHTS's `fix insert/pack` makes the gravity
 // article's columns: every grain at a uniformly random position (and, if elongated, orientation)
 // in a box above the floor, without overlapping any grain placed before it (random sequential
-// addition), at rest. The box is `height_ratio` times as tall as the settled column is expected
-// to be (LIGGGHTS decks for the thesis column: about 2.3); elongated grains are placed by their
+// addition), at rest. The box is [column] pour_height_ratio times as tall as the settled column is
+// expected to be (LIGGGHTS decks for the thesis column: about 2.3); elongated grains are placed by their
 // bounding circle (diameter L), and the box is made tall enough that those circles fill at most
 // 40% of it (random sequential addition of disks jams at 54.7%), so placement always succeeds.
 #pragma once
@@ -15,8 +15,9 @@
 
 namespace gc {
 
-/// The height of the insertion box for `c` in a column of width `width_m`, in m.
-double randomPourHeight_m(const ColumnSpec& c, double width_m, double height_ratio);
+/// The height of the insertion box for `c` in a column of width `width_m` whose settled height is
+/// expected to be `column_height_m` (preparation.cpp estimates it from packing_fraction), in m.
+double randomPourHeight_m(const ColumnSpec& c, double width_m, double column_height_m);
 
 /// c.grains grains between x = left_m and left_m + width_m, 0 < y < height_m, none overlapping
 /// another (bounding circles) or the walls and floor. Diameters uniform in d (1 +- p). Throws

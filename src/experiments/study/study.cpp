@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -88,6 +89,7 @@ StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<
   if (verbose && report.skipped > 0)
     std::printf("%d of %zu runs already done: skipped\n", report.skipped, runs.size());
   std::atomic<int> done{0};
+  std::map<int, std::string> run_errors;  // by task id, for the runs whose failure left no failed.txt
   parallelFor(
       static_cast<int>(todo.size()), threads,
       [&](int k) {
@@ -101,12 +103,14 @@ StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<
           std::fflush(stdout);
         }
       },
-      [&](int, const std::string&) {});  // failed.txt in the run's folder says why: collect reports it
+      [&](int k, const std::string& what) {
+        std::lock_guard<std::mutex> g(lock);
+        run_errors[todo[k]] = what;  // collect prefers the run's failed.txt where there is one
+      });
 
   // 3. One table of every finished run; failed and foreign runs named.
-  const StudyReport collected = collectStudy(plan, out_dir);
+  const StudyReport collected = collectStudy(plan, out_dir, run_errors);
   report.collected = collected.collected;
-  report.missing = collected.missing;
   report.summary_csv = collected.summary_csv;
   report.failures = column_failures;
   report.failures.insert(report.failures.end(), collected.failures.begin(), collected.failures.end());

@@ -34,7 +34,7 @@ struct StudyPlan {
 struct StudyReport {
   int prepared = 0, columns_reused = 0;
   int ran = 0, skipped = 0, failed = 0;
-  int collected = 0, missing = 0;  // rows in summary.csv; runs without one (not run, stopped or failed)
+  int collected = 0;  // rows in summary.csv
   std::vector<std::string> failures;
   std::string summary_csv;
 };

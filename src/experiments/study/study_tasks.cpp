@@ -190,11 +190,12 @@ std::string taskListCsv(const StudyPlan& plan, const std::string& out_dir) {
   return csv.str();
 }
 
-void writeTaskList(const StudyPlan& plan, const std::string& out_dir) {
+TasksToDo writeTaskList(const StudyPlan& plan, const std::string& out_dir) {
   prepareOutputDirectory(out_dir);
   writeFileAtomically(out_dir + "/tasks.csv", taskListCsv(plan, out_dir));
   const TasksToDo todo = tasksToDo(plan, out_dir);
   writeFileAtomically(out_dir + "/todo.txt", "prepare=" + todo.prepare + "\ncollapse=" + todo.collapse + "\n");
+  return todo;
 }
 
 void checkTaskList(const StudyPlan& plan, const std::string& out_dir) {
@@ -238,7 +239,7 @@ TaskResult runStudyTask(const StudyPlan& plan, const std::string& out_dir, int i
   }
 }
 
-StudyReport collectStudy(const StudyPlan& plan, const std::string& out_dir) {
+StudyReport collectStudy(const StudyPlan& plan, const std::string& out_dir, const std::map<int, std::string>& errors) {
   StudyReport report;
   const int columns = static_cast<int>(plan.columns.size());
   // Each run's summary is a header and one row: the header once, with a "run" column in front.
@@ -264,13 +265,14 @@ StudyReport collectStudy(const StudyPlan& plan, const std::string& out_dir) {
                                   "; remove it or give the study another --out");
         break;
       case RunState::Failed:
-        ++report.missing;
         report.failures.push_back(task + " failed: " + why);
         break;
-      case RunState::Missing:
-        ++report.missing;
-        report.failures.push_back(task + " has no result: not run yet, or stopped before it finished");
+      case RunState::Missing: {
+        const auto error = errors.find(columns + static_cast<int>(i));
+        report.failures.push_back(error != errors.end() ? error->second
+                                                        : task + " has no result: not run yet, or stopped before it finished");
         break;
+      }
     }
   }
   if (table.empty()) {

@@ -11,6 +11,7 @@
 // complete (".part" files, no summary.csv), and the next attempt starts that run again from nothing.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -35,9 +36,6 @@ std::vector<StudyTask> studyTasks(const StudyPlan& plan);
 /// estimate the engine refuses columns by (memory_estimate.hpp), the --mem a task needs.
 std::string taskListCsv(const StudyPlan& plan, const std::string& out_dir);
 
-/// Writes out_dir/tasks.csv (the plan, and what it is still to do: out_dir/todo.txt).
-void writeTaskList(const StudyPlan& plan, const std::string& out_dir);
-
 /// Throws std::runtime_error when out_dir/tasks.csv exists and is another plan's (the scene or
 /// the grid changed since --plan, so task ids would name other runs).
 void checkTaskList(const StudyPlan& plan, const std::string& out_dir);
@@ -48,6 +46,9 @@ struct TasksToDo {
   int prepare_count = 0, collapse_count = 0;
 };
 TasksToDo tasksToDo(const StudyPlan& plan, const std::string& out_dir);
+
+/// Writes out_dir/tasks.csv (the plan) and out_dir/todo.txt (what it is still to do, returned).
+TasksToDo writeTaskList(const StudyPlan& plan, const std::string& out_dir);
 
 /// True when task `id`'s output exists, made from this plan's inputs.
 bool taskDone(const StudyPlan& plan, const std::string& out_dir, int id);
@@ -66,7 +67,10 @@ TaskResult runStudyTask(const StudyPlan& plan, const std::string& out_dir, int i
 
 /// Writes out_dir/summary.csv from the finished runs (a "run" column in front of each run's
 /// summary row, in plan order) and lists in `failures` every run that is missing, failed or made
-/// from other inputs, with its task id.
-StudyReport collectStudy(const StudyPlan& plan, const std::string& out_dir);
+/// from other inputs, with its task id. `errors` (task id -> message) are failures the caller saw
+/// thrown by runStudyTask that left no failed.txt behind (the run folder could not be made, say):
+/// a missing run is reported with its message.
+StudyReport collectStudy(const StudyPlan& plan, const std::string& out_dir,
+                         const std::map<int, std::string>& errors = {});
 
 }  // namespace gc
