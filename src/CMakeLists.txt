@@ -29,7 +29,7 @@ add_library(gc_experiments
   experiments/run_directory.cpp experiments/command_errors.cpp
   experiments/column/column_scene.cpp experiments/column/packing.cpp experiments/column/preparation.cpp experiments/column/random_pour.cpp experiments/column/packing_structure.cpp
   experiments/column/column_world.cpp experiments/column/deposit.cpp experiments/column/surface_profile.cpp
-  experiments/column/rest_test.cpp experiments/column/collapse_run.cpp
+  experiments/column/rest_test.cpp experiments/column/collapse_meter.cpp experiments/column/collapse_run.cpp
   experiments/column/collapse_summary.cpp experiments/column/observers/timeseries_csv.cpp
   experiments/column/observers/snapshot_files.cpp experiments/column/observers/paraview_frames.cpp
   experiments/column/observers/grain_circles.cpp experiments/column/observers/movie_frames.cpp
