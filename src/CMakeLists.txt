@@ -15,7 +15,7 @@ target_link_libraries(gc_engine PUBLIC box2d::box2d OpenMP::OpenMP_CXX)
 # gnuplot pictures, the output schema): shared by the experiments and analysis/, which must not
 # link the engine.
 add_library(gc_output output/csv_writer.cpp output/progress.cpp output/figures.cpp output/grain_frame.cpp
-  output/paraview_writer.cpp)
+  output/paraview_writer.cpp output/child_process.cpp)
 target_include_directories(gc_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(gc_output SYSTEM PUBLIC ${FCCP_INCLUDE_DIR})
 
@@ -40,6 +40,8 @@ add_library(gc_experiments
   experiments/accuracy/restitution_probe.cpp experiments/accuracy/energy_drift_probe.cpp
   experiments/shallow_water/shallow_water.cpp experiments/shallow_water/dam_break_solutions.cpp
   experiments/shallow_water/swe_scene.cpp experiments/shallow_water/swe_run.cpp
+  experiments/liggghts/liggghts_deck.cpp experiments/liggghts/liggghts_dump.cpp experiments/liggghts/liggghts_replay.cpp
+  experiments/liggghts/liggghts_process.cpp experiments/liggghts/code_comparison.cpp
 )
 target_link_libraries(gc_experiments PUBLIC gc_scene gc_output Threads::Threads)
 target_compile_definitions(gc_experiments PRIVATE GC_VERSION="${PROJECT_VERSION}")

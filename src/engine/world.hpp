@@ -68,6 +68,12 @@ class World {
   void finalKick();       // v += dt/2 F/m (second half); advances the clock
 
   double time_s() const { return time_s_; }
+  /// Sets the clock of a world built from a state another run reached (a LIGGGHTS frame measured
+  /// by liggghts_compare): only the clock, nothing is integrated.
+  void setClock(double time_s, long long steps) {
+    time_s_ = time_s;
+    steps_ = steps;
+  }
   long long steps() const { return steps_; }
   double dt_s() const { return settings_.dt_s; }
   const WorldSettings& settings() const { return settings_; }

@@ -1,9 +1,5 @@
 #include "output/figures.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,9 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "output/child_process.hpp"
 #include "output/csv_writer.hpp"
-
-extern char** environ;
 
 namespace gc {
 
@@ -32,19 +27,7 @@ namespace {
 
 // gnuplot SCRIPT with stdout to /dev/null and stderr to LOG; its exit status (-1 if it could not start).
 int spawnGnuplot(const std::string& script, const std::string& log) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::string program = "gnuplot", argument = script;
-  char* argv[] = {program.data(), argument.data(), nullptr};
-  pid_t pid = 0;
-  const int started = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (started != 0) return -1;
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return runChildProcess({{"gnuplot", script}, "", "", log});
 }
 
 }  // namespace

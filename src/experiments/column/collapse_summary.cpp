@@ -5,7 +5,7 @@
 
 namespace gc {
 
-void writeSummaryRow(CsvWriter& w, const CollapseSummary& s) {
+void writeSummaryColumns(CsvWriter& w, const CollapseSummary& s) {
   w << s.grains << s.shape << s.spheres << s.elongation << s.diameter_m << s.polydispersity << s.release << s.x0_m
     << s.h0_m << s.a << s.mu << s.e << s.g_over_g0 << s.dt_s << static_cast<long long>(s.seed)
     << s.solid_fraction << s.psi6
@@ -13,6 +13,10 @@ void writeSummaryRow(CsvWriter& w, const CollapseSummary& s) {
     << s.tau_rest << (s.at_rest ? 1 : 0) << s.end_reason << s.Ep_star << s.Ek_star << s.Edis_star
     << s.deposit_grains << s.escaped_grains << s.escaped_mass_fraction << s.x_star_cluster << s.x_star_farthest
     << s.t_end_s << s.steps << s.wall_s << s.us_per_grain_step;
+}
+
+void writeSummaryRow(CsvWriter& w, const CollapseSummary& s) {
+  writeSummaryColumns(w, s);
   w.endRow();
 }
 

@@ -38,6 +38,9 @@ struct CollapseSummary {
   TimeStep time_step;  // how dt was chosen (for the manifest)
 };
 
+/// The columns of schema::summaryColumns(), appended to the writer's current row.
+void writeSummaryColumns(CsvWriter& w, const CollapseSummary& s);
+
 /// One row of summary.csv (its columns: schema::summaryColumns()).
 void writeSummaryRow(CsvWriter& w, const CollapseSummary& s);
 

@@ -8,20 +8,22 @@ void TimeSeriesCsv::start(const CollapseContext& c) {
   csv_ = std::make_unique<CsvWriter>(c.dir + "/" + schema::kTimeSeriesFile, schema::timeSeriesColumns());
 }
 
-void TimeSeriesCsv::sample(const CollapseContext& c, const CollapseSample& s) {
-  CsvWriter& w = *csv_;
-  w << s.t_s << s.tau << s.h_m << s.h_m / c.h0_m << 1 - s.h_m / c.h0_m << s.x_front_m << (s.x_front_m - c.x0_m) / c.x0_m
-    << s.x_right_m << s.x_left_m << s.Ep_star << s.Ek_star << s.Eel_star << s.Edis_star();
+void writeSampleColumns(CsvWriter& w, const CollapseSample& s, double h0_m, double x0_m) {
+  auto star = [&](double x_m) { return (x_m - x0_m) / x0_m; };
+  w << s.t_s << s.tau << s.h_m << s.h_m / h0_m << 1 - s.h_m / h0_m << s.x_front_m << star(s.x_front_m) << s.x_right_m
+    << s.x_left_m << s.Ep_star << s.Ek_star << s.Eel_star << s.Edis_star();
   if (s.I) {
     w << *s.I;
   } else {
     w.empty();
   }
-  auto star = [&](double x_m) { return (x_m - c.x0_m) / c.x0_m; };
   w << s.contacts << s.max_overlap_over_d << s.deposit_grains << s.escaped_grains << s.escaped_mass_fraction
-    << s.moving_fraction << s.x_cluster_m << star(s.x_cluster_m) << s.x_farthest_m
-    << star(s.x_farthest_m);
-  w.endRow();
+    << s.moving_fraction << s.x_cluster_m << star(s.x_cluster_m) << s.x_farthest_m << star(s.x_farthest_m);
+}
+
+void TimeSeriesCsv::sample(const CollapseContext& c, const CollapseSample& s) {
+  writeSampleColumns(*csv_, s, c.h0_m, c.x0_m);
+  csv_->endRow();
 }
 
 void TimeSeriesCsv::finish(const CollapseContext&, const CollapseSummary&) { csv_->commit(); }

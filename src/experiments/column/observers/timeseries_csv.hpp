@@ -8,6 +8,10 @@
 
 namespace gc {
 
+/// The columns of schema::timeSeriesColumns() of one sample of a column of height h0 and half
+/// width x0, appended to the writer's current row (the row is the caller's to end).
+void writeSampleColumns(CsvWriter& w, const CollapseSample& s, double h0_m, double x0_m);
+
 class TimeSeriesCsv : public CollapseObserver {
  public:
   void start(const CollapseContext& c) override;

@@ -1,0 +1,148 @@
+// liggghts_compare SCENE --out DIR: one collapse by both codes from the same packing (issue 15).
+// Prepares (or loads) the scene's packing, collapses it with this tool (DIR/this_tool/), writes a
+// LIGGGHTS deck for exactly that packing and physics (DIR/liggghts/in.collapse, grains.data), runs
+// LIGGGHTS when it is installed, measures its frames with this tool's own measurement code, and
+// writes DIR/comparison_timeseries.csv, DIR/comparison_summary.csv and DIR/comparison.png.
+// Without LIGGGHTS it writes the deck and says how to run it; run again once DIR/liggghts holds
+// LIGGGHTS's dump and log, and the run of that same deck is measured instead of repeated.
+#include "output/command_line.hpp"
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include "experiments/column/collapse_run.hpp"
+#include "experiments/column/observers/sample_record.hpp"
+#include "experiments/column/preparation.hpp"
+#include "experiments/command_errors.hpp"
+#include "experiments/liggghts/code_comparison.hpp"
+#include "experiments/liggghts/liggghts_deck.hpp"
+#include "experiments/liggghts/liggghts_dump.hpp"
+#include "experiments/liggghts/liggghts_process.hpp"
+#include "experiments/liggghts/liggghts_replay.hpp"
+#include "experiments/run_directory.hpp"
+#include "output/child_process.hpp"
+#include "output/csv_writer.hpp"
+
+namespace {
+
+std::string fileText(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return in ? s.str() : std::string();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Collapses one column with this tool and with LIGGGHTS from the same packing and compares them."};
+  std::string scene_file, out_dir, packing_file, program = "liggghts";
+  double duration_factor = 1.5, dump_interval_tau = 0.05;
+  bool quiet = false;
+  app.add_option("scene", scene_file, "collapse scene file (TOML, SI units)")->required()->check(CLI::ExistingFile);
+  app.add_option("--out", out_dir, "output folder (created if needed)")->required();
+  app.add_option("--packing", packing_file, "start from this packing.csv instead of preparing one");
+  std::optional<std::uint64_t> seed;
+  app.add_option("--seed", seed, "the seed of the packing (overrides [simulation] seed)");
+  app.add_option("--liggghts", program, "the LIGGGHTS executable (default: liggghts on PATH)");
+  app.add_option("--duration-factor", duration_factor,
+                 "LIGGGHTS runs this many times this tool's simulated time (default 1.5), so that its deposit "
+                 "can come to rest later")
+      ->check(CLI::Range(1.0, 10.0));
+  app.add_option("--dump-interval-tau", dump_interval_tau, "LIGGGHTS's frames every this much tau (default 0.05)")
+      ->check(CLI::Range(0.001, 1.0));
+  app.add_flag("--quiet", quiet, "no progress lines");
+  GC_PARSE(app, argc, argv);
+
+  return gc::runReportingErrors(out_dir, [&]() {
+    gc::ColumnScene scene = gc::loadColumnScene(scene_file);
+    gc::checkLiggghtsCanRun(scene);  // before anything runs
+    if (!packing_file.empty()) scene.column.packing_file = packing_file;
+    if (seed) scene.engine.seed = *seed;
+    if (quiet) scene.run.progress = false;
+    gc::prepareOutputDirectory(out_dir);
+    const std::string ours_dir = out_dir + "/this_tool", theirs_dir = out_dir + "/liggghts";
+    gc::prepareRunDirectory(ours_dir);
+    gc::prepareOutputDirectory(theirs_dir);
+
+    gc::Packing packing;
+    if (!scene.column.packing_file.empty()) {
+      packing = gc::loadPacking(scene.column.packing_file, scene.column);
+    } else {
+      gc::PreparationReport prep;
+      packing = gc::prepareColumn(scene, &prep);
+      std::printf("prepared %zu grains: settled after %.3f s simulated in %.1f s\n", packing.grains.size(),
+                  prep.settle_time_s, prep.wall_s);
+    }
+    gc::savePacking(packing, out_dir + "/packing.csv");
+    const double h0 = packing.height_m(), x0 = packing.half_width_m;
+    std::printf("column: %zu grains, x0 = %.5g m, h0 = %.5g m, a = %.3f\n", packing.grains.size(), x0, h0,
+                packing.aspectRatio());
+
+    // This tool.
+    gc::SampleRecord ours;
+    const gc::CollapseSummary s = gc::runCollapse(scene, packing, ours_dir, "this tool", {&ours});
+    gc::writeManifest(ours_dir, scene_file, scene.engine.seed, s.time_step, "packing = " + out_dir + "/packing.csv");
+    std::printf("this tool: h_inf/h0 = %.4f, x* = %.4f, at rest from %.3f s; %lld steps of %.3g s, %.3f us per "
+                "grain-step\n", s.h_inf_over_h0, s.x_star, s.t_rest_s, s.steps, s.dt_s, s.us_per_grain_step);
+
+    // LIGGGHTS: the deck for this packing and this dt; a run of the same deck already in the
+    // folder (LIGGGHTS run by hand, or an earlier call) is measured, not repeated.
+    const double t_unit = std::sqrt(2 * h0 / scene.engine.world.gravity_m_s2);
+    gc::LiggghtsRunSpec spec{s.dt_s, duration_factor * s.t_end_s,
+                             std::max(1LL, std::llround(dump_interval_tau * t_unit / s.dt_s))};
+    const std::string deck = gc::liggghtsCollapseDeck(scene, packing, spec, "grains.data");
+    const std::string deck_path = theirs_dir + "/in.collapse", log = "log.collapse";
+    const bool same_deck = fileText(deck_path) == deck;
+    const std::optional<gc::LiggghtsLoopTime> earlier = gc::readLiggghtsLoopTime(theirs_dir + "/" + log);
+    const bool reuse = same_deck && earlier && std::filesystem::exists(theirs_dir + "/collapse.dump");
+    std::optional<gc::LiggghtsLoopTime> cost = earlier;
+    if (!reuse) {
+      std::error_code ec;
+      for (const char* stale : {"collapse.dump", "log.collapse", "screen.txt"})
+        std::filesystem::remove(theirs_dir + "/" + stale, ec);
+      gc::writeFileAtomically(theirs_dir + "/grains.data", gc::liggghtsDataFile(scene, packing));
+      gc::writeFileAtomically(deck_path, deck);
+      const std::string found = gc::findOnPath(program);
+      if (found.empty()) {
+        std::printf("LIGGGHTS (%s) is not installed: wrote %s and grains.data. Install it (apt-get install "
+                    "liggghts, about 1.3 GB), or run it elsewhere:\n  cd %s && liggghts -in in.collapse -log "
+                    "log.collapse\nthen run this command again: it measures that run.\n",
+                    program.c_str(), deck_path.c_str(), theirs_dir.c_str());
+        return;
+      }
+      std::printf("running %s -in in.collapse in %s (%.3f s simulated, %lld steps)\n", found.c_str(),
+                  theirs_dir.c_str(), spec.duration_s, std::llround(spec.duration_s / spec.dt_s));
+      cost = gc::runLiggghts(found, theirs_dir, "in.collapse", log);
+    } else {
+      std::printf("measuring the LIGGGHTS run already in %s (same deck)\n", theirs_dir.c_str());
+    }
+    const gc::LiggghtsMeasurement m =
+        gc::measureLiggghtsFrames(scene, packing, s.time_step, gc::readLiggghtsDump(theirs_dir + "/collapse.dump"));
+
+    gc::CodeRun a{"this_tool", ours.samples, s};
+    gc::CodeRun b{"liggghts", m.samples, m.summary};
+    b.summary.wall_s = cost->seconds;
+    b.summary.us_per_grain_step = cost->usPerGrainStep();
+    b.summary.steps = cost->steps;
+    const gc::CurveGap gap = gc::largestCurveGap(a, b, h0, x0);
+    gc::writeComparisonTimeSeries(out_dir + "/comparison_timeseries.csv", a, b, h0, x0);
+    gc::writeComparisonSummary(out_dir + "/comparison_summary.csv", a, b, gap);
+    if (scene.run.pictures)
+      gc::plotComparison(out_dir + "/comparison.png", out_dir + "/comparison_timeseries.csv", a, b,
+                         scene_file + ": this tool and LIGGGHTS from one packing");
+    std::printf("%-10s %10s %8s %10s %8s %14s\n", "code", "h_inf/h0", "x*", "t_rest_s", "at_rest", "us/grain-step");
+    for (const gc::CodeRun* r : {&a, &b})
+      std::printf("%-10s %10.4f %8.4f %10.3f %8d %14.3f\n", r->code.c_str(), r->summary.h_inf_over_h0, r->summary.x_star,
+                  r->summary.t_rest_s, r->summary.at_rest ? 1 : 0, r->summary.us_per_grain_step);
+    std::printf("largest gap: |dh*| = %.4f at tau = %.2f, |dx*| = %.4f at tau = %.2f\n", gap.h_star, gap.tau_h,
+                gap.x_star, gap.tau_x);
+    std::printf("files: %s/comparison_summary.csv, comparison_timeseries.csv, comparison.png\n", out_dir.c_str());
+  });
+}

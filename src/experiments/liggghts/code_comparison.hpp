@@ -1,0 +1,39 @@
+// Two codes' runs of one collapse side by side (liggghts_compare): one CSV of both time series,
+// one summary row per code, the largest gap between their h*(tau) and x*(tau) curves, and a picture.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "experiments/column/collapse_observer.hpp"
+#include "experiments/column/collapse_summary.hpp"
+
+namespace gc {
+
+struct CodeRun {
+  std::string code;                     // "this_tool", "liggghts"
+  std::vector<CollapseSample> samples;  // in time order
+  CollapseSummary summary;
+};
+
+/// The largest |h*_b - h*_a| and |x*_b - x*_a| at b's sample times within a's time range (a
+/// interpolated linearly), and where they are.
+struct CurveGap {
+  double h_star = 0, tau_h = 0;
+  double x_star = 0, tau_x = 0;
+};
+CurveGap largestCurveGap(const CodeRun& a, const CodeRun& b, double h0_m, double x0_m);
+
+/// comparison_timeseries.csv: "code" then the columns of timeseries.csv, every sample of both runs.
+void writeComparisonTimeSeries(const std::string& path, const CodeRun& a, const CodeRun& b, double h0_m, double x0_m);
+
+/// comparison_summary.csv: "code", the columns of summary.csv, then max_abs_dh_star, tau_max_dh,
+/// max_abs_dx_star, tau_max_dx (the same on both rows).
+void writeComparisonSummary(const std::string& path, const CodeRun& a, const CodeRun& b, const CurveGap& gap);
+
+/// h*(tau) and x*(tau) of both codes from comparison_timeseries.csv; false (after a warning)
+/// when gnuplot cannot draw it.
+bool plotComparison(const std::string& png_path, const std::string& csv, const CodeRun& a, const CodeRun& b,
+                    const std::string& title);
+
+}  // namespace gc

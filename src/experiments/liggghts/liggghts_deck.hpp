@@ -1,0 +1,48 @@
+// A LIGGGHTS 3.8 input deck for exactly one collapse of this tool: the same packing, grains,
+// materials, walls, gravity and time step, so that the two codes can be compared from the same
+// initial state (issue 15, liggghts_compare).
+//
+// The quasi-2D set-up of the gravity article's LIGGGHTS runs (shared/design/liggghts-reference/):
+// spheres with their centres in the plane y = 0 between two frictionless, undamped (e = 1) planes
+// y = +-r_max, the column's plane (x, y) of this tool being LIGGGHTS's (x, z). Contacts between
+// centres in one plane have normals in that plane, so the grains never leave it and spin about y
+// alone. The contact law is `gran model hertz tangential history`, LIGGGHTS's defaults
+// (tangential damping on, Fn not clamped): the law of this tool's default contact model, whose
+// every slot follows LIGGGHTS's source (normal_hertz.hpp, tangential_history.hpp).
+//
+// Atom types: 1 the grains, 2 the floor and (gate release) the back wall, of the scene's wall
+// material, 3 the two confining planes. Released as this tool releases: the side walls are not
+// there at t = 0, the grains start at rest with no contact history.
+#pragma once
+
+#include <string>
+
+#include "experiments/column/column_scene.hpp"
+#include "experiments/column/packing.hpp"
+
+namespace gc {
+
+struct LiggghtsRunSpec {
+  double dt_s = 0;            // this tool's time step for the run
+  double duration_s = 0;      // simulated time after the release
+  long long dump_every = 0;   // steps between the frames of collapse.dump
+};
+
+/// Throws SceneError naming the scene file and the key when the scene asks for something LIGGGHTS's
+/// `hertz tangential history` does not do the same way: grains other than circles, the disk mass
+/// model, a Hooke normal law, rolling resistance, a clamped normal force, freezing.
+void checkLiggghtsCanRun(const ColumnScene& scene);
+
+/// The data file (read_data, atom_style granular: id type diameter density x y z) of the packing.
+std::string liggghtsDataFile(const ColumnScene& scene, const Packing& packing);
+
+/// The input deck that reads `data_file` (a name relative to the deck's folder) and writes
+/// collapse.dump (id x z vx vz omegay radius every dump_every steps, step 0 included) and its log.
+std::string liggghtsCollapseDeck(const ColumnScene& scene, const Packing& packing, const LiggghtsRunSpec& run,
+                                 const std::string& data_file);
+
+/// The lateral half-size of LIGGGHTS's (fixed) box: grains beyond it are lost. 100 column heights
+/// beyond the column, as this tool's numerical guard allows 200.
+double liggghtsBoxHalfLength_m(const Packing& packing);
+
+}  // namespace gc

@@ -1,0 +1,237 @@
+// liggghts_compare without LIGGGHTS (CI has none): the deck it writes holds the scene's numbers,
+// the dump reader and the measurement read the LIGGGHTS run kept under data/liggghts/small/ (made
+// by the tool from scenarios/scenes/liggghts_small.toml, data/liggghts/README.md), and that run
+// agrees with this tool's own run of the same packing.
+#include <gtest/gtest.h>
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "experiments/column/collapse_run.hpp"
+#include "experiments/column/observers/sample_record.hpp"
+#include "experiments/liggghts/code_comparison.hpp"
+#include "experiments/liggghts/liggghts_deck.hpp"
+#include "experiments/liggghts/liggghts_dump.hpp"
+#include "experiments/liggghts/liggghts_process.hpp"
+#include "experiments/liggghts/liggghts_replay.hpp"
+#include "output/number_format.hpp"
+#include "scene/table_reader.hpp"
+#include "support/expect_mentions.hpp"
+#include "support/run_program.hpp"
+#include "support/temp_files.hpp"
+#include "support/test_column.hpp"
+
+namespace gc {
+namespace {
+
+const std::string kScene = std::string(GC_SOURCE_DIR) + "/scenarios/scenes/liggghts_small.toml";
+const std::string kKept = std::string(GC_SOURCE_DIR) + "/data/liggghts/small";
+
+ColumnScene smallScene() {
+  ColumnScene s = loadColumnScene(kScene);
+  s.run.progress = false;
+  return s;
+}
+
+Packing keptPacking(const ColumnScene& s) { return loadPacking(kKept + "/packing.csv", s.column); }
+
+double exactNumber(const std::string& text) {
+  double v = 0;
+  std::from_chars(text.data(), text.data() + text.size(), v);
+  return v;
+}
+
+bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+TEST(LiggghtsDeck, HoldsTheScenesMaterialsWallsTimeStepAndGrains) {
+  const ColumnScene scene = smallScene();
+  const Packing p = keptPacking(scene);
+  const std::string deck = liggghtsCollapseDeck(scene, p, {7.18e-6, 0.138, 100}, "grains.data");
+  // Thesis material (Y = 4 MPa, nu = 0.5, e = 0.5, mu = 0.5) for grains and floor; the confining
+  // planes frictionless and undamped.
+  EXPECT_TRUE(has(deck, "youngsModulus peratomtype 4e+06 4e+06 4e+06\n")) << deck;
+  EXPECT_TRUE(has(deck, "poissonsRatio peratomtype 0.5 0.5 0.5\n"));
+  EXPECT_TRUE(has(deck, "coefficientRestitution peratomtypepair 3 0.5 0.5 1 0.5 0.5 1 1 1 1\n"));
+  EXPECT_TRUE(has(deck, "coefficientFriction peratomtypepair 3 0.5 0.5 0 0.5 0.5 0 0 0 0\n"));
+  EXPECT_TRUE(has(deck, "pair_style     gran model hertz tangential history\n"));
+  EXPECT_TRUE(has(deck, "timestep       7.18e-06 "));
+  EXPECT_TRUE(has(deck, "fix gravi  all gravity 9.81 vector 0.0 0.0 -1.0\n"));
+  EXPECT_TRUE(has(deck, "primitive type 2 zplane 0.0\n"));
+  EXPECT_TRUE(has(deck, "primitive type 3 yplane -0.00045\n"));
+  EXPECT_TRUE(has(deck, "primitive type 3 yplane 0.00045\n"));
+  EXPECT_FALSE(has(deck, "xplane")) << "both side walls are removed at t = 0";
+  EXPECT_TRUE(has(deck, "dump           frames all custom 100 collapse.dump id x z vx vz omegay radius\n"));
+  EXPECT_TRUE(has(deck, "run            19220\n")) << "0.138 s / 7.18e-6 s";
+  Packing gate = p;
+  gate.release = Release::Gate;
+  EXPECT_TRUE(has(liggghtsCollapseDeck(scene, gate, {7.18e-6, 0.138, 100}, "grains.data"), "type 2 xplane 0.0"));
+
+  // The data file: every grain, its diameter, the material's density, x and y as z, exactly.
+  std::istringstream data(liggghtsDataFile(scene, p));
+  std::string line;
+  bool atoms = false;
+  std::size_t n = 0;
+  while (std::getline(data, line)) {
+    if (line == "Atoms") {
+      atoms = true;
+      continue;
+    }
+    if (!atoms || line.empty()) continue;
+    std::istringstream row(line);
+    std::string id, type, d, rho, x, y, z;
+    row >> id >> type >> d >> rho >> x >> y >> z;
+    ASSERT_LT(n, p.grains.size());
+    EXPECT_EQ(id, std::to_string(n + 1));
+    EXPECT_EQ(type, "1");
+    EXPECT_EQ(exactNumber(d), p.grains[n].diameter_m);
+    EXPECT_EQ(exactNumber(rho), 2500.0);
+    EXPECT_EQ(exactNumber(x), p.grains[n].x_m);
+    EXPECT_EQ(exactNumber(y), 0.0);
+    EXPECT_EQ(exactNumber(z), p.grains[n].y_m);
+    ++n;
+  }
+  EXPECT_EQ(n, p.grains.size());
+}
+
+TEST(LiggghtsDeck, RefusesWhatLiggghtsWouldRunDifferentlyNamingTheKey) {
+  auto message = [](const ColumnScene& s) {
+    try {
+      checkLiggghtsCanRun(s);
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  ColumnScene s = test::smallColumnScene(100, 2);
+  s.engine.file = "column.toml";
+  EXPECT_EQ(message(s), "");
+  ColumnScene capsule = s;
+  capsule.column.grain = GrainKind::capsule(3);
+  test::expectMentions(message(capsule), {"column.toml", "[column] grain", "capsule3"});
+  ColumnScene disk = s;
+  disk.engine.world.mass_model = MassModel::Disk;
+  test::expectMentions(message(disk), {"column.toml", "[simulation] mass_model"});
+  ColumnScene rolling = s;
+  rolling.engine.world.contact.rolling = RollingLaw::ElasticPlastic;
+  test::expectMentions(message(rolling), {"column.toml", "[contact] rolling"});
+  ColumnScene clamped = s;
+  clamped.engine.world.contact.clamp_normal_force = true;
+  test::expectMentions(message(clamped), {"column.toml", "[contact] clamp_normal_force"});
+}
+
+TEST(LiggghtsDump, ReadsTheKeptRunFrameByFrameInThisToolsPlane) {
+  const ColumnScene scene = smallScene();
+  const Packing p = keptPacking(scene);
+  const std::vector<LiggghtsFrame> frames = readLiggghtsDump(kKept + "/collapse.dump");
+  ASSERT_GE(frames.size(), 20u);
+  EXPECT_EQ(frames.front().step, 0);
+  for (std::size_t k = 1; k < frames.size(); ++k) EXPECT_GT(frames[k].step, frames[k - 1].step);
+  for (const LiggghtsFrame& f : frames) ASSERT_EQ(f.size(), p.grains.size());
+  // The first frame is the packing (written with 10 digits) at rest.
+  for (std::size_t i = 0; i < p.grains.size(); ++i) {
+    EXPECT_NEAR(frames[0].x_m[i], p.grains[i].x_m, 1e-12);
+    EXPECT_NEAR(frames[0].y_m[i], p.grains[i].y_m, 1e-12);
+    EXPECT_EQ(frames[0].vx_m_s[i], 0.0);
+    EXPECT_EQ(frames[0].radius_m[i], 0.5 * p.grains[i].diameter_m);
+  }
+  // A later frame: grains fall (vz < 0 somewhere), and omega is -omegay of the file.
+  const LiggghtsFrame& f = frames[5];
+  double lowest_vy = 0;
+  for (double v : f.vy_m_s) lowest_vy = std::min(lowest_vy, v);
+  EXPECT_LT(lowest_vy, -0.05);
+  std::ifstream in(kKept + "/collapse.dump");
+  std::string line;
+  int atoms_header = 0;
+  while (std::getline(in, line) && atoms_header < 6) atoms_header += line.rfind("ITEM: ATOMS", 0) == 0;
+  std::istringstream row(line);  // the first grain of frame 5
+  long long id = 0;
+  double x, z, vx, vz, omegay;
+  row >> id >> x >> z >> vx >> vz >> omegay;
+  EXPECT_EQ(f.omega_rad_s[id - 1], -omegay);
+  EXPECT_EQ(f.vy_m_s[id - 1], vz);
+}
+
+TEST(LiggghtsDump, NamesTheFileAndTheLineOfABrokenFrame) {
+  const std::string dir = test::tempDir();
+  std::ifstream in(kKept + "/collapse.dump");
+  std::string line, head, bad;
+  for (int k = 0; k < 150 && std::getline(in, line); ++k) {
+    head += line + "\n";
+    bad += (k == 20 ? "12 0.001 zero 0 0 0 0.00045" : line) + "\n";
+  }
+  auto message = [](const std::string& path) {
+    try {
+      readLiggghtsDump(path);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string truncated = test::writeFile(dir + "/truncated.dump", head);
+  test::expectMentions(message(truncated), {"truncated.dump", "line 150", "truncated"});
+  const std::string broken = test::writeFile(dir + "/broken.dump", bad);
+  test::expectMentions(message(broken), {"broken.dump", "line 21", "column z", "'zero'"});
+  test::expectMentions(message(dir + "/none.dump"), {"none.dump", "cannot open"});
+}
+
+TEST(LiggghtsReplay, TheKeptRunMeasuredByThisToolsCodeAgreesWithThisToolsRun) {
+  const ColumnScene scene = smallScene();
+  const Packing p = keptPacking(scene);
+  const std::string dir = test::tempDir();
+  SampleRecord ours;
+  const CollapseSummary s = runCollapse(scene, p, dir, "test", {&ours});
+  // The kept deck ran at this tool's default dt for this column: if the default changes, the kept
+  // run must be made again (data/liggghts/README.md).
+  const std::string deck = test::readFile(kKept + "/in.collapse");
+  EXPECT_TRUE(has(deck, "timestep       " + shortestNumber(s.dt_s) + " ")) << "dt = " << s.dt_s;
+
+  const LiggghtsMeasurement m = measureLiggghtsFrames(scene, p, s.time_step, readLiggghtsDump(kKept + "/collapse.dump"));
+  ASSERT_GE(m.samples.size(), 20u);
+  // The same state at t = 0, measured the same way.
+  EXPECT_NEAR(m.samples[0].h_m, ours.samples[0].h_m, 1e-12);  // the dump holds 10 digits
+  EXPECT_NEAR(m.samples[0].Ep_star, ours.samples[0].Ep_star, 1e-9);
+  EXPECT_EQ(m.samples[0].deposit_grains, 100);
+  // The same physics: over tau = 0 ... 3, measured 0.043 for h* and 0.014 for Ep* (the two codes'
+  // summation orders part the grains' paths, as two thread counts do not here); bounds twice that.
+  const CurveGap gap = largestCurveGap({"this_tool", ours.samples, s}, {"liggghts", m.samples, m.summary}, p.height_m(),
+                                       p.half_width_m);
+  EXPECT_LT(gap.h_star, 0.09);
+  double dEp = 0;
+  for (const CollapseSample& q : m.samples)
+    for (std::size_t k = 0; k + 1 < ours.samples.size(); ++k)
+      if (ours.samples[k].t_s <= q.t_s && q.t_s < ours.samples[k + 1].t_s) {
+        const double w = (q.t_s - ours.samples[k].t_s) / (ours.samples[k + 1].t_s - ours.samples[k].t_s);
+        dEp = std::max(dEp, std::fabs(q.Ep_star - ((1 - w) * ours.samples[k].Ep_star + w * ours.samples[k + 1].Ep_star)));
+      }
+  EXPECT_LT(dEp, 0.03);
+  EXPECT_GT(m.samples.back().tau, 2.9);
+  EXPECT_LT(m.samples.back().Ep_star, 0.6) << "the column fell";
+
+  const std::optional<LiggghtsLoopTime> t = readLiggghtsLoopTime(kKept + "/log.collapse");
+  ASSERT_TRUE(t.has_value());
+  EXPECT_EQ(t->atoms, 100);
+  EXPECT_EQ(t->procs, 1);
+  // The last frame is the last multiple of the dump interval within the run.
+  const long long every = readLiggghtsDump(kKept + "/collapse.dump")[1].step;
+  EXPECT_GE(t->steps, m.summary.steps);
+  EXPECT_LT(t->steps - m.summary.steps, every);
+}
+
+TEST(LiggghtsCompare, WithoutLiggghtsWritesTheDeckAndSaysHowToRunIt) {
+  const std::string dir = test::tempDir();
+  const test::ProgramResult r = test::runProgram(
+      "scenarios/liggghts_compare",
+      {kScene, "--out", dir + "/cmp", "--liggghts", "no-such-liggghts", "--quiet"}, 120, dir + "/log.txt");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  test::expectMentions(r.output, {"is not installed", "apt-get install liggghts", "liggghts -in in.collapse"});
+  EXPECT_TRUE(std::filesystem::exists(dir + "/cmp/liggghts/in.collapse"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/cmp/liggghts/grains.data"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/cmp/this_tool/summary.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/cmp/comparison_summary.csv"));
+}
+
+}  // namespace
+}  // namespace gc
