@@ -5,6 +5,8 @@
 // writes DIR/comparison_timeseries.csv, DIR/comparison_summary.csv and DIR/comparison.png.
 // Without LIGGGHTS it writes the deck and says how to run it; run again once DIR/liggghts holds
 // LIGGGHTS's dump and log, and the run of that same deck is measured instead of repeated.
+// With --probes it runs the particle-level cross-checks instead (liggghts_probes.hpp) with the
+// scene's materials: DIR/probes.csv, each code against theory.
 #include "output/command_line.hpp"
 #include <CLI/CLI.hpp>
 
@@ -23,6 +25,7 @@
 #include "experiments/liggghts/code_comparison.hpp"
 #include "experiments/liggghts/liggghts_deck.hpp"
 #include "experiments/liggghts/liggghts_dump.hpp"
+#include "experiments/liggghts/liggghts_probes.hpp"
 #include "experiments/liggghts/liggghts_process.hpp"
 #include "experiments/liggghts/liggghts_replay.hpp"
 #include "experiments/run_directory.hpp"
@@ -38,13 +41,60 @@ std::string fileText(const std::string& path) {
   return in ? s.str() : std::string();
 }
 
+// The probes: this tool, LIGGGHTS (when installed), theory, into DIR/probes.csv.
+void runProbes(const gc::ColumnScene& scene, const std::string& out_dir, const std::string& program) {
+  const std::string found = gc::findOnPath(program);
+  gc::CsvWriter csv(out_dir + "/probes.csv", {"probe", "quantity", "dt_s", "theory", "this_tool", "liggghts",
+                                              "this_tool_relative_error", "liggghts_relative_error"});
+  std::printf("%-18s %-12s %12s %12s %12s\n", "probe", "quantity", "theory", "this_tool", "liggghts");
+  for (const gc::LiggghtsProbe& p : gc::liggghtsProbes(scene)) {
+    const std::string dir = out_dir + "/probes/" + p.name;
+    gc::prepareOutputDirectory(dir);
+    gc::writeFileAtomically(dir + "/" + p.name + ".data", p.data);
+    gc::writeFileAtomically(dir + "/in." + p.name, p.deck);
+    const gc::ProbeMeasure theory = gc::probeTheory(scene, p), here = gc::runProbeHere(scene, p);
+    gc::ProbeMeasure there{NAN, NAN, NAN};
+    if (!found.empty()) {
+      gc::runLiggghts(found, dir, "in." + p.name, "log." + p.name);
+      there = gc::measureProbeFrames(p, gc::readLiggghtsDump(dir + "/collapse.dump"));
+    }
+    auto row = [&](const char* quantity, double t, double a, double b) {
+      csv << p.name << quantity << p.dt_s << t << a;
+      if (std::isnan(b)) {
+        csv.empty();
+      } else {
+        csv << b;
+      }
+      csv << (a - t) / t;
+      if (std::isnan(b)) {
+        csv.empty();
+      } else {
+        csv << (b - t) / t;
+      }
+      csv.endRow();
+      std::printf("%-18s %-12s %12.6g %12.6g %12.6g\n", p.name.c_str(), quantity, t, a, b);
+    };
+    if (p.rolling) {
+      row("t_roll_s", theory.t_roll_s, here.t_roll_s, there.t_roll_s);
+      row("v_roll_m_s", theory.v_roll_m_s, here.v_roll_m_s, there.v_roll_m_s);
+    } else {
+      row("restitution", theory.restitution, here.restitution, there.restitution);
+    }
+  }
+  csv.commit();
+  if (found.empty())
+    std::printf("LIGGGHTS (%s) is not installed: the decks are in %s/probes/*/ (apt-get install liggghts)\n",
+                program.c_str(), out_dir.c_str());
+  std::printf("files: %s/probes.csv\n", out_dir.c_str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Collapses one column with this tool and with LIGGGHTS from the same packing and compares them."};
   std::string scene_file, out_dir, packing_file, program = "liggghts";
   double duration_factor = 1.5, dump_interval_tau = 0.05;
-  bool quiet = false;
+  bool quiet = false, probes = false;
   app.add_option("scene", scene_file, "collapse scene file (TOML, SI units)")->required()->check(CLI::ExistingFile);
   app.add_option("--out", out_dir, "output folder (created if needed)")->required();
   app.add_option("--packing", packing_file, "start from this packing.csv instead of preparing one");
@@ -58,6 +108,8 @@ int main(int argc, char** argv) {
   app.add_option("--dump-interval-tau", dump_interval_tau, "LIGGGHTS's frames every this much tau (default 0.05)")
       ->check(CLI::Range(0.001, 1.0));
   app.add_flag("--quiet", quiet, "no progress lines");
+  app.add_flag("--probes", probes, "run the particle-level cross-checks (a binary collision at 0.1 and 1 m/s, "
+                                   "sliding to rolling) with the scene's materials instead of the collapse");
   GC_PARSE(app, argc, argv);
 
   return gc::runReportingErrors(out_dir, [&]() {
@@ -67,6 +119,10 @@ int main(int argc, char** argv) {
     if (seed) scene.engine.seed = *seed;
     if (quiet) scene.run.progress = false;
     gc::prepareOutputDirectory(out_dir);
+    if (probes) {
+      runProbes(scene, out_dir, program);
+      return;
+    }
     const std::string ours_dir = out_dir + "/this_tool", theirs_dir = out_dir + "/liggghts";
     gc::prepareRunDirectory(ours_dir);
     gc::prepareOutputDirectory(theirs_dir);

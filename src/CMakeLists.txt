@@ -41,7 +41,7 @@ add_library(gc_experiments
   experiments/shallow_water/shallow_water.cpp experiments/shallow_water/dam_break_solutions.cpp
   experiments/shallow_water/swe_scene.cpp experiments/shallow_water/swe_run.cpp
   experiments/liggghts/liggghts_deck.cpp experiments/liggghts/liggghts_dump.cpp experiments/liggghts/liggghts_replay.cpp
-  experiments/liggghts/liggghts_process.cpp experiments/liggghts/code_comparison.cpp
+  experiments/liggghts/liggghts_process.cpp experiments/liggghts/code_comparison.cpp experiments/liggghts/liggghts_probes.cpp
 )
 target_link_libraries(gc_experiments PUBLIC gc_scene gc_output Threads::Threads)
 target_compile_definitions(gc_experiments PRIVATE GC_VERSION="${PROJECT_VERSION}")

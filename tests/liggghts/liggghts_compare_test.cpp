@@ -15,6 +15,7 @@
 #include "experiments/liggghts/code_comparison.hpp"
 #include "experiments/liggghts/liggghts_deck.hpp"
 #include "experiments/liggghts/liggghts_dump.hpp"
+#include "experiments/liggghts/liggghts_probes.hpp"
 #include "experiments/liggghts/liggghts_process.hpp"
 #include "experiments/liggghts/liggghts_replay.hpp"
 #include "output/number_format.hpp"
@@ -231,6 +232,69 @@ TEST(LiggghtsCompare, WithoutLiggghtsWritesTheDeckAndSaysHowToRunIt) {
   EXPECT_TRUE(std::filesystem::exists(dir + "/cmp/liggghts/grains.data"));
   EXPECT_TRUE(std::filesystem::exists(dir + "/cmp/this_tool/summary.csv"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/cmp/comparison_summary.csv"));
+}
+
+}  // namespace
+}  // namespace gc
+
+namespace gc {
+namespace {
+
+// The probes at the default dt (t_c / 20) against theory: restitution within 1.5% (the README's
+// 1.4% at t_c / 20), rolling time and speed within 1%. LIGGGHTS gave the same numbers to six
+// digits (README, "Cross-check against LIGGGHTS").
+TEST(LiggghtsProbes, ThisToolsSideMatchesTheoryAndTheDecksSetTheSameStart) {
+  const ColumnScene scene = smallScene();
+  const std::vector<LiggghtsProbe> probes = liggghtsProbes(scene);
+  ASSERT_EQ(probes.size(), 3u);
+  for (const LiggghtsProbe& p : probes) {
+    const ProbeMeasure here = runProbeHere(scene, p), theory = probeTheory(scene, p);
+    if (p.rolling) {
+      EXPECT_NEAR(here.t_roll_s / theory.t_roll_s, 1.0, 0.01) << p.name;
+      EXPECT_NEAR(here.v_roll_m_s / theory.v_roll_m_s, 1.0, 0.01) << p.name;
+      EXPECT_TRUE(has(p.deck, "fix gravi  all gravity 9.81")) << p.deck;
+      EXPECT_TRUE(has(p.deck, "set            atom 1 vx 0.2 vy 0 vz 0\n"));
+      EXPECT_TRUE(has(p.data, " 0 0.00045\n")) << "touching the floor at zero overlap: " << p.data;
+    } else {
+      EXPECT_NEAR(here.restitution / theory.restitution, 1.0, 0.015) << p.name;
+      EXPECT_FALSE(has(p.deck, "gravity")) << p.name;
+      const std::string half = shortestNumber(0.5 * p.v_m_s);
+      EXPECT_TRUE(has(p.deck, "set            atom 1 vx " + half + " vy 0 vz 0\n")) << p.deck;
+      EXPECT_TRUE(has(p.deck, "set            atom 2 vx -" + half + " vy 0 vz 0\n"));
+    }
+    EXPECT_TRUE(has(p.deck, "timestep       " + shortestNumber(p.dt_s) + " "));
+    EXPECT_TRUE(has(p.deck, "dump           frames all custom 1 collapse.dump"));
+  }
+}
+
+TEST(LiggghtsProbes, FramesAreMeasuredAsThisToolMeasuresItself) {
+  const ColumnScene scene = smallScene();
+  const std::vector<LiggghtsProbe> probes = liggghtsProbes(scene);
+  // A collision: the rebound ratio of the last frame.
+  LiggghtsFrame f;
+  f.step = 70;
+  f.x_m = {0, 0.001};
+  f.y_m = {0.0009, 0.0009};
+  f.vx_m_s = {-0.0246, 0.0246};
+  f.vy_m_s = f.omega_rad_s = {0, 0};
+  f.radius_m = {0.00045, 0.00045};
+  EXPECT_NEAR(measureProbeFrames(probes[1], {f}).restitution, 0.0492, 1e-12);
+  // Sliding: the first frame whose contact point stops slipping (vx + omega r < 1e-3 v0).
+  std::vector<LiggghtsFrame> slide;
+  for (int k = 0; k < 5; ++k) {
+    LiggghtsFrame g;
+    g.step = k;
+    g.x_m = {0};
+    g.y_m = {0.00045};
+    g.vx_m_s = {0.2 - 0.01 * k};
+    g.vy_m_s = {0};
+    g.omega_rad_s = {k < 3 ? 0.0 : -g.vx_m_s[0] / 0.00045};
+    g.radius_m = {0.00045};
+    slide.push_back(g);
+  }
+  const ProbeMeasure m = measureProbeFrames(probes[2], slide);
+  EXPECT_DOUBLE_EQ(m.t_roll_s, 3 * probes[2].dt_s);
+  EXPECT_DOUBLE_EQ(m.v_roll_m_s, 0.17);
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "experiments/column/column_scene.hpp"
 #include "experiments/column/packing.hpp"
@@ -40,6 +41,21 @@ std::string liggghtsDataFile(const ColumnScene& scene, const Packing& packing);
 /// collapse.dump (id x z vx vz omegay radius every dump_every steps, step 0 included) and its log.
 std::string liggghtsCollapseDeck(const ColumnScene& scene, const Packing& packing, const LiggghtsRunSpec& run,
                                  const std::string& data_file);
+
+// The parts every deck is made of (the collapse's here, the probes' in liggghts_probes.cpp).
+struct LiggghtsAtom {
+  double diameter_m = 0, x_m = 0, y_m = 0;  // this tool's plane
+};
+/// A data file of type-1 spheres of one density in the box [-L, L] x [-t, t] x [0, top].
+std::string liggghtsDataText(const std::string& title, const std::vector<LiggghtsAtom>& atoms, double density_kg_m3,
+                             double half_length_m, double half_thickness_m, double top_m);
+/// Settings, the data file, the three types' materials, the pair style and dt.
+std::string liggghtsDeckPreamble(const Material& grain, const Material& wall, double skin_m, double dt_s,
+                                 const std::string& data_file);
+/// The two frictionless, undamped planes y = +-t that keep the grains in the plane.
+std::string liggghtsSlabPlanes(double half_thickness_m);
+/// The dump of collapse.dump every `every` steps that readLiggghtsDump reads.
+std::string liggghtsFrameDump(long long every);
 
 /// The lateral half-size of LIGGGHTS's (fixed) box: grains beyond it are lost. 100 column heights
 /// beyond the column, as this tool's numerical guard allows 200.
