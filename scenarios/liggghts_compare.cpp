@@ -189,14 +189,18 @@ int main(int argc, char** argv) {
     b.summary.steps = cost->steps;
     const gc::CurveGap gap = gc::largestCurveGap(a, b, h0, x0);
     gc::writeComparisonTimeSeries(out_dir + "/comparison_timeseries.csv", a, b, h0, x0);
-    gc::writeComparisonSummary(out_dir + "/comparison_summary.csv", a, b, gap);
+    // The height has settled once it stays within the rest test's top tolerance ([run] rest_top_tolerance_d).
+    const double settle_tol = scene.run.rest_top_tolerance_d * scene.column.diameter_m;
+    gc::writeComparisonSummary(out_dir + "/comparison_summary.csv", a, b, gap, settle_tol, t_unit);
     if (scene.run.pictures)
       gc::plotComparison(out_dir + "/comparison.png", out_dir + "/comparison_timeseries.csv", a, b,
                          scene_file + ": this tool and LIGGGHTS from one packing");
-    std::printf("%-10s %10s %8s %10s %8s %14s\n", "code", "h_inf/h0", "x*", "t_rest_s", "at_rest", "us/grain-step");
+    std::printf("%-10s %10s %8s %10s %8s %14s %14s\n", "code", "h_inf/h0", "x*", "t_rest_s", "at_rest",
+                "tau_h_settled", "us/grain-step");
     for (const gc::CodeRun* r : {&a, &b})
-      std::printf("%-10s %10.4f %8.4f %10.3f %8d %14.3f\n", r->code.c_str(), r->summary.h_inf_over_h0, r->summary.x_star,
-                  r->summary.t_rest_s, r->summary.at_rest ? 1 : 0, r->summary.us_per_grain_step);
+      std::printf("%-10s %10.4f %8.4f %10.3f %8d %14.2f %14.3f\n", r->code.c_str(), r->summary.h_inf_over_h0,
+                  r->summary.x_star, r->summary.t_rest_s, r->summary.at_rest ? 1 : 0,
+                  gc::heightSettledTime_s(r->samples, settle_tol) / t_unit, r->summary.us_per_grain_step);
     std::printf("largest gap: |dh*| = %.4f at tau = %.2f, |dx*| = %.4f at tau = %.2f\n", gap.h_star, gap.tau_h,
                 gap.x_star, gap.tau_x);
     std::printf("files: %s/comparison_summary.csv, comparison_timeseries.csv, comparison.png\n", out_dir.c_str());

@@ -299,3 +299,35 @@ TEST(LiggghtsProbes, FramesAreMeasuredAsThisToolMeasuresItself) {
 
 }  // namespace
 }  // namespace gc
+
+namespace gc {
+namespace {
+
+TEST(CodeComparison, HeightSettlesWhereItLastEntersTheToleranceAndGapsInterpolate) {
+  std::vector<CollapseSample> a;
+  const double h[] = {5, 4, 3, 3.01, 2.99, 3};
+  for (int k = 0; k < 6; ++k) {
+    CollapseSample s;
+    s.t_s = k;
+    s.tau = k;
+    s.h_m = h[k];
+    s.x_front_m = k;
+    a.push_back(s);
+  }
+  EXPECT_EQ(heightSettledTime_s(a, 0.02), 2.0);
+  EXPECT_EQ(heightSettledTime_s(a, 0.005), 5.0);
+  // b sampled between a's samples: a is interpolated linearly.
+  std::vector<CollapseSample> b;
+  CollapseSample q;
+  q.t_s = q.tau = 0.5;
+  q.h_m = 4.5 + 0.2;  // a gives 4.5
+  q.x_front_m = 0.5 - 0.1;
+  b.push_back(q);
+  const CurveGap gap = largestCurveGap({"a", a, {}}, {"b", b, {}}, 10.0, 2.0);
+  EXPECT_NEAR(gap.h_star, 0.02, 1e-12);
+  EXPECT_NEAR(gap.x_star, 0.05, 1e-12);
+  EXPECT_EQ(gap.tau_h, 0.5);
+}
+
+}  // namespace
+}  // namespace gc

@@ -33,6 +33,14 @@ CurveGap largestCurveGap(const CodeRun& a, const CodeRun& b, double h0_m, double
   return gap;
 }
 
+double heightSettledTime_s(const std::vector<CollapseSample>& samples, double tolerance_m) {
+  if (samples.empty()) return 0;
+  const double last = samples.back().h_m;
+  double t = samples.back().t_s;
+  for (auto it = samples.rbegin(); it != samples.rend() && std::fabs(it->h_m - last) <= tolerance_m; ++it) t = it->t_s;
+  return t;
+}
+
 void writeComparisonTimeSeries(const std::string& path, const CodeRun& a, const CodeRun& b, double h0_m, double x0_m) {
   std::vector<std::string> columns = {"code"};
   for (const std::string& c : schema::timeSeriesColumns()) columns.push_back(c);
@@ -46,14 +54,17 @@ void writeComparisonTimeSeries(const std::string& path, const CodeRun& a, const 
   w.commit();
 }
 
-void writeComparisonSummary(const std::string& path, const CodeRun& a, const CodeRun& b, const CurveGap& gap) {
+void writeComparisonSummary(const std::string& path, const CodeRun& a, const CodeRun& b, const CurveGap& gap,
+                            double settle_tolerance_m, double t_unit_s) {
   std::vector<std::string> columns = {"code"};
   for (const std::string& c : schema::summaryColumns()) columns.push_back(c);
+  columns.push_back("tau_h_settled");
   for (const char* c : {"max_abs_dh_star", "tau_max_dh", "max_abs_dx_star", "tau_max_dx"}) columns.push_back(c);
   CsvWriter w(path, columns);
   for (const CodeRun* run : {&a, &b}) {
     w << run->code;
     writeSummaryColumns(w, run->summary);
+    w << heightSettledTime_s(run->samples, settle_tolerance_m) / t_unit_s;
     w << gap.h_star << gap.tau_h << gap.x_star << gap.tau_x;
     w.endRow();
   }

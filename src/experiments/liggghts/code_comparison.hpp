@@ -24,12 +24,18 @@ struct CurveGap {
 };
 CurveGap largestCurveGap(const CodeRun& a, const CodeRun& b, double h0_m, double x0_m);
 
+/// The time from which the top near the axis stays within `tolerance_m` of its last value: when
+/// the column's height has settled, whether or not trains still roll off the deposit (an end time
+/// both codes' runs give, where the rest test may not see a LIGGGHTS deposit at rest: issue 18).
+double heightSettledTime_s(const std::vector<CollapseSample>& samples, double tolerance_m);
+
 /// comparison_timeseries.csv: "code" then the columns of timeseries.csv, every sample of both runs.
 void writeComparisonTimeSeries(const std::string& path, const CodeRun& a, const CodeRun& b, double h0_m, double x0_m);
 
-/// comparison_summary.csv: "code", the columns of summary.csv, then max_abs_dh_star, tau_max_dh,
-/// max_abs_dx_star, tau_max_dx (the same on both rows).
-void writeComparisonSummary(const std::string& path, const CodeRun& a, const CodeRun& b, const CurveGap& gap);
+/// comparison_summary.csv: "code", the columns of summary.csv, tau_h_settled (with the tolerance
+/// given, in tau = t / t_unit), then max_abs_dh_star, tau_max_dh, max_abs_dx_star, tau_max_dx (the same on both rows).
+void writeComparisonSummary(const std::string& path, const CodeRun& a, const CodeRun& b, const CurveGap& gap,
+                            double settle_tolerance_m, double t_unit_s);
 
 /// h*(tau) and x*(tau) of both codes from comparison_timeseries.csv; false (after a warning)
 /// when gnuplot cannot draw it.
