@@ -38,6 +38,14 @@ struct PowerLawFit {
 PowerLawFit fitPowerLaw(const std::vector<double>& a, const std::vector<double>& y, const std::string& what,
                         double a_min = 0, double a_max = 1e300);
 
+/// The same through points with known errors: se_y[i] is the standard error of y[i] (a column's mean
+/// over its packings: the packings' sd / sqrt(n)); ln y is weighted by (y / se_y)^2. The standard
+/// errors are those of the weights, scaled up by sqrt(chi^2 / (n - 2)) when the points scatter more
+/// about the law than their errors say (never down). Throws FitError for se_y <= 0.
+PowerLawFit fitPowerLawWeighted(const std::vector<double>& a, const std::vector<double>& y,
+                                const std::vector<double>& se_y, const std::string& what, double a_min = 0,
+                                double a_max = 1e300);
+
 /// The two-sided 95% quantile of Student's t with `dof` degrees of freedom.
 double t95(int dof);
 

@@ -15,6 +15,7 @@
 #include <set>
 #include <unordered_set>
 
+#include "column_means.hpp"
 #include "output/csv_writer.hpp"
 #include "power_law_fit.hpp"
 #include "reference.hpp"
@@ -120,24 +121,54 @@ int main(int argc, char** argv) {
     }
     points.commit();
 
-    // Power laws per quantity and group.
+    // Power laws per quantity and group. A study with several packings per column is fitted
+    // through the columns' means, each weighted by its packings' scatter (issue 15); otherwise
+    // through every run, with the residuals as the error.
+    const bool averaged = hasSeveralPackings(runs);
+    if (averaged) {
+      std::printf("several packings per column: power laws through the columns' means, weighted by the scatter "
+                  "between packings (column_means.csv)\n");
+      gc::CsvWriter cm(out_dir + "/column_means.csv", {"quantity", "source", "column", "shape", "mu", "g_over_g0",
+                                                       "packings", "a", "mean", "sd", "se"});
+      std::vector<const RunResult*> every;
+      for (const RunResult& r : runs) every.push_back(&r);
+      for (const Quantity& q : kQuantities)
+        for (const ColumnMean& m : columnMeans(every, q.field)) {
+          cm << q.name << m.source << m.column << m.shape << m.mu << m.g_over_g0 << m.n << m.a << m.y << m.sd << m.se;
+          cm.endRow();
+        }
+      cm.commit();
+    }
     const auto by_group = groups(runs);
     gc::CsvWriter fits(out_dir + "/fits.csv", {"quantity", "group", "n", "a_min", "a_max", "beta", "beta_se",
                                                "beta_lo95", "beta_hi95", "lambda", "lambda_se", "lambda_lo95",
-                                               "lambda_hi95"});
+                                               "lambda_hi95", "errors"});
     std::map<std::pair<std::string, std::string>, PowerLawFit> fitted;
     std::printf("\npower laws y = lambda a^beta (95%% intervals), a in [%g, %g]:\n", a_min, a_max);
     for (const Quantity& q : kQuantities)
       for (const auto& [group, members] : by_group) {
-        std::vector<double> a, y;
-        for (const RunResult* r : members)
-          if (!std::isnan(r->*q.field)) a.push_back(r->a), y.push_back(r->*q.field);
+        std::vector<double> a, y, se;
+        std::string errors = "residuals of the runs";
+        if (averaged) {
+          bool scatter = true;
+          for (const ColumnMean& m : columnMeans(members, q.field)) {
+            a.push_back(m.a), y.push_back(m.y), se.push_back(m.se);
+            scatter = scatter && m.n > 1 && m.se > 0;
+          }
+          errors = scatter ? "scatter between packings" : "residuals of the column means";
+          if (!scatter) se.clear();
+        } else {
+          for (const RunResult* r : members)
+            if (!std::isnan(r->*q.field)) a.push_back(r->a), y.push_back(r->*q.field);
+        }
         if (a.empty()) continue;  // a column none of the summaries has
         try {
-          const PowerLawFit f = fitPowerLaw(a, y, q.name + " [" + group + "]", a_min, a_max);
+          const std::string what = q.name + " [" + group + "]";
+          const PowerLawFit f = se.empty() ? fitPowerLaw(a, y, what, a_min, a_max)
+                                           : fitPowerLawWeighted(a, y, se, what, a_min, a_max);
           fitted[{q.name, group}] = f;
           fits << q.name << group << f.n << f.a_min << f.a_max << f.beta << f.beta_se << f.beta_lo << f.beta_hi
-               << f.lambda << f.lambda_se << f.lambda_lo << f.lambda_hi;
+               << f.lambda << f.lambda_se << f.lambda_lo << f.lambda_hi << errors;
           fits.endRow();
           std::printf("  %-14s %-14s n=%3d  beta = %+.3f +- %.3f [%+.3f, %+.3f]  lambda = %.3f [%.3f, %.3f]\n",
                       q.name.c_str(), group.c_str(), f.n, f.beta, f.beta_se, f.beta_lo, f.beta_hi, f.lambda,

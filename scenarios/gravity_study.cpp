@@ -48,6 +48,9 @@ int main(int argc, char** argv) {
     const auto aspect = study.numbers("aspect_ratios", quick ? kQuickAspectRatios : kThesisAspectRatios, gc::Range::closed(0.01, 1000));
     const auto friction = study.numbers("friction", quick ? kQuickFriction : kThesisFriction, gc::Range::nonNegative());
     const auto gravity = study.numbers("gravity_g0", quick ? kQuickGravity : kThesisGravity, {0, 1000, true, false});
+    // Packings per column (seeds seed ... seed + packings - 1): the scatter between packings is the
+    // error bar of each column's mean (scaling fits through the means).
+    const int packings = static_cast<int>(study.integer("packings", 1, 1, 1000));
     study.rejectUnknownKeys();
     r.rejectUnknownKeys();
     if (base.column.half_width_m > 0)
@@ -57,10 +60,10 @@ int main(int argc, char** argv) {
     gc::refuseDuplicates(aspect, study.name("aspect_ratios"));
     gc::refuseDuplicates(friction, study.name("friction"));
     gc::refuseDuplicates(gravity, study.name("gravity_g0"));
-    const gc::StudyPlan plan = gc::gravityStudyPlan(base, aspect, friction, gravity, out_dir);
+    const gc::StudyPlan plan = gc::gravityStudyPlan(base, aspect, friction, gravity, out_dir, packings);
     if (!cmd.plan && cmd.task < 0 && !cmd.collect)
-      std::printf("%zu columns x %zu mu x %zu g = %zu runs, %d at a time\n", aspect.size(), friction.size(),
-                  gravity.size(), plan.runs.size(), threads);
+      std::printf("%zu columns x %d packings x %zu mu x %zu g = %zu runs, %d at a time\n", aspect.size(), packings,
+                  friction.size(), gravity.size(), plan.runs.size(), threads);
     return cmd.run(plan);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -55,6 +55,8 @@ int main(int argc, char** argv) {
         start = comma + 1;
       }
     }
+    // Packings per column (seeds seed ... seed + packings - 1), averaged by scaling.
+    const int packings = static_cast<int>(study.integer("packings", 1, 1, 1000));
     study.rejectUnknownKeys();
     r.rejectUnknownKeys();
 
@@ -70,10 +72,10 @@ int main(int argc, char** argv) {
       for (std::size_t k = 0; k + 1 < kinds.size(); ++k)
         if (kinds[k] == kinds.back()) throw gc::SceneError(study.name("shapes") + " lists " + s + " twice");
     }
-    const gc::StudyPlan plan = gc::shapeStudyPlan(base, kinds, aspect, out_dir);
+    const gc::StudyPlan plan = gc::shapeStudyPlan(base, kinds, aspect, out_dir, packings);
     if (!cmd.plan && cmd.task < 0 && !cmd.collect)
-      std::printf("%zu grain types x %zu aspect ratios = %zu runs, %d at a time\n", shapes.size(), aspect.size(),
-                  plan.runs.size(), threads);
+      std::printf("%zu grain types x %zu aspect ratios x %d packings = %zu runs, %d at a time\n", shapes.size(),
+                  aspect.size(), packings, plan.runs.size(), threads);
     return cmd.run(plan);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -19,6 +19,19 @@ inline constexpr const char* kRunsFolder = "runs";
 inline constexpr const char* kPackingsFolder = "packings";
 inline constexpr const char* kRunColumn = "run";  // first column of a study's summary.csv
 
+// A study with [study] packings = K > 1 prepares K packings of each column (seeds seed ... seed+K-1)
+// named <column>_p1 ... <column>_pK, and its runs <column>_pP_<rest>. The column a run belongs to
+// is its name without the packing token: analysis/ averages the packings of one column there.
+inline std::string packingToken(int packing) { return "_p" + std::to_string(packing); }
+inline std::string columnOfRun(const std::string& run) {
+  for (std::size_t at = run.find("_p"); at != std::string::npos; at = run.find("_p", at + 1)) {
+    std::size_t end = at + 2;
+    while (end < run.size() && run[end] >= '0' && run[end] <= '9') ++end;
+    if (end > at + 2 && (end == run.size() || run[end] == '_')) return run.substr(0, at) + run.substr(end);
+  }
+  return run;
+}
+
 /// summary.csv of a collapse, in order (a contract: users' scripts select them by name).
 inline const std::vector<std::string>& summaryColumns() {
   static const std::vector<std::string> c = {

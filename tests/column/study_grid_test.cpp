@@ -3,6 +3,7 @@
 
 #include "experiments/column/preparation.hpp"
 #include "experiments/study/study_grid.hpp"
+#include "output/output_schema.hpp"
 #include "scene/table_reader.hpp"
 #include "support/test_column.hpp"
 
@@ -33,6 +34,38 @@ TEST(StudyGrid, NkAndCapsulesOfOneTargetShareTheirBoxAndStandAlike) {
   const double a_n3 = prepareColumn(plan.columns[0].scene).aspectRatio();
   const double a_capsule = prepareColumn(plan.columns[1].scene).aspectRatio();
   EXPECT_NEAR(a_capsule / a_n3, 1.0, 0.25) << "N3 a = " << a_n3 << ", capsule3 a = " << a_capsule;
+}
+
+// [study] packings = K: K packings of each column from consecutive seeds, named so that analysis/
+// finds the column of each run again (output_schema.hpp columnOfRun); one packing keeps the names.
+TEST(StudyGrid, SeveralPackingsPerColumnHaveTheirOwnSeedsAndNamesTheColumnsMeanFindsAgain) {
+  ColumnScene base = test::smallColumnScene(100, 2);
+  base.engine.seed = 7;
+  const StudyPlan one = gravityStudyPlan(base, {2, 4}, {0.5}, {1}, "out");
+  ASSERT_EQ(one.columns.size(), 2u);
+  EXPECT_EQ(one.columns[0].name, "a2");
+  EXPECT_EQ(one.runs[0].name, "a2_mu0.5_g1");
+  const StudyPlan three = gravityStudyPlan(base, {2, 4}, {0.5, 0.9}, {1}, "out", 3);
+  ASSERT_EQ(three.columns.size(), 6u);
+  ASSERT_EQ(three.runs.size(), 12u);
+  for (int p = 0; p < 3; ++p) {
+    EXPECT_EQ(three.columns[p].name, "a2_p" + std::to_string(p + 1));
+    EXPECT_EQ(three.columns[p].scene.engine.seed, 7u + p);
+    EXPECT_EQ(three.columns[p].scene.column.aspect_ratio, 2);
+  }
+  EXPECT_EQ(three.runs[0].name, "a2_p1_mu0.5_g1");
+  EXPECT_EQ(three.runs[0].scene.engine.seed, 7u);
+  EXPECT_EQ(three.runs[3].name, "a2_p2_mu0.9_g1");
+  EXPECT_EQ(three.runs[3].packing_path, three.columns[1].packing_path);
+  for (const StudyRun& r : three.runs)
+    EXPECT_EQ(schema::columnOfRun(r.name), r.name.substr(0, 2) + r.name.substr(5)) << r.name;
+  EXPECT_EQ(schema::columnOfRun("a2_mu0.5_g1"), "a2_mu0.5_g1");
+  EXPECT_EQ(schema::columnOfRun("N3_a1.5_p12"), "N3_a1.5");
+  EXPECT_EQ(schema::columnOfRun("a2_px_p3_g1"), "a2_px_g1") << "only _p followed by digits is a packing";
+  const StudyPlan shapes = shapeStudyPlan(base, {GrainKind::glued(3)}, {2.0}, "out", 2);
+  ASSERT_EQ(shapes.runs.size(), 2u);
+  EXPECT_EQ(shapes.runs[1].name, "N3_a2_p2");
+  EXPECT_EQ(shapes.columns[1].scene.engine.seed, 8u);
 }
 
 }  // namespace

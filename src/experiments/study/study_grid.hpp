@@ -22,15 +22,16 @@ std::string gridLabel(const std::string& prefix, double v);
 void refuseDuplicates(const std::vector<double>& values, const std::string& key);
 
 /// Each column prepared once at the scene's physics, collapsed at every mu (grain and walls, as
-/// in the thesis) and g/g0, from the same packing.
+/// in the thesis) and g/g0, from the same packing. With packings > 1, each column is prepared that
+/// many times from the seeds seed, seed + 1, ... (names: output_schema.hpp, packingToken).
 StudyPlan gravityStudyPlan(const ColumnScene& base, const std::vector<double>& aspect_ratios,
                            const std::vector<double>& friction, const std::vector<double>& gravity_g0,
-                           const std::string& out_dir);
+                           const std::string& out_dir, int packings = 1);
 
 /// One column and one collapse per grain kind and aspect ratio. N_k grains and capsules of one
 /// elongation are poured into the same box: the same N and the x0 that N_k grains need for the
 /// target a (GrainKind::gluedOfSameLength), so that they compare directly.
 StudyPlan shapeStudyPlan(const ColumnScene& base, const std::vector<GrainKind>& kinds,
-                         const std::vector<double>& aspect_ratios, const std::string& out_dir);
+                         const std::vector<double>& aspect_ratios, const std::string& out_dir, int packings = 1);
 
 }  // namespace gc
