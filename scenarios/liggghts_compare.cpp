@@ -201,6 +201,12 @@ int main(int argc, char** argv) {
       std::printf("%-10s %10.4f %8.4f %10.3f %8d %14.2f %14.3f\n", r->code.c_str(), r->summary.h_inf_over_h0,
                   r->summary.x_star, r->summary.t_rest_s, r->summary.at_rest ? 1 : 0,
                   gc::heightSettledTime_s(r->samples, settle_tol) / t_unit, r->summary.us_per_grain_step);
+    const double t_common = std::min(a.samples.back().t_s, b.samples.back().t_s);
+    for (const gc::CodeRun* r : {&a, &b}) {
+      const gc::CollapseSample& at = gc::sampleAt(r->samples, t_common);
+      std::printf("%-10s at t = %.3f s: h/h0 = %.4f, x* = %.4f\n", r->code.c_str(), t_common, at.h_m / h0,
+                  (at.x_front_m - x0) / x0);
+    }
     std::printf("largest gap: |dh*| = %.4f at tau = %.2f, |dx*| = %.4f at tau = %.2f\n", gap.h_star, gap.tau_h,
                 gap.x_star, gap.tau_x);
     std::printf("files: %s/comparison_summary.csv, comparison_timeseries.csv, comparison.png\n", out_dir.c_str());

@@ -327,6 +327,11 @@ TEST(CodeComparison, HeightSettlesWhereItLastEntersTheToleranceAndGapsInterpolat
   EXPECT_NEAR(gap.h_star, 0.02, 1e-12);
   EXPECT_NEAR(gap.x_star, 0.05, 1e-12);
   EXPECT_EQ(gap.tau_h, 0.5);
+  // The state at a common time: the last sample at or before it.
+  EXPECT_EQ(sampleAt(a, 2.5).h_m, 3.0);
+  EXPECT_EQ(sampleAt(a, 3.0).h_m, 3.01);
+  EXPECT_EQ(sampleAt(a, -1).h_m, 5.0);
+  EXPECT_EQ(sampleAt(a, 99).h_m, 3.0);
 }
 
 }  // namespace

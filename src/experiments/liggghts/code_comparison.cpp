@@ -41,6 +41,12 @@ double heightSettledTime_s(const std::vector<CollapseSample>& samples, double to
   return t;
 }
 
+const CollapseSample& sampleAt(const std::vector<CollapseSample>& samples, double t_s) {
+  std::size_t k = 0;
+  while (k + 1 < samples.size() && samples[k + 1].t_s <= t_s) ++k;
+  return samples[k];
+}
+
 void writeComparisonTimeSeries(const std::string& path, const CodeRun& a, const CodeRun& b, double h0_m, double x0_m) {
   std::vector<std::string> columns = {"code"};
   for (const std::string& c : schema::timeSeriesColumns()) columns.push_back(c);
@@ -58,13 +64,17 @@ void writeComparisonSummary(const std::string& path, const CodeRun& a, const Cod
                             double settle_tolerance_m, double t_unit_s) {
   std::vector<std::string> columns = {"code"};
   for (const std::string& c : schema::summaryColumns()) columns.push_back(c);
-  columns.push_back("tau_h_settled");
+  for (const char* c : {"tau_h_settled", "t_common_s", "h_inf_over_h0_common", "x_star_common"}) columns.push_back(c);
+  const double t_common = std::min(a.samples.back().t_s, b.samples.back().t_s);
   for (const char* c : {"max_abs_dh_star", "tau_max_dh", "max_abs_dx_star", "tau_max_dx"}) columns.push_back(c);
   CsvWriter w(path, columns);
   for (const CodeRun* run : {&a, &b}) {
     w << run->code;
     writeSummaryColumns(w, run->summary);
     w << heightSettledTime_s(run->samples, settle_tolerance_m) / t_unit_s;
+    const CollapseSample& at = sampleAt(run->samples, t_common);
+    const double h0 = run->summary.h0_m, x0 = run->summary.x0_m;
+    w << t_common << at.h_m / h0 << (at.x_front_m - x0) / x0;
     w << gap.h_star << gap.tau_h << gap.x_star << gap.tau_x;
     w.endRow();
   }

@@ -29,11 +29,16 @@ CurveGap largestCurveGap(const CodeRun& a, const CodeRun& b, double h0_m, double
 /// both codes' runs give, where the rest test may not see a LIGGGHTS deposit at rest: issue 18).
 double heightSettledTime_s(const std::vector<CollapseSample>& samples, double tolerance_m);
 
+/// The last sample at or before t_s (the first sample when none is).
+const CollapseSample& sampleAt(const std::vector<CollapseSample>& samples, double t_s);
+
 /// comparison_timeseries.csv: "code" then the columns of timeseries.csv, every sample of both runs.
 void writeComparisonTimeSeries(const std::string& path, const CodeRun& a, const CodeRun& b, double h0_m, double x0_m);
 
 /// comparison_summary.csv: "code", the columns of summary.csv, tau_h_settled (with the tolerance
-/// given, in tau = t / t_unit), then max_abs_dh_star, tau_max_dh, max_abs_dx_star, tau_max_dx (the same on both rows).
+/// given, in tau = t / t_unit), t_common_s (the earlier of the two runs' last samples) and each
+/// code's h_inf_over_h0_common and x_star_common there (the deposits erode as trains leave them, so
+/// runs that end at different times are also compared at one time), then max_abs_dh_star, tau_max_dh, max_abs_dx_star, tau_max_dx (the same on both rows).
 void writeComparisonSummary(const std::string& path, const CodeRun& a, const CodeRun& b, const CurveGap& gap,
                             double settle_tolerance_m, double t_unit_s);
 
