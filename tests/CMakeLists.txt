@@ -13,7 +13,8 @@ file(GLOB GC_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/elongated/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/hard_cases/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/hostile/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/liggghts/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/liggghts/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/polygons/*.cpp)
 add_executable(gc_tests ${GC_TEST_SOURCES})
 target_include_directories(gc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gc_tests PRIVATE gc_experiments gc_analysis GTest::gtest_main)

@@ -10,8 +10,9 @@ namespace gc {
 
 namespace {
 
-const char* kForms = "a grain kind is \"circle\", N<k> (k = 1 ... 64, N1 being the circle) or capsule<e> "
-                     "(e a number in [1, 64], e.g. capsule5 or capsule2.5)";
+const char* kForms = "a grain kind is \"circle\", N<k> (k = 1 ... 64, N1 being the circle), capsule<e> "
+                     "(e a number in [1, 64], e.g. capsule5 or capsule2.5), polygon<k> (k = 3 ... 8) or "
+                     "rectangle<e> (e a number in (1, 64])";
 
 // The shortest text that reads back to the same double (std::to_chars without a precision).
 std::string shortest(double v) {
@@ -45,6 +46,41 @@ GrainKind GrainKind::capsule(double e) {
   return g;
 }
 
+GrainKind GrainKind::polygon(int sides) {
+  if (sides < 3 || sides > 8) throw std::invalid_argument("polygon" + std::to_string(sides) + ": " + kForms);
+  GrainKind g;
+  g.family_ = GrainFamily::Polygon;
+  g.sides_ = sides;
+  // The circumscribed circle of the polygon of the circle's area (shapes.cpp).
+  g.length_ = std::sqrt(2 * kPi / (sides * std::sin(2 * kPi / sides)));
+  return g;
+}
+
+GrainKind GrainKind::rectangle(double e) {
+  if (!(e > 1 && e <= kMaxElongation)) throw std::invalid_argument("rectangle" + shortest(e) + ": " + kForms);
+  GrainKind g;
+  g.family_ = GrainFamily::Rectangle;
+  g.length_ = e;
+  return g;
+}
+
+namespace {
+
+// A number as name() writes it: digits and at most one decimal point, nothing else (no sign,
+// exponent, space or slash).
+bool readNumber(const std::string& number, double* v) {
+  int points = 0;
+  for (char c : number) {
+    if (c == '.') ++points;
+    else if (c < '0' || c > '9') return false;
+  }
+  if (number.empty() || points > 1 || number.front() == '.' || number.back() == '.') return false;
+  const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), *v);
+  return ec == std::errc() && end == number.data() + number.size();
+}
+
+}  // namespace
+
 GrainKind GrainKind::parse(const std::string& name) {
   if (name == "circle") return circle();
   auto digits = [](const std::string& s) {
@@ -57,21 +93,24 @@ GrainKind GrainKind::parse(const std::string& name) {
     if (name.size() > 4) refuse(name);
     return glued(std::stoi(name.substr(1)));
   }
-  const std::string prefix = "capsule";
-  if (name.compare(0, prefix.size(), prefix) == 0 && name.size() > prefix.size()) {
-    const std::string number = name.substr(prefix.size());
-    // Digits and at most one decimal point, nothing else (no sign, exponent, space or slash).
-    int points = 0;
-    for (char c : number) {
-      if (c == '.') ++points;
-      else if (c < '0' || c > '9') refuse(name);
-    }
-    if (points > 1 || number.front() == '.' || number.back() == '.') refuse(name);
-    double e = 0;
-    const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), e);
-    if (ec != std::errc() || end != number.data() + number.size()) refuse(name);
-    if (!(e >= 1 && e <= kMaxElongation)) refuse(name);
-    return capsule(e);
+  auto numberAfter = [&](const std::string& prefix, double* v) {
+    if (name.compare(0, prefix.size(), prefix) != 0 || name.size() <= prefix.size()) return false;
+    if (!readNumber(name.substr(prefix.size()), v)) refuse(name);
+    return true;
+  };
+  double v = 0;
+  if (numberAfter("capsule", &v)) {
+    if (!(v >= 1 && v <= kMaxElongation)) refuse(name);
+    return capsule(v);
+  }
+  if (numberAfter("rectangle", &v)) {
+    if (!(v > 1 && v <= kMaxElongation)) refuse(name);
+    return rectangle(v);
+  }
+  if (name.compare(0, 7, "polygon") == 0 && name.size() == 8 && digits(name.substr(7))) {
+    const int k = name[7] - '0';
+    if (k < 3 || k > 8) refuse(name);
+    return polygon(k);
   }
   refuse(name);
 }
@@ -80,17 +119,23 @@ std::string GrainKind::name() const {
   switch (family_) {
     case GrainFamily::Glued: return "N" + std::to_string(spheres_);
     case GrainFamily::Capsule: return "capsule" + shortest(length_);
+    case GrainFamily::Polygon: return "polygon" + std::to_string(sides_);
+    case GrainFamily::Rectangle: return "rectangle" + shortest(length_);
     case GrainFamily::Circle: break;
   }
   return "circle";
 }
 
 GrainKind GrainKind::gluedOfSameLength() const {
+  // A regular polygon is as long as its circumscribed circle, a little more than a circle of its area.
+  if (family_ == GrainFamily::Polygon) return circle();
   return glued(static_cast<int>(std::lround(length_)));
 }
 
 double GrainKind::planeArea_m2(double d) const {
-  if (family_ == GrainFamily::Capsule) return (kPi / 4 + length_ - 1) * d * d;  // two caps and the core
+  // Two caps and the core; a rectangle has the capsule's area by construction, a polygon the circle's.
+  if (family_ == GrainFamily::Capsule || family_ == GrainFamily::Rectangle) return (kPi / 4 + length_ - 1) * d * d;
+  if (family_ == GrainFamily::Polygon) return kPi / 4 * d * d;
   return spheres_ * kPi / 4 * d * d;
 }
 
@@ -98,6 +143,8 @@ GrainShape GrainKind::shape(double d) const {
   switch (family_) {
     case GrainFamily::Glued: return gluedGrain(spheres_, d);
     case GrainFamily::Capsule: return capsuleGrain(length_, d);
+    case GrainFamily::Polygon: return regularPolygonGrain(sides_, d);
+    case GrainFamily::Rectangle: return rectangleGrain(length_, d);
     case GrainFamily::Circle: break;
   }
   return circleGrain(d);

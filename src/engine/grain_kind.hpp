@@ -1,6 +1,7 @@
 // The kind of a grain, one typed descriptor instead of strings threaded through the code: a
-// circle, N_k (k circles glued in a line on one rigid body, the PRE article's elongated grains) or
-// a capsule of elongation L/d. Everything else about a kind derives from it: its name in files
+// circle, N_k (k circles glued in a line on one rigid body, the PRE article's elongated grains), a
+// capsule of elongation L/d, a regular polygon of k sides or a rectangle of elongation L/d
+// (shapes.hpp: regularPolygonGrain, rectangleGrain). Everything else about a kind derives from it: its name in files
 // ("circle", "N3", "capsule5"), its length in diameters, its solid area and its shape.
 #pragma once
 
@@ -10,7 +11,7 @@
 
 namespace gc {
 
-enum class GrainFamily { Circle, Glued, Capsule };
+enum class GrainFamily { Circle, Glued, Capsule, Polygon, Rectangle };
 
 class GrainKind {
  public:
@@ -23,15 +24,25 @@ class GrainKind {
   static GrainKind glued(int spheres);
   /// A capsule of elongation L / d in [1, kMaxElongation]; 1 is the circle.
   static GrainKind capsule(double elongation);
+  /// A regular polygon of k = 3 ... 8 sides with the area of the circle of diameter d.
+  static GrainKind polygon(int sides);
+  /// A rectangle of length e d (e in (1, 64]) with the area of the capsule of elongation e.
+  static GrainKind rectangle(double elongation);
   /// "circle" or "N1" (a circle), "N<k>" (k = 2 ... 64), "capsule<e>" (e in [1, 64], a number as
-  /// name() writes it: "capsule5", "capsule2.5"). The whole text must match: "N3x", "N 3",
-  /// "capsule3junk" and "N1/../x" are refused with std::invalid_argument naming the forms.
+  /// name() writes it: "capsule5", "capsule2.5"), "polygon<k>" (k = 3 ... 8), "rectangle<e>"
+  /// (e in (1, 64]). The whole text must match: "N3x", "N 3", "capsule3junk" and "N1/../x" are
+  /// refused with std::invalid_argument naming the forms.
   static GrainKind parse(const std::string& name);
 
   GrainFamily family() const { return family_; }
   /// k of N_k, 1 for a circle or a capsule.
   int spheres() const { return spheres_; }
-  /// Length in diameters: 1 (circle), k (N_k), L / d (capsule).
+  /// A polygon or a rectangle: a polygon grain (the area law, polygon_contact.hpp).
+  bool isPolygon() const { return family_ == GrainFamily::Polygon || family_ == GrainFamily::Rectangle; }
+  /// Sides of a polygon (0 for the other kinds).
+  int sides() const { return sides_; }
+  /// Length in diameters: 1 (circle), k (N_k), L / d (capsule, rectangle), the circumscribed
+  /// circle's diameter over d (regular polygon).
   double lengthInDiameters() const { return length_; }
   /// The name in files and run names; parse(name()) gives the kind back.
   std::string name() const;
@@ -44,7 +55,7 @@ class GrainKind {
   GrainShape shape(double diameter_m) const;
 
   bool operator==(const GrainKind& o) const {
-    return family_ == o.family_ && spheres_ == o.spheres_ && length_ == o.length_;
+    return family_ == o.family_ && spheres_ == o.spheres_ && length_ == o.length_ && sides_ == o.sides_;
   }
   bool operator!=(const GrainKind& o) const { return !(*this == o); }
 
@@ -52,6 +63,7 @@ class GrainKind {
   GrainFamily family_ = GrainFamily::Circle;
   int spheres_ = 1;
   double length_ = 1;
+  int sides_ = 0;
 };
 
 }  // namespace gc

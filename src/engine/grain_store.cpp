@@ -21,7 +21,7 @@ int GrainStore::addGrain(const GrainShape& shape, const MassProperties& mass, do
   inv_mass_1_kg.push_back(1.0 / mass.mass_kg);
   inv_inertia_1_kg_m2.push_back(1.0 / mass.inertia_kg_m2);
   first_shape.push_back(static_cast<int>(shapeCount()));
-  shape_count.push_back(static_cast<int>(shape.circles.size() + shape.capsules.size()));
+  shape_count.push_back(static_cast<int>(shape.circles.size() + shape.capsules.size() + shape.polygons.size()));
   const double c = std::cos(angle), s = std::sin(angle);
   double reach = 0;
   auto addPart = [&](double lx, double ly, double radius, double half_length, double axis) {
@@ -37,6 +37,8 @@ int GrainStore::addGrain(const GrainShape& shape, const MassProperties& mass, do
     shape_y_m.push_back(y + s * lx + c * ly);
     shape_hx_m.push_back(half_length * std::cos(angle + axis));
     shape_hy_m.push_back(half_length * std::sin(angle + axis));
+    shape_poly_first.push_back(-1);
+    shape_poly_count.push_back(0);
     reach = std::max(reach, std::hypot(lx, ly) + half_length + radius);
     if (lx != 0 || ly != 0) has_offset_shapes = true;
     if (half_length > 0) has_capsules = true;
@@ -44,12 +46,28 @@ int GrainStore::addGrain(const GrainShape& shape, const MassProperties& mass, do
   for (const Circle& circle : shape.circles) addPart(circle.x_m, circle.y_m, circle.radius_m, 0.0, 0.0);
   for (const Capsule& cap : shape.capsules)
     addPart(cap.x_m, cap.y_m, cap.radius_m, cap.half_length_m, cap.axis_rad);
+  for (const ConvexPolygon& poly : shape.polygons) {
+    // Centred on its centroid, with its bounding circle as radius; the vertices kept in the body frame.
+    const Vec2 centre = polygonCentroid(poly);
+    double radius = 0;
+    for (int i = 0; i < poly.count; ++i) radius = std::max(radius, std::hypot(poly.v[i].x - centre.x, poly.v[i].y - centre.y));
+    addPart(centre.x, centre.y, radius, 0.0, 0.0);
+    shape_poly_first.back() = static_cast<int>(poly_lx_m.size());
+    shape_poly_count.back() = poly.count;
+    for (int i = 0; i < poly.count; ++i) {
+      poly_lx_m.push_back(poly.v[i].x);
+      poly_ly_m.push_back(poly.v[i].y);
+      poly_x_m.push_back(x + c * poly.v[i].x - s * poly.v[i].y);
+      poly_y_m.push_back(y + s * poly.v[i].x + c * poly.v[i].y);
+    }
+    has_polygons = true;
+  }
   reach_m.push_back(reach);
   return id;
 }
 
 void GrainStore::updateShapePositions() {
-  if (!has_offset_shapes && !has_capsules) {
+  if (!has_offset_shapes && !has_capsules && !has_polygons) {
     // One centred circle per body: shape i belongs to body i.
     shape_x_m = x_m;
     shape_y_m = y_m;
@@ -68,6 +86,17 @@ void GrainStore::updateShapePositions() {
         shape_hx_m[i] = c * hx - s * hy;
         shape_hy_m[i] = s * hx + c * hy;
       }
+    }
+  }
+  if (!has_polygons) return;
+  // Polygon vertices, in a pass of their own so that grains without polygons pay nothing for them.
+  for (std::size_t i = 0; i < shapeCount(); ++i) {
+    if (shape_poly_first[i] < 0) continue;
+    const int b = shape_body[i];
+    const double c = std::cos(angle_rad[b]), s = std::sin(angle_rad[b]);
+    for (int v = shape_poly_first[i]; v < shape_poly_first[i] + shape_poly_count[i]; ++v) {
+      poly_x_m[v] = x_m[b] + c * poly_lx_m[v] - s * poly_ly_m[v];
+      poly_y_m[v] = y_m[b] + s * poly_lx_m[v] + c * poly_ly_m[v];
     }
   }
 }

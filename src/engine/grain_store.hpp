@@ -1,8 +1,8 @@
 // The state of every grain, as flat arrays (structure of arrays) that the step walks in order.
 //
 // A grain is a rigid body (double precision: Box2D's float positions would freeze slow grains
-// high in a column, see shared/design/measurements.md) carrying one or more shapes: circles and
-// capsules (shapes.hpp).
+// high in a column, see shared/design/measurements.md) carrying one or more shapes: circles,
+// capsules and convex polygons (shapes.hpp).
 #pragma once
 
 #include <cstddef>
@@ -30,16 +30,32 @@ struct GrainStore {
   std::vector<double> shape_x_m, shape_y_m;
   std::vector<double> shape_hx_m, shape_hy_m;
 
+  // Polygons: shape s's vertices are poly_*[shape_poly_first[s] ...] (shape_poly_count[s] of them,
+  // counter-clockwise), in the body frame (poly_lx/ly) and in the world (poly_x/y, refreshed with
+  // the shape positions); shape_poly_first is -1 for circles and capsules. A polygon's
+  // shape_radius_m is its circumscribed radius about its centre (its bounding circle).
+  std::vector<int> shape_poly_first, shape_poly_count;
+  std::vector<double> poly_lx_m, poly_ly_m, poly_x_m, poly_y_m;
+
   /// True when some grain has a shape off its centre of mass (normal forces then make torques).
   bool has_offset_shapes = false;
   /// True when some shape is a capsule (the general contact kernel is then used).
   bool has_capsules = false;
+  /// True when some shape is a polygon (the area law, polygon_contact.hpp).
+  bool has_polygons = false;
 
   /// Normal forces make torques (rotation must be integrated whatever the contact law): some
   /// shape is off its body's centre or is not a circle.
-  bool normalForcesMakeTorque() const { return has_offset_shapes || has_capsules; }
+  bool normalForcesMakeTorque() const { return has_offset_shapes || has_capsules || has_polygons; }
 
   bool isCapsule(std::size_t shape) const { return shape_half_length_m[shape] > 0; }
+  bool isPolygon(std::size_t shape) const { return shape_poly_first[shape] >= 0; }
+  /// Shape s (a polygon) in the world.
+  ConvexPolygon worldPolygon(std::size_t s) const {
+    ConvexPolygon p;
+    for (int i = shape_poly_first[s]; i < shape_poly_first[s] + shape_poly_count[s]; ++i) p.add({poly_x_m[i], poly_y_m[i]});
+    return p;
+  }
 
   /// The points a plane touches a shape at: a circle's centre, or a capsule's two core ends
   /// (e = 0, 1). Wall contact slots are numbered wallSlot(s, e).

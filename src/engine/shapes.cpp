@@ -1,5 +1,7 @@
 #include "engine/shapes.hpp"
 
+#include <cmath>
+
 #include "engine/units.hpp"
 
 namespace gc {
@@ -22,6 +24,22 @@ GrainShape gluedGrain(int k, double diameter_m) {
 GrainShape capsuleGrain(double elongation, double diameter_m) {
   GrainShape s;
   s.capsules.push_back({0.0, 0.0, 0.0, 0.5 * (elongation - 1) * diameter_m, 0.5 * diameter_m});
+  return s;
+}
+
+GrainShape regularPolygonGrain(int sides, double diameter_m) {
+  // Area (k/2) R^2 sin(2 pi / k) = pi d^2 / 4.
+  const double R = 0.5 * diameter_m * std::sqrt(2 * kPi / (sides * std::sin(2 * kPi / sides)));
+  GrainShape s;
+  s.polygons.push_back(regularPolygon(sides, R));
+  return s;
+}
+
+GrainShape rectangleGrain(double elongation, double diameter_m) {
+  const double length = elongation * diameter_m;
+  const double area = (kPi / 4 + elongation - 1) * diameter_m * diameter_m;  // the capsule's
+  GrainShape s;
+  s.polygons.push_back(rectangle(length, area / length));
   return s;
 }
 
@@ -67,12 +85,20 @@ MassProperties massProperties(const GrainShape& shape, double density_kg_m3, Mas
     p.mass_kg += m;
     p.inertia_kg_m2 += i + m * (c.x_m * c.x_m + c.y_m * c.y_m);
   }
+  for (const ConvexPolygon& poly : shape.polygons) {
+    const double area = polygonArea_m2(poly);
+    const double dA = 2 * std::sqrt(area / kPi);
+    const double t = model == MassModel::Sphere ? 2.0 * dA / 3.0 : dA;
+    p.mass_kg += density_kg_m3 * t * area;
+    p.inertia_kg_m2 += density_kg_m3 * t * polygonPolarMoment_m4(poly);
+  }
   return p;
 }
 
 double planeArea_m2(const GrainShape& shape) {
   double a = 0;
   for (const Circle& c : shape.circles) a += kPi * c.radius_m * c.radius_m;
+  for (const ConvexPolygon& poly : shape.polygons) a += polygonArea_m2(poly);
   for (const Capsule& c : shape.capsules)
     a += kPi * c.radius_m * c.radius_m + 4 * c.half_length_m * c.radius_m;
   return a;

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/geometry/convex_polygon.hpp"
+
 namespace gc {
 
 /// How a circle of diameter d carries mass.
@@ -33,10 +35,12 @@ struct Capsule {
   double radius_m = 0;
 };
 
-/// A rigid grain: circles and capsules on one body. Parts of one grain never interact.
+/// A rigid grain: circles, capsules and convex polygons (vertices in the body frame, counter-
+/// clockwise, 3-8 of them) on one body. Parts of one grain never interact.
 struct GrainShape {
   std::vector<Circle> circles;
   std::vector<Capsule> capsules;
+  std::vector<ConvexPolygon> polygons;
 };
 
 GrainShape circleGrain(double diameter_m);
@@ -51,12 +55,23 @@ struct MassProperties {
 /// A capsule of width d and elongation L / d >= 1, along the body x axis (elongation 1 is a circle).
 GrainShape capsuleGrain(double elongation, double diameter_m);
 
+/// A regular polygon of k sides (3 ... 8) with the area of the circle of diameter d, a vertex on the
+/// body x axis; and a rectangle of length L = e d with the area of the capsule of the same
+/// elongation (width (pi/4 + e - 1) d / e, a little less than d): the polygon grains of issue 13,
+/// sized to compare with circles and capsules.
+GrainShape regularPolygonGrain(int sides, double diameter_m);
+GrainShape rectangleGrain(double elongation, double diameter_m);
+
 /// Mass and moment of inertia of a grain of density rho: the sum over its parts with the
 /// parallel-axis term m_i |r_i|^2 (parts are assumed not to overlap). A circle is a sphere (or a
 /// disk of thickness d); a capsule a spherocylinder (or a stadium of thickness d):
 ///   sphere model: cylinder m_c (r^2/4 + Lc^2/12) plus two hemispheres m_h (83/320 r^2 + (Lc/2 + 3r/8)^2),
 ///   disk model: rectangle m_r (Lc^2 + 4 r^2)/12 plus two half disks m_s (r^2/2 - (4r/3pi)^2 + (Lc/2 + 4r/3pi)^2),
-/// with Lc the core length; both reduce to the circle's values for Lc = 0.
+/// with Lc the core length; both reduce to the circle's values for Lc = 0. A polygon is a prism of
+/// thickness t: t = 2 d_A / 3 in the sphere model (d_A the diameter of the circle of the same
+/// area, so that a polygon has the mass of the sphere of the same area), t = d_A in the disk
+/// model; I = rho t J, J the polar second moment of its area about the body origin. (Computed in
+/// double precision; Box2D's b2PolygonShape::ComputeMass gives the same in float: shapes_test.)
 MassProperties massProperties(const GrainShape& shape, double density_kg_m3, MassModel model);
 
 /// Solid area of the grain in the plane (sum of pi r^2), the c0 A of the inertial number.

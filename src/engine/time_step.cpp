@@ -54,6 +54,13 @@ TimeStep chooseTimeStep(const TimeStepRequest& r) {
   const double tc_wall = contactTime_s(r.contact, combine(r.grain, r.wall), m, radius, v);
   TimeStep t;
   t.contact_time_s = std::min(tc_grain, tc_wall);
+  if (r.polygons) {
+    // The area law's stiffest contact (a face pressed flat, polygon_contact.hpp) is the Hooke
+    // spring of the pair, whatever the scene's normal slot: its half period.
+    const double tp_grain = NormalHooke::contactTime_s(combine(r.grain, r.grain), r.contact, 0.5 * m, 0.5 * radius, v);
+    const double tp_wall = NormalHooke::contactTime_s(combine(r.grain, r.wall), r.contact, m, radius, v);
+    t.contact_time_s = std::min({t.contact_time_s, tp_grain, tp_wall});
+  }
   t.rayleigh_time_s =
       rayleighTime_s(radius, r.grain.density_kg_m3, r.grain.youngs_modulus_Pa, r.grain.poisson_ratio);
   t.bound_s = t.contact_time_s / kMinStepsPerContact;

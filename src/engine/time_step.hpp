@@ -30,6 +30,7 @@ struct TimeStepRequest {
   double steps_per_contact = 20;
   double dt_s = 0;              // requested step; 0 = derive it
   bool force_dt = false;        // accept a requested dt beyond the bound
+  bool polygons = false;        // polygon grains: their area law's contact time counts too
 };
 
 struct TimeStep {

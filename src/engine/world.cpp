@@ -7,6 +7,7 @@
 #include "engine/contact/contact_assembler.hpp"
 #include "engine/contact/contact_law.hpp"
 #include "engine/contact/narrow_phase.hpp"
+#include "engine/contact/polygon_contact.hpp"
 #include "engine/integrator.hpp"
 
 namespace gc {
@@ -38,10 +39,51 @@ template <class Law, bool kRotation, class Out>
 // pairs can be computed on several threads at once. A free function, not a lambda of the kernel:
 // a lambda shared with an OpenMP loop makes the serial loop keep its captures in memory (4% more
 // instructions per circle step, measured with callgrind).
+// A pair with a polygon: the area law, kept out of line as the capsule pairs.
+template <class Law, bool kRotation, class Out>
+[[gnu::noinline]] ContactForce polygonPairForce(const ContactAssembler<Law, kRotation>& assemble,
+                                                const typename Law::Params& gp, const NormalHooke::Params& area,
+                                                const GrainStore& g, int sa, int sb, double* history, double* overlap,
+                                                const Out& out) {
+  const PolygonContactResult r = polygonContact<typename Law::Tangential, typename Law::Rolling, kRotation>(
+      g, area, gp.friction, gp.rolling_friction, assemble.dt_s(), sa, sb, nullptr, history, out);
+  *overlap = r.depth_m;
+  return {r.fn_N, r.ft_N};
+}
+
+// A polygon against a wall: the area law against the half-plane behind it, one slot per polygon.
+// A polygon whose bounding circle does not reach the wall cannot touch it. Out of line, so that
+// the wall loop of other shapes stays small.
+template <class Law, bool kRotation>
+[[gnu::noinline]] void polygonWallContact(GrainStore& g, const NormalHooke::Params& area, const typename Law::Params& wp,
+                                          double dt_s, std::size_t s, const Wall& wall, double* history,
+                                          double* overlap_out, double* fn_out, double* ft_out) {
+  constexpr int H = Law::kHistory;
+  const std::size_t slot = g.wallSlot(s, 0);
+  PolygonContactResult r;
+  if (planeOverlap(wall, g.shape_x_m[s], g.shape_y_m[s], g.shape_radius_m[s]) > 0) {
+    const int body = g.shape_body[s];
+    r = polygonContact<typename Law::Tangential, typename Law::Rolling, kRotation>(
+        g, area, wp.friction, wp.rolling_friction, dt_s, s, s, &wall, H ? history + slot * H : nullptr,
+        AddToBodies<kRotation, true>{g, body, -1});
+  }
+  if (r.depth_m <= 0) {
+    if (overlap_out[slot] != 0) {
+      overlap_out[slot] = 0;
+      for (int h = 0; h < H; ++h) history[slot * H + h] = 0;
+    }
+    return;
+  }
+  overlap_out[slot] = r.depth_m;
+  fn_out[slot] = r.fn_N;
+  ft_out[slot] = r.ft_N;
+}
+
 template <class Law, bool kRotation, class Out>
 [[gnu::always_inline]] inline bool pairContact(const ContactAssembler<Law, kRotation>& assemble,
-                                               const typename Law::Params& gp, const GrainStore& g, PairList& p,
-                                               const char* frozen, std::size_t k, int a, int b, const Out& out) {
+                                               const typename Law::Params& gp, const NormalHooke::Params& area,
+                                               const GrainStore& g, PairList& p, const char* frozen, std::size_t k,
+                                               int a, int b, const Out& out) {
   constexpr int H = Law::kHistory;
   const int sa = p.shape_a[k], sb = p.shape_b[k];
   // Two frozen grains: their contact keeps its last force and history.
@@ -56,8 +98,10 @@ template <class Law, bool kRotation, class Out>
       f = assemble.template apply<false>(gp, a, b, ra, rb, cp, history, out);
       overlap = cp.point[0].overlap_m;
     }
-  } else {
+  } else if (p.kind[k] == PairKind::WithCapsule) {
     f = capsulePairForce<Law, kRotation>(assemble, gp, g, sa, sb, history, &overlap, out);
+  } else {
+    f = polygonPairForce<Law, kRotation>(assemble, gp, area, g, sa, sb, history, &overlap, out);
   }
   if (overlap == 0) {
     // Not touching (fat AABBs still overlap): forget the history of this contact, once.
@@ -74,13 +118,14 @@ template <class Law, bool kRotation, class Out>
 // to the bodies in pair order. Out of line, so that the serial loop is compiled apart from it.
 template <class Law, bool kRotation>
 [[gnu::noinline]] void parallelPairContacts(const ContactAssembler<Law, kRotation>& assemble,
-                                            const typename Law::Params& gp, const GrainStore& g, PairList& p,
-                                            const char* frozen, int threads, BodyForces* forces, char* pushes) {
+                                            const typename Law::Params& gp, const NormalHooke::Params& area,
+                                            const GrainStore& g, PairList& p, const char* frozen, int threads,
+                                            BodyForces* forces, char* pushes) {
   const long long n_pairs = static_cast<long long>(p.size());
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (long long k = 0; k < n_pairs; ++k) {
     const int a = g.shape_body[p.shape_a[k]], b = g.shape_body[p.shape_b[k]];
-    pushes[k] = pairContact(assemble, gp, g, p, frozen, static_cast<std::size_t>(k), a, b, KeepInSlot{forces[k]});
+    pushes[k] = pairContact(assemble, gp, area, g, p, frozen, static_cast<std::size_t>(k), a, b, KeepInSlot{forces[k]});
   }
 }
 
@@ -90,6 +135,8 @@ World::World(const WorldSettings& settings)
     : settings_(settings),
       grain_pair_(combine(settings.grain, settings.grain)),
       wall_pair_(combine(settings.grain, settings.wall)),
+      area_grain_(NormalHooke::params(grain_pair_, settings.contact)),
+      area_wall_(NormalHooke::params(wall_pair_, settings.contact)),
       broadphase_(std::make_unique<Broadphase>(LengthScale{settings.length_unit_m})),
       freezer_(settings.freeze) {
   if (settings_.threads <= 0) settings_.threads = std::max(1u, std::thread::hardware_concurrency());
@@ -204,14 +251,14 @@ void World::forceKernel() {
   if (threads <= 1) {
     for (std::size_t k = 0; k < count; ++k) {
       const int a = g.shape_body[p.shape_a[k]], b = g.shape_body[p.shape_b[k]];
-      pairContact(assemble, gp, g, p, frozen, k, a, b, AddToBodies<kRotation>{g, a, b});
+      pairContact(assemble, gp, area_grain_, g, p, frozen, k, a, b, AddToBodies<kRotation>{g, a, b});
     }
   } else {
     // The pairs in parallel, each into its own slot; then their forces added to the bodies in
     // pair order, as the serial loop above adds them: the same sums for any number of threads.
     pair_forces_.resize(count);
     pair_pushes_.resize(count);
-    parallelPairContacts(assemble, gp, g, p, frozen, threads, pair_forces_.data(), pair_pushes_.data());
+    parallelPairContacts(assemble, gp, area_grain_, g, p, frozen, threads, pair_forces_.data(), pair_pushes_.data());
     for (std::size_t k = 0; k < count; ++k)
       if (pair_pushes_[k])
         AddToBodies<kRotation>{g, g.shape_body[p.shape_a[k]], g.shape_body[p.shape_b[k]]}.take(pair_forces_[k]);
@@ -245,7 +292,7 @@ void World::forceKernel() {
       fn_out[slot] = f.fn_N;
       ft_out[slot] = f.ft_N;
     };
-    if (!g.has_capsules) {
+    if (!g.has_capsules && !g.has_polygons) {
       for (std::size_t s = 0; s < shapes; ++s) {
         if (frozen && frozen[g.shape_body[s]]) continue;
         SingleContact cp;
@@ -255,6 +302,11 @@ void World::forceKernel() {
     }
     for (std::size_t s = 0; s < shapes; ++s) {
       if (frozen && frozen[g.shape_body[s]]) continue;
+      if (g.has_polygons && g.isPolygon(s)) {
+        polygonWallContact<Law, kRotation>(g, area_wall_, wp, settings_.dt_s, s, wall, history, overlap_out, fn_out,
+                                           ft_out);
+        continue;
+      }
       for (int e = 0; e < g.endCount(s); ++e) {
         SingleContact cp;
         touch(s, g.wallSlot(s, e), planeContact(wall, g, s, e, &cp), cp);
@@ -277,19 +329,27 @@ double World::elasticEnergyOf() const {
     if (pairs_.kind[k] == PairKind::CircleCircle) {
       SingleContact cp;
       if (circleCircle(g, sa, sb, &cp)) e += Assembler::template energy<false>(gp, g, a, b, ra, rb, cp);
-    } else {
+    } else if (pairs_.kind[k] == PairKind::WithCapsule) {
       e += Assembler::template energy<false>(gp, g, a, b, ra, rb, capsulePair(g, sa, sb));
+    } else {
+      e += polygonEnergy_J(g, area_grain_, sa, sb, nullptr);
     }
   }
   const typename Law::Params wp = Law::params(wall_pair_, settings_.contact);
   for (const Wall& w : walls_.walls) {
     if (!w.active) continue;
-    for (std::size_t s = 0; s < g.shapeCount(); ++s)
+    for (std::size_t s = 0; s < g.shapeCount(); ++s) {
+      if (g.isPolygon(s)) {
+        if (planeOverlap(w, g.shape_x_m[s], g.shape_y_m[s], g.shape_radius_m[s]) > 0)
+          e += polygonEnergy_J(g, area_wall_, s, s, &w);
+        continue;
+      }
       for (int end = 0; end < g.endCount(s); ++end) {
         SingleContact cp;
         if (planeContact(w, g, s, end, &cp))
           e += Assembler::template energy<true>(wp, g, g.shape_body[s], -1, g.shape_radius_m[s], 0.0, cp);
       }
+    }
   }
   return e;
 }

@@ -15,6 +15,7 @@
 #include "engine/contact/body_forces.hpp"
 #include "engine/contact/contact_model.hpp"
 #include "engine/freezing.hpp"
+#include "engine/contact/normal_hooke.hpp"
 #include "engine/grain_store.hpp"
 #include "engine/material.hpp"
 #include "engine/pair_list.hpp"
@@ -114,6 +115,8 @@ class World {
 
   WorldSettings settings_;
   PairMaterial grain_pair_, wall_pair_;
+  // The area law of polygon contacts takes its stiffness from the Hooke slot's (polygon_contact.hpp).
+  NormalHooke::Params area_grain_, area_wall_;
   GrainStore grains_;
   WallSet walls_;
   PairList pairs_;

@@ -145,8 +145,9 @@ double estimatedImpactSpeed(const EngineScene& s) {
   return 2 * vmax + std::sqrt(2 * s.world.gravity_m_s2 * drop);
 }
 
-TimeStep sceneTimeStep(const EngineScene& s, double smallest_diameter_m, double impact_speed) {
+TimeStep sceneTimeStep(const EngineScene& s, double smallest_diameter_m, double impact_speed, bool polygons) {
   TimeStepRequest q;
+  q.polygons = polygons;
   q.grain = s.world.grain;
   q.wall = s.world.wall;
   q.contact = s.world.contact;

@@ -58,8 +58,10 @@ ContactModel effectiveContactModel(const ContactModel& asked, const Material& gr
 /// of a fall from the highest grain to the lowest floor.
 double estimatedImpactSpeed(const EngineScene& s);
 
-/// The time step of a scene: from its requested dt, or from the contact time at `impact_speed`.
-TimeStep sceneTimeStep(const EngineScene& s, double smallest_diameter_m, double impact_speed_m_s);
+/// The time step of a scene: from its requested dt, or from the contact time at `impact_speed`
+/// (`polygons`: the scene has polygon grains, whose area law has a contact time of its own).
+TimeStep sceneTimeStep(const EngineScene& s, double smallest_diameter_m, double impact_speed_m_s,
+                       bool polygons = false);
 
 /// Grains that start overlapping another grain or a wall by more than this fraction of the smaller
 /// radius are refused unless [simulation] allow_initial_overlap = true: such a start releases its

@@ -30,6 +30,7 @@ class ContactAssembler {
 
  public:
   ContactAssembler(const GrainStore& g, double dt_s) : g_(g), dt_(dt_s) {}
+  double dt_s() const { return dt_; }
 
   /// Contact between body a (shape radius ra) and body b (rb); b < 0 is a wall. The forces on the
   /// bodies go to `out.take(BodyForces)` once (body_forces.hpp: added to the bodies at once, or

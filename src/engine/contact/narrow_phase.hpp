@@ -17,9 +17,11 @@ namespace gc {
 enum class PairKind : unsigned char {
   CircleCircle = 0,
   WithCapsule = 1,  // circle-capsule or capsule-capsule
+  WithPolygon = 2,  // a polygon and any shape: the area law (polygon_contact.hpp)
 };
 
 inline PairKind pairKind(const GrainStore& g, int sa, int sb) {
+  if (g.isPolygon(sa) || g.isPolygon(sb)) return PairKind::WithPolygon;
   return g.isCapsule(sa) || g.isCapsule(sb) ? PairKind::WithCapsule : PairKind::CircleCircle;
 }
 

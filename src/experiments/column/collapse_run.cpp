@@ -41,7 +41,7 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
   const double t_unit = std::sqrt(2 * h0 / g);  // tau = t / sqrt(2 h0 / g) (gravity article Eq. 5)
   double dmin = 1e300;
   for (const PackedGrain& p : packing.grains) dmin = std::min(dmin, p.diameter_m);
-  const TimeStep dt = sceneTimeStep(scene.engine, dmin, std::sqrt(2 * g * h0));
+  const TimeStep dt = sceneTimeStep(scene.engine, dmin, std::sqrt(2 * g * h0), scene.column.grain.isPolygon());
 
   World world = makeColumnWorld(scene, packing, dt.dt_s, g, /*walls_up=*/false);
   world.prepare();

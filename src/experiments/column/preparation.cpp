@@ -65,7 +65,7 @@ Packing settle(const ColumnScene& scene, const Packing& pour, PreparationReport*
   const double g_prepare = c.prepare_gravity_g0 * kG0_m_s2;
   const double pour_top = pour.height_m();
   const TimeStep dt = sceneTimeStep(scene.engine, c.diameter_m * (1 - c.polydispersity),
-                                    std::sqrt(2 * g_prepare * pour_top));
+                                    std::sqrt(2 * g_prepare * pour_top), c.grain.isPolygon());
   World world = makeColumnWorld(scene, pour, dt.dt_s, g_prepare, /*walls_up=*/true);
   GuardLimits limits = columnGuardLimits(pour, dt.bound_s);
 
