@@ -126,6 +126,12 @@ std::string GrainKind::name() const {
   return "circle";
 }
 
+double GrainKind::boundingInDiameters() const {
+  if (family_ != GrainFamily::Rectangle) return length_;
+  const double width = (kPi / 4 + length_ - 1) / length_;  // shapes.cpp: rectangleGrain
+  return std::hypot(length_, width);
+}
+
 GrainKind GrainKind::gluedOfSameLength() const {
   // A regular polygon is as long as its circumscribed circle, a little more than a circle of its area.
   if (family_ == GrainFamily::Polygon) return circle();

@@ -44,6 +44,9 @@ class GrainKind {
   /// Length in diameters: 1 (circle), k (N_k), L / d (capsule, rectangle), the circumscribed
   /// circle's diameter over d (regular polygon).
   double lengthInDiameters() const { return length_; }
+  /// The diameter of the grain's bounding circle over d: its length, but for a rectangle its
+  /// diagonal (what preparation needs to place grains at any orientation without overlap).
+  double boundingInDiameters() const;
   /// The name in files and run names; parse(name()) gives the kind back.
   std::string name() const;
   /// The N_k grain of the same length (a circle for length 1): the box of the PRE article's

@@ -26,7 +26,18 @@ Material readMaterial(TableReader t, const Material& base) {
 }  // namespace
 
 GrainKind readGrainKind(TableReader& t) {
-  const std::string shape = t.choice("shape", "circle", {"circle", "glued", "capsule"});
+  const std::string shape = t.choice("shape", "circle", {"circle", "glued", "capsule", "polygon", "rectangle"});
+  if (shape == "polygon") {
+    if (t.has("spheres") || t.has("elongation"))
+      throw SceneError(t.name(t.has("spheres") ? "spheres" : "elongation") + " does not apply to shape = \"polygon\" (sides does)");
+    return GrainKind::polygon(static_cast<int>(t.integer("sides", 4, 3, 8)));
+  }
+  if (shape == "rectangle") {
+    if (t.has("spheres") || t.has("sides"))
+      throw SceneError(t.name(t.has("spheres") ? "spheres" : "sides") + " does not apply to shape = \"rectangle\" (elongation does)");
+    return GrainKind::rectangle(t.number("elongation", 3.0, {1, GrainKind::kMaxElongation, true, false}));
+  }
+  if (t.has("sides")) throw SceneError(t.name("sides") + " needs shape = \"polygon\"");
   if (shape == "glued") {
     return GrainKind::glued(static_cast<int>(t.integer("spheres", 3, 2, GrainKind::kMaxSpheres)));
   }

@@ -14,7 +14,8 @@ CollapseMeter::CollapseMeter(const ColumnScene& scene, const Packing& packing, c
     : t_unit_(t_unit) {
   const GrainStore& g = initial.grains();
   for (std::size_t s = 0; s < g.shapeCount(); ++s)
-    solid_area_ += kPi * g.shape_radius_m[s] * g.shape_radius_m[s] + 4 * g.shape_half_length_m[s] * g.shape_radius_m[s];
+    solid_area_ += g.isPolygon(s) ? polygonArea_m2(g.worldPolygon(s))
+                                  : kPi * g.shape_radius_m[s] * g.shape_radius_m[s] + 4 * g.shape_half_length_m[s] * g.shape_radius_m[s];
   // The initial total energy: the column starts at rest, with the elastic energy of its contacts.
   e0_ = initial.potentialEnergy_J() + initial.elasticEnergy_J();
   d_ = scene.column.diameter_m;

@@ -13,10 +13,15 @@ double topNearAxis(const World& w, double axis_m, double half_band_m) {
   const GrainStore& g = w.grains();
   double top = 0;
   // Every end of every shape (a circle's centre, a capsule's core ends): the top of a capsule is
-  // at one of its ends.
-  for (std::size_t s = 0; s < g.shapeCount(); ++s)
+  // at one of its ends. A polygon near the axis by its centre counts with its highest vertex.
+  for (std::size_t s = 0; s < g.shapeCount(); ++s) {
+    if (g.isPolygon(s)) {
+      if (std::fabs(g.shape_x_m[s] - axis_m) < half_band_m) top = std::max(top, g.shapeTop_m(s));
+      continue;
+    }
     for (int e = 0; e < g.endCount(s); ++e)
       if (std::fabs(g.endX(s, e) - axis_m) < half_band_m) top = std::max(top, g.endY(s, e) + g.shape_radius_m[s]);
+  }
   return top;
 }
 
@@ -83,9 +88,10 @@ Extent extentOf(const World& w, const std::vector<int>& bodies) {
   Extent f{1e300, -1e300};
   for (int b : bodies)
     for (int s = g.first_shape[b]; s < g.first_shape[b] + g.shape_count[b]; ++s) {
-      const double reach = std::fabs(g.shape_hx_m[s]) + g.shape_radius_m[s];
-      f.left_m = std::min(f.left_m, g.shape_x_m[s] - reach);
-      f.right_m = std::max(f.right_m, g.shape_x_m[s] + reach);
+      double lo = 0, hi = 0;
+      g.shapeXRange(s, &lo, &hi);
+      f.left_m = std::min(f.left_m, lo);
+      f.right_m = std::max(f.right_m, hi);
     }
   return f;
 }

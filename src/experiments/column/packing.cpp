@@ -14,6 +14,14 @@ namespace gc {
 double Packing::height_m() const {
   double top = 0;
   for (const PackedGrain& g : grains) {
+    if (g.kind.isPolygon()) {
+      // The highest vertex of the polygon turned by its angle.
+      for (const ConvexPolygon& poly : g.kind.shape(g.diameter_m).polygons) {
+        const ConvexPolygon at = placed(poly, {g.x_m, g.y_m}, g.angle_rad);
+        for (int i = 0; i < at.count; ++i) top = std::max(top, at.v[i].y);
+      }
+      continue;
+    }
     // The top of an elongated grain: the highest of its end caps.
     const double reach = 0.5 * (g.kind.lengthInDiameters() - 1) * g.diameter_m * std::fabs(std::sin(g.angle_rad));
     top = std::max(top, g.y_m + reach + 0.5 * g.diameter_m);

@@ -31,7 +31,7 @@ std::vector<PackedGrain> latticePour(const ColumnSpec& c, const ColumnGeometry& 
   const double dmax = c.diameter_m * (1 + c.polydispersity);
   // Grains are placed one per cell of a square lattice, jittered at random inside their cell;
   // an elongated grain of length L gets an L x L cell, so any orientation fits.
-  const double cell = dmax * c.grain.lengthInDiameters() * 1.02;
+  const double cell = dmax * c.grain.boundingInDiameters() * 1.02;
   const int columns = static_cast<int>(std::floor(width / cell));
   if (columns < 1) {
     std::ostringstream s;
@@ -48,10 +48,10 @@ std::vector<PackedGrain> latticePour(const ColumnSpec& c, const ColumnGeometry& 
     g.kind = c.grain;
     g.diameter_m = c.diameter_m * (1 + c.polydispersity * (2 * unit(rng) - 1));
     const int row = i / columns, col = i % columns;
-    const double free = cell - g.diameter_m * g.kind.lengthInDiameters();
+    const double free = cell - g.diameter_m * g.kind.boundingInDiameters();
     g.x_m = left + margin + (col + 0.5) * cell + free * (unit(rng) - 0.5);
     g.y_m = (row + 0.5) * cell + free * (unit(rng) - 0.5);
-    g.angle_rad = g.kind.lengthInDiameters() > 1 ? kPi * unit(rng) : 0.0;  // random orientations
+    g.angle_rad = g.kind != GrainKind::circle() ? kPi * unit(rng) : 0.0;  // random orientations
     grains.push_back(g);
   }
   return grains;

@@ -19,7 +19,7 @@ constexpr int kTriesPerGrain = 100000;
 double randomPourHeight_m(const ColumnSpec& c, double width_m, double column_height_m) {
   const double p = c.polydispersity;
   const double mean_d2 = c.diameter_m * c.diameter_m * (1 + p * p / 3);  // E[d^2], d uniform in d (1 +- p)
-  const double L = c.grain.lengthInDiameters();
+  const double L = c.grain.boundingInDiameters();
   const double bounding = c.grains * kPi * 0.25 * L * L * mean_d2;
   return std::max(c.pour_height_ratio * column_height_m, bounding / (kMaxBoundingFraction * width_m));
 }
@@ -27,7 +27,7 @@ double randomPourHeight_m(const ColumnSpec& c, double width_m, double column_hei
 std::vector<PackedGrain> randomPour(const ColumnSpec& c, double left_m, double width_m, double height_m,
                                     std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const double L = c.grain.lengthInDiameters();
+  const double L = c.grain.boundingInDiameters();
   const double dmax = c.diameter_m * (1 + c.polydispersity);
   const double reach_max = 0.5 * L * dmax;  // largest bounding radius
   // A grid of cells of one largest bounding diameter: a grain can only overlap grains of the
@@ -48,7 +48,7 @@ std::vector<PackedGrain> randomPour(const ColumnSpec& c, double left_m, double w
     PackedGrain g;
     g.kind = c.grain;
     g.diameter_m = c.diameter_m * (1 + c.polydispersity * (2 * unit(rng) - 1));
-    g.angle_rad = L > 1 ? kPi * unit(rng) : 0.0;
+    g.angle_rad = g.kind != GrainKind::circle() ? kPi * unit(rng) : 0.0;
     const double r = 0.5 * L * g.diameter_m;
     if (width_m <= 2 * r || height_m <= 2 * r) throw SceneError(c.grain.name() + " grains do not fit in the column");
     bool placed = false;

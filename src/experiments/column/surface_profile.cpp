@@ -21,13 +21,15 @@ SurfaceProfile surfaceProfile(const World& w, const std::vector<int>& bodies, do
     for (int b : bodies)
       for (int s = g.first_shape[b]; s < g.first_shape[b] + g.shape_count[b]; ++s)
         for (int e = 0; e < g.endCount(s); ++e) {
-          const int i = bin(g.endX(s, e));
+          // A polygon in the bin of its centre, with its highest vertex.
+          const bool polygon = g.isPolygon(s);
+          const int i = bin(polygon ? g.shape_x_m[s] : g.endX(s, e));
           if (pass == 0) {
             lo = std::min(lo, i);
             hi = std::max(hi, i);
           } else {
             double& top = p.top_m[i - lo];
-            top = std::max(top, g.endY(s, e) + g.shape_radius_m[s]);
+            top = std::max(top, polygon ? g.shapeTop_m(s) : g.endY(s, e) + g.shape_radius_m[s]);
           }
         }
   }
