@@ -109,6 +109,12 @@ inline PolygonGeometry polygonGeometry(const GrainStore& g, const NormalHooke::P
   using namespace polygon_detail;
   PolygonGeometry r;
   r.a = g.shape_body[sa];
+  if (!wall) {
+    // Most candidate pairs do not touch: their bounding circles reject them before any clipping.
+    const double dx = g.shape_x_m[sb] - g.shape_x_m[sa], dy = g.shape_y_m[sb] - g.shape_y_m[sa];
+    const double reach = g.shape_radius_m[sa] + g.shape_half_length_m[sa] + g.shape_radius_m[sb] + g.shape_half_length_m[sb];
+    if (dx * dx + dy * dy >= reach * reach) return r;
+  }
   const ConvexPolygon pa = asPolygon(g, sa);
   double l = 0;
   if (wall) {
