@@ -81,7 +81,12 @@ inline double areaRadius_m(const GrainStore& g, std::size_t s) {
     const double r = g.shape_radius_m[s];
     return std::sqrt(r * r + 4 * g.shape_half_length_m[s] * r / kPi);
   }
-  return std::sqrt(polygonArea_m2(g.worldPolygon(s)) / kPi);
+  return g.shape_area_radius_m[s];
+}
+
+/// The longest edge of shape s as the area law sees it (a circle's or capsule's polygon's).
+inline double longestEdgeOf_m(const GrainStore& g, std::size_t s, const ConvexPolygon& as_polygon) {
+  return g.isPolygon(s) ? g.shape_longest_edge_m[s] : longestEdge_m(as_polygon);
 }
 
 }  // namespace polygon_detail
@@ -134,14 +139,14 @@ inline PolygonGeometry polygonGeometry(const GrainStore& g, const NormalHooke::P
       std::swap(w.v[2], w.v[3]);
     }
     r.overlap = polygonOverlap(pa, w);  // the normal from the grain into the wall, as for other wall contacts
-    l = longestEdge_m(pa);
+    l = longestEdgeOf_m(g, sa, pa);
     r.Rstar_m = areaRadius_m(g, sa);
     r.mstar_kg = g.mass_kg[r.a];
   } else {
     r.b = g.shape_body[sb];
     const ConvexPolygon pb = asPolygon(g, sb);
     r.overlap = polygonOverlap(pa, pb);
-    l = std::max(longestEdge_m(pa), longestEdge_m(pb));
+    l = std::max(longestEdgeOf_m(g, sa, pa), longestEdgeOf_m(g, sb, pb));
     const double ra = areaRadius_m(g, sa), rb = areaRadius_m(g, sb);
     r.Rstar_m = ra * rb / (ra + rb);
     r.mstar_kg = 1.0 / (g.inv_mass_1_kg[r.a] + g.inv_mass_1_kg[r.b]);

@@ -14,20 +14,34 @@
 #pragma once
 
 #include <cmath>
+#include <utility>
 
 #include "engine/geometry/convex_polygon.hpp"
 
 namespace gc {
 
-/// The part of `p` on the side n . x <= offset of a line.
+/// The part of `p` on the side n . x <= offset of a line, into `out` (not p).
+inline void clipHalfPlane(const ConvexPolygon& p, Vec2 n, double offset, ConvexPolygon* out) {
+  out->count = 0;
+  if (p.count == 0) return;
+  Vec2 q = p.v[p.count - 1];
+  double dq = dot(n, q) - offset;
+  for (int i = 0; i < p.count; ++i) {
+    const Vec2 r = p.v[i];
+    const double dr = dot(n, r) - offset;
+    // The edge q -> r: its crossing, then r if it is inside (the same vertices, in the same order
+    // from the second, as walking each edge from its start).
+    if ((dq < 0 && dr > 0) || (dq > 0 && dr < 0)) out->add(q + (dq / (dq - dr)) * (r - q));
+    if (dr <= 0) out->add(r);
+    q = r;
+    dq = dr;
+  }
+}
+
+/// The same, returned.
 inline ConvexPolygon clipHalfPlane(const ConvexPolygon& p, Vec2 n, double offset) {
   ConvexPolygon out;
-  for (int i = 0; i < p.count; ++i) {
-    const Vec2 q = p.v[i], r = p.v[(i + 1) % p.count];
-    const double dq = dot(n, q) - offset, dr = dot(n, r) - offset;
-    if (dq <= 0) out.add(q);
-    if ((dq < 0 && dr > 0) || (dq > 0 && dr < 0)) out.add(q + (dq / (dq - dr)) * (r - q));
-  }
+  clipHalfPlane(p, n, offset, &out);
   return out;
 }
 
@@ -44,14 +58,23 @@ struct PolygonOverlap {
 /// The overlap of a and b (both counter-clockwise). Not touching: area 0.
 inline PolygonOverlap polygonOverlap(const ConvexPolygon& a, const ConvexPolygon& b) {
   PolygonOverlap o;
-  ConvexPolygon r = a;
-  for (int i = 0; i < b.count && r.count > 0; ++i) {
+  // Clipped edge by edge of b, between two buffers: the result ends in o.region.
+  ConvexPolygon spare;
+  ConvexPolygon* from = &o.region;
+  ConvexPolygon* to = &spare;
+  o.region = a;
+  for (int i = 0; i < b.count && from->count > 0; ++i) {
     const Vec2 p = b.v[i], q = b.v[(i + 1) % b.count];
     const Vec2 n = {q.y - p.y, p.x - q.x};  // outward normal of b's edge (counter-clockwise b)
-    r = clipHalfPlane(r, n, dot(n, p));
+    clipHalfPlane(*from, n, dot(n, p), to);
+    std::swap(from, to);
   }
-  if (r.count < 3) return o;
-  o.region = r;
+  if (from != &o.region) o.region = *from;
+  const ConvexPolygon& r = o.region;
+  if (r.count < 3) {
+    o.region.count = 0;
+    return o;
+  }
   o.area_m2 = polygonArea_m2(r);
   if (!(o.area_m2 > 0)) return o;
   o.centroid = polygonCentroid(r);
@@ -60,17 +83,21 @@ inline PolygonOverlap polygonOverlap(const ConvexPolygon& a, const ConvexPolygon
   double size = 0;
   for (int i = 0; i < b.count; ++i) size = std::max(size, std::fabs(b.v[i].x - b.v[0].x) + std::fabs(b.v[i].y - b.v[0].y));
   const double tol = 1e-9 * size;
+  // b's edges as unit vectors, once.
+  Vec2 unit[ConvexPolygon::kMaxVertices];
+  for (int k = 0; k < b.count; ++k) {
+    const Vec2 e = b.v[(k + 1) % b.count] - b.v[k];
+    const double len = std::sqrt(dot(e, e));
+    unit[k] = len > 0 ? (1.0 / len) * e : Vec2{0, 0};
+  }
   Vec2 G;
   double moment = 0;  // about the origin
   for (int i = 0; i < r.count; ++i) {
     const Vec2 p = r.v[i], q = r.v[(i + 1) % r.count];
     const Vec2 m = 0.5 * (p + q);
     bool on_b = false;
-    for (int k = 0; k < b.count && !on_b; ++k) {
-      const Vec2 s0 = b.v[k], e = b.v[(k + 1) % b.count] - s0;
-      const double len = std::sqrt(dot(e, e));
-      on_b = len > 0 && std::fabs(cross(e, m - s0)) <= tol * len;
-    }
+    for (int k = 0; k < b.count && !on_b; ++k)
+      on_b = (unit[k].x != 0 || unit[k].y != 0) && std::fabs(cross(unit[k], m - b.v[k])) <= tol;
     if (!on_b) continue;
     const Vec2 ln = {q.y - p.y, p.x - q.x};  // length x outward normal
     G = G + ln;
