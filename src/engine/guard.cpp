@@ -72,8 +72,11 @@ void checkWorld(const World& w, const GuardLimits& l) {
     }
   }
   const PairList& p = w.pairs();
+  // A polygon's size is the radius of the circle of its area (its bounding radius would let a
+  // rectangle sink by half its length); its overlap with a grain is the area law's depth S / L.
+  auto size = [&](std::size_t s) { return g.isPolygon(s) ? g.shape_area_radius_m[s] : g.shape_radius_m[s]; };
   for (std::size_t k = 0; k < p.size(); ++k) {
-    const double r = std::min(g.shape_radius_m[p.shape_a[k]], g.shape_radius_m[p.shape_b[k]]);
+    const double r = std::min(size(p.shape_a[k]), size(p.shape_b[k]));
     if (p.overlap_m[k] > l.max_overlap_fraction * r) {
       std::ostringstream s;
       s << "its overlap with grain " << g.shape_body[p.shape_b[k]] << " is " << p.overlap_m[k] / r
@@ -84,9 +87,16 @@ void checkWorld(const World& w, const GuardLimits& l) {
   for (const Wall& wall : w.walls().walls) {
     if (!wall.active) continue;
     for (std::size_t s = 0; s < g.shapeCount(); ++s) {
-      const double r = g.shape_radius_m[s];
-      double overlap = wallOverlap(wall, g, s, 0);
-      if (g.isCapsule(s)) overlap = std::max(overlap, wallOverlap(wall, g, s, 1));
+      const double r = size(s);
+      double overlap = 0;
+      if (g.isPolygon(s)) {
+        // The depth of its deepest vertex behind the wall.
+        for (int v = g.shape_poly_first[s]; v < g.shape_poly_first[s] + g.shape_poly_count[s]; ++v)
+          overlap = std::max(overlap, wall.offset_m - (wall.nx * g.poly_x_m[v] + wall.ny * g.poly_y_m[v]));
+      } else {
+        overlap = wallOverlap(wall, g, s, 0);
+        if (g.isCapsule(s)) overlap = std::max(overlap, wallOverlap(wall, g, s, 1));
+      }
       if (overlap > l.max_overlap_fraction * r) {
         std::ostringstream m;
         m << "it overlaps the wall '" << wall.name << "' by " << overlap / r << " of its radius (bound "

@@ -11,6 +11,7 @@
 
 #include "engine/geometry/polygon_overlap.hpp"
 #include "engine/grain_kind.hpp"
+#include "engine/guard.hpp"
 #include "engine/units.hpp"
 #include "support/test_world.hpp"
 
@@ -210,6 +211,36 @@ TEST(PolygonGrain, SquareOnASlopeStaysBelowItsFrictionAngleAndSlidesAboveIt) {
       const double a = (speed() - v0) / t;
       EXPECT_NEAR(a / (-kG0_m_s2 * (std::sin(th) - mu * std::cos(th))), 1.0, 0.01) << deg << " degrees";
     }
+  }
+}
+
+}  // namespace
+}  // namespace gc
+
+namespace gc {
+namespace {
+
+// The numerical guard measures a polygon by its own geometry: a rectangle of elongation 3 lying
+// flat on the floor passes (its bounding circle reaches 1.1 d below the floor), one pushed 0.7 of
+// its width into the floor is stopped, naming the wall.
+TEST(PolygonGrain, TheGuardReadsPolygonsByTheirVertices) {
+  const Material m = test::thesisMaterial(0.5, 0.5);
+  const GrainShape rect = GrainKind::rectangle(3).shape(d);
+  double half_width = 0;
+  for (int i = 0; i < rect.polygons[0].count; ++i) half_width = std::max(half_width, rect.polygons[0].v[i].y);
+  auto worldAt = [&](double y) {
+    World w(test::settings(m, kG0_m_s2, polygonStep(m, 0.1).dt_s, TangentialLaw::History));
+    w.addWall(floorWall(0.0));
+    w.addGrain(rect, 0, y, 0);
+    w.prepare();
+    return w;
+  };
+  EXPECT_NO_THROW(checkWorld(worldAt(half_width), GuardLimits{}));
+  try {
+    checkWorld(worldAt(half_width - 0.7 * half_width * 2), GuardLimits{});
+    ADD_FAILURE() << "a rectangle deep in the floor passed";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("floor"), std::string::npos) << e.what();
   }
 }
 
