@@ -1,6 +1,7 @@
-// Cost per grain-step of columns of capsules and of N_k glued spheres relative to circles of the
-// same N (settled, thesis material, Hertz + tangential history, a = 2), and of a circle column with
-// one capsule laid on top (per-pair dispatch: its circle pairs stay on the circle path):
+// Cost per grain-step of columns of capsules, of N_k glued spheres and of polygons (squares,
+// hexagons, rectangles of elongation 3: the area law) relative to circles of the same N (settled,
+// thesis material, Hertz + tangential history, a = 2), and of a circle column with one capsule laid
+// on top (per-pair dispatch: its circle pairs stay on the circle path):
 //
 //   ./build/tests/shape_cost_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
@@ -18,8 +19,12 @@ namespace {
 
 using namespace gc;
 
-enum Shape { kCircle = 0, kN5 = 1, kCapsule5 = 2, kN3 = 3, kCapsule3 = 4, kCirclesAndOneCapsule = 5 };
-const char* kLabels[] = {"circle", "N5", "capsule5", "N3", "capsule3", "circles + 1 capsule"};
+enum Shape {
+  kCircle = 0, kN5 = 1, kCapsule5 = 2, kN3 = 3, kCapsule3 = 4, kCirclesAndOneCapsule = 5,
+  kSquare = 6, kHexagon = 7, kRectangle3 = 8
+};
+const char* kLabels[] = {"circle", "N5", "capsule5", "N3", "capsule3", "circles + 1 capsule", "polygon4", "polygon6",
+                         "rectangle3"};
 constexpr int kGrains = 1000;
 
 ColumnScene scene(Shape shape) {
@@ -30,6 +35,9 @@ ColumnScene scene(Shape shape) {
   if (shape == kCapsule5) s.column.grain = GrainKind::capsule(5);
   if (shape == kN3) s.column.grain = GrainKind::glued(3);
   if (shape == kCapsule3) s.column.grain = GrainKind::capsule(3);
+  if (shape == kSquare) s.column.grain = GrainKind::polygon(4);
+  if (shape == kHexagon) s.column.grain = GrainKind::polygon(6);
+  if (shape == kRectangle3) s.column.grain = GrainKind::rectangle(3);
   s.run.progress = false;
   s.run.pictures = false;
   s.engine.file = "(benchmark)";
@@ -44,7 +52,8 @@ void BM_SettledColumnStep(benchmark::State& state) {
   if (!cache.count(base)) cache.emplace(base, prepareColumn(scene(base)));
   const Packing& p = cache.at(base);
   const ColumnScene s = scene(base);
-  const TimeStep dt = sceneTimeStep(s.engine, s.column.diameter_m, std::sqrt(2 * kG0_m_s2 * p.height_m()));
+  const TimeStep dt = sceneTimeStep(s.engine, s.column.diameter_m, std::sqrt(2 * kG0_m_s2 * p.height_m()),
+                                    s.column.grain.isPolygon());
   World w = makeColumnWorld(s, p, dt.dt_s, kG0_m_s2, true);
   if (shape == kCirclesAndOneCapsule)
     w.addGrain(GrainKind::capsule(3).shape(s.column.diameter_m), 0.0, p.height_m() + s.column.diameter_m, 0.0);
@@ -55,7 +64,7 @@ void BM_SettledColumnStep(benchmark::State& state) {
       kGrains, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-BENCHMARK(BM_SettledColumnStep)->Arg(kCircle)->Arg(kN3)->Arg(kCapsule3)->Arg(kN5)->Arg(kCapsule5)->Arg(kCirclesAndOneCapsule)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SettledColumnStep)->Arg(kCircle)->Arg(kN3)->Arg(kCapsule3)->Arg(kN5)->Arg(kCapsule5)->Arg(kCirclesAndOneCapsule)->Arg(kSquare)->Arg(kHexagon)->Arg(kRectangle3)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
