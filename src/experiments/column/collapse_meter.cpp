@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "engine/units.hpp"
 #include "experiments/column/inertial_number.hpp"
@@ -61,6 +62,20 @@ CollapseSample CollapseMeter::measure(const World& w, DepositState* state) {
   *state = {s.t_s, s.h_m, s.x_front_m, s.moving_fraction, surfaceProfile(w, dep.bodies, d_)};
   for (double top : state->profile.top_m) s.deposit_top_m = std::max(s.deposit_top_m, top);
   return s;
+}
+
+bool RestWatch::update(const CollapseSample& s, DepositState state) {
+  if (at_rest_ || s.tau <= 1 || !rest_.update(std::move(state))) return false;
+  at_rest_ = true;
+  since_s_ = rest_.since_s();
+  return true;
+}
+
+void RestWatch::finish(CollapseSummary* s, const std::string& otherwise, double t_end_s) const {
+  s->at_rest = at_rest_;
+  s->end_reason = at_rest_ ? "deposit" : otherwise;
+  s->t_rest_s = at_rest_ ? since_s_ : t_end_s;
+  s->tau_rest = s->t_rest_s / t_unit_s_;
 }
 
 RestRule collapseRestRule(const ColumnScene& scene, double t_unit_s) {

@@ -35,6 +35,27 @@ class CollapseMeter {
 /// The rest test of the scene's [run] rest_* keys for a column whose time unit is t_unit_s.
 RestRule collapseRestRule(const ColumnScene& scene, double t_unit_s);
 
+/// The end of a collapse as a sampling loop sees it (runCollapse's own samples, or LIGGGHTS's
+/// frames in liggghts_compare): the column cannot be at rest before its top had time to fall
+/// (tau = 1); from then on the rest test decides, once.
+class RestWatch {
+ public:
+  RestWatch(const ColumnScene& scene, double t_unit_s) : rest_(collapseRestRule(scene, t_unit_s)), t_unit_s_(t_unit_s) {}
+  /// Feeds one sample and what the rest test reads of it; true for the sample at which the
+  /// deposit comes to rest (the loop stops there when [run] stop_at_rest).
+  bool update(const CollapseSample& s, DepositState state);
+  bool atRest() const { return at_rest_; }
+  /// at_rest, end_reason ("deposit", or `otherwise` for a run that did not come to rest),
+  /// t_rest_s (when the deposit took its final shape, or the end t_end_s) and tau_rest.
+  void finish(CollapseSummary* s, const std::string& otherwise, double t_end_s) const;
+
+ private:
+  DepositRestTest rest_;
+  double t_unit_s_;
+  bool at_rest_ = false;
+  double since_s_ = 0;
+};
+
 /// The summary of a run of `packing` whose last sample is `last`, ended at t_end_s after `steps`
 /// steps of dt (psi6, the rest time, the end reason and the cost are the caller's to fill).
 CollapseSummary summariseCollapse(const ColumnScene& scene, const Packing& packing, const TimeStep& dt,

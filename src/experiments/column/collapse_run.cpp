@@ -62,7 +62,7 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
   observers.insert(observers.end(), extra.begin(), extra.end());
 
   CollapseMeter meter(scene, packing, world, t_unit);
-  DepositRestTest rest(collapseRestRule(scene, t_unit));
+  RestWatch rest(scene, t_unit);
   long long max_steps = 0;
   try {
     max_steps = checkedStepCount(run.max_tau * t_unit, dt.dt_s,
@@ -88,8 +88,6 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
   CollapseSample last = meter.measure(world, &state);
   emit(last);
   frames(0.0);
-  bool at_rest = false;
-  double rest_since_s = 0;
   while (world.steps() < max_steps) {
     world.step();
     for (CollapseObserver* o : observers)
@@ -98,12 +96,7 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
     if (world.steps() % every != 0) continue;
     last = meter.measure(world, &state);
     emit(last);
-    // The column cannot be at rest before its top had time to fall (tau = 1).
-    if (!at_rest && last.tau > 1 && rest.update(std::move(state))) {
-      at_rest = true;
-      rest_since_s = rest.since_s();
-      if (run.stop_at_rest) break;
-    }
+    if (rest.update(last, std::move(state)) && run.stop_at_rest) break;
   }
   for (CollapseObserver* o : observers) o->frame(context, "final");  // the deposit
   if (world.steps() % every != 0) {
@@ -114,10 +107,7 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
 
   CollapseSummary s = summariseCollapse(scene, packing, dt, last, world.time_s(), world.steps());
   s.psi6 = psi6;
-  s.at_rest = at_rest;
-  s.end_reason = at_rest ? "deposit" : "max_tau";
-  s.t_rest_s = at_rest ? rest_since_s : world.time_s();
-  s.tau_rest = s.t_rest_s / t_unit;
+  rest.finish(&s, "max_tau", world.time_s());
   s.wall_s = wall;
   s.us_per_grain_step = 1e6 * wall / (static_cast<double>(world.steps()) * s.grains);
   for (CollapseObserver* o : observers) o->finish(context, s);

@@ -65,29 +65,18 @@ LiggghtsMeasurement measureLiggghtsFrames(const ColumnScene& scene, const Packin
   World initial = makeColumnWorld(scene, packing, dt.dt_s, g, /*walls_up=*/false);
   initial.prepare();
   CollapseMeter meter(scene, packing, initial, t_unit);
-  DepositRestTest rest(collapseRestRule(scene, t_unit));
+  RestWatch rest(scene, t_unit);  // as runCollapse's
   LiggghtsMeasurement m;
-  bool at_rest = false;
-  double rest_since_s = 0;
   for (const LiggghtsFrame& f : frames) {
     const World w = frameWorld(scene, packing, dt, f);
     DepositState state;
     m.samples.push_back(meter.measure(w, &state));
-    const CollapseSample& s = m.samples.back();
-    // As runCollapse: not at rest before tau = 1, and the run's end is where it came to rest.
-    if (!at_rest && s.tau > 1 && rest.update(std::move(state))) {
-      at_rest = true;
-      rest_since_s = rest.since_s();
-      if (scene.run.stop_at_rest) break;
-    }
+    if (rest.update(m.samples.back(), std::move(state)) && scene.run.stop_at_rest) break;
   }
   const CollapseSample& last = m.samples.back();
   m.summary = summariseCollapse(scene, packing, dt, last, last.t_s, frames[m.samples.size() - 1].step);
   m.summary.psi6 = bondOrientationalOrder(initial.contacts(), static_cast<int>(packing.grains.size()));
-  m.summary.at_rest = at_rest;
-  m.summary.end_reason = at_rest ? "deposit" : "end_of_dump";
-  m.summary.t_rest_s = at_rest ? rest_since_s : last.t_s;
-  m.summary.tau_rest = m.summary.t_rest_s / t_unit;
+  rest.finish(&m.summary, "end_of_dump", last.t_s);
   return m;
 }
 
