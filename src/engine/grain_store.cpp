@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/units.hpp"
+
 namespace gc {
 
 int GrainStore::addGrain(const GrainShape& shape, const MassProperties& mass, double x, double y,
@@ -39,7 +41,7 @@ int GrainStore::addGrain(const GrainShape& shape, const MassProperties& mass, do
     shape_hy_m.push_back(half_length * std::sin(angle + axis));
     shape_poly_first.push_back(-1);
     shape_poly_count.push_back(0);
-    shape_area_radius_m.push_back(0);
+    shape_area_m2.push_back(kPi * radius * radius + 4 * half_length * radius);
     shape_longest_edge_m.push_back(0);
     reach = std::max(reach, std::hypot(lx, ly) + half_length + radius);
     if (lx != 0 || ly != 0) has_offset_shapes = true;
@@ -56,13 +58,8 @@ int GrainStore::addGrain(const GrainShape& shape, const MassProperties& mass, do
     addPart(centre.x, centre.y, radius, 0.0, 0.0);
     shape_poly_first.back() = static_cast<int>(poly_lx_m.size());
     shape_poly_count.back() = poly.count;
-    shape_area_radius_m.back() = std::sqrt(polygonArea_m2(poly) / 3.14159265358979323846);
-    double longest = 0;
-    for (int i = 0; i < poly.count; ++i) {
-      const Vec2 e = poly.v[(i + 1) % poly.count] - poly.v[i];
-      longest = std::max(longest, std::sqrt(dot(e, e)));
-    }
-    shape_longest_edge_m.back() = longest;
+    shape_area_m2.back() = polygonArea_m2(poly);
+    shape_longest_edge_m.back() = polygonLongestEdge_m(poly);
     for (int i = 0; i < poly.count; ++i) {
       poly_lx_m.push_back(poly.v[i].x);
       poly_ly_m.push_back(poly.v[i].y);

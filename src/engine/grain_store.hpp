@@ -38,9 +38,10 @@ struct GrainStore {
   // shape_radius_m is its circumscribed radius about its centre (its bounding circle).
   std::vector<int> shape_poly_first, shape_poly_count;
   std::vector<double> poly_lx_m, poly_ly_m, poly_x_m, poly_y_m;
-  // Constants of a polygon the area law reads every contact (polygon_contact.hpp): the radius of
-  // the circle of its area and its longest edge (0 for circles and capsules).
-  std::vector<double> shape_area_radius_m, shape_longest_edge_m;
+  // The solid area of every shape in the plane (pi r^2, a capsule's pi r^2 + 4 h r, a polygon's),
+  // and a polygon's longest edge (0 for circles and capsules): constants the area law, the guard,
+  // the inertial number and the pictures read.
+  std::vector<double> shape_area_m2, shape_longest_edge_m;
 
   /// True when some grain has a shape off its centre of mass (normal forces then make torques).
   bool has_offset_shapes = false;

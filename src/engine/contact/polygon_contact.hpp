@@ -66,27 +66,12 @@ inline ConvexPolygon asPolygon(const GrainStore& g, std::size_t s) {
   return p;
 }
 
-inline double longestEdge_m(const ConvexPolygon& p) {
-  double l = 0;
-  for (int i = 0; i < p.count; ++i) {
-    const Vec2 e = p.v[(i + 1) % p.count] - p.v[i];
-    l = std::max(l, std::sqrt(dot(e, e)));
-  }
-  return l;
-}
-
 /// The radius of the circle of shape s's area (for the Hooke stiffness of the pair).
-inline double areaRadius_m(const GrainStore& g, std::size_t s) {
-  if (!g.isPolygon(s)) {
-    const double r = g.shape_radius_m[s];
-    return std::sqrt(r * r + 4 * g.shape_half_length_m[s] * r / kPi);
-  }
-  return g.shape_area_radius_m[s];
-}
+inline double areaRadius_m(const GrainStore& g, std::size_t s) { return std::sqrt(g.shape_area_m2[s] / kPi); }
 
 /// The longest edge of shape s as the area law sees it (a circle's or capsule's polygon's).
 inline double longestEdgeOf_m(const GrainStore& g, std::size_t s, const ConvexPolygon& as_polygon) {
-  return g.isPolygon(s) ? g.shape_longest_edge_m[s] : longestEdge_m(as_polygon);
+  return g.isPolygon(s) ? g.shape_longest_edge_m[s] : polygonLongestEdge_m(as_polygon);
 }
 
 }  // namespace polygon_detail
@@ -124,7 +109,8 @@ inline PolygonGeometry polygonGeometry(const GrainStore& g, const NormalHooke::P
   double l = 0;
   if (wall) {
     // The wall's solid as a polygon: a square behind the wall line, much larger than the grain,
-    // counter-clockwise.
+    // counter-clockwise for any wall (t is n turned by +90 degrees: along +t on the wall line, then
+    // into the wall, back along -t).
     const Vec2 n = {wall->nx, wall->ny}, t = {-wall->ny, wall->nx};
     const Vec2 at = {g.shape_x_m[sa], g.shape_y_m[sa]};
     const Vec2 foot = at - (dot(n, at) - wall->offset_m) * n;
@@ -134,10 +120,6 @@ inline PolygonGeometry polygonGeometry(const GrainStore& g, const NormalHooke::P
     w.add(foot + H * t);
     w.add(foot + H * t - 2 * H * n);
     w.add(foot - H * t - 2 * H * n);
-    if (polygonArea_m2(w) < 0) {
-      std::swap(w.v[0], w.v[1]);
-      std::swap(w.v[2], w.v[3]);
-    }
     r.overlap = polygonOverlap(pa, w);  // the normal from the grain into the wall, as for other wall contacts
     l = longestEdgeOf_m(g, sa, pa);
     r.Rstar_m = areaRadius_m(g, sa);

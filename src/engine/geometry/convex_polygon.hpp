@@ -3,6 +3,7 @@
 // convex polygons has at most the sum of their vertex counts).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/geometry/segment_distance.hpp"
@@ -49,6 +50,16 @@ inline double polygonPolarMoment_m4(const ConvexPolygon& p) {
     j += cross(q, r) * (dot(q, q) + dot(q, r) + dot(r, r));
   }
   return j / 12.0;
+}
+
+/// The length of the longest edge.
+inline double polygonLongestEdge_m(const ConvexPolygon& p) {
+  double l = 0;
+  for (int i = 0; i < p.count; ++i) {
+    const Vec2 e = p.v[(i + 1) % p.count] - p.v[i];
+    l = std::max(l, std::sqrt(dot(e, e)));
+  }
+  return l;
 }
 
 /// A regular polygon of k sides with circumradius R, a vertex on the +x axis.

@@ -14,9 +14,7 @@ namespace gc {
 CollapseMeter::CollapseMeter(const ColumnScene& scene, const Packing& packing, const World& initial, double t_unit)
     : t_unit_(t_unit) {
   const GrainStore& g = initial.grains();
-  for (std::size_t s = 0; s < g.shapeCount(); ++s)
-    solid_area_ += g.isPolygon(s) ? polygonArea_m2(g.worldPolygon(s))
-                                  : kPi * g.shape_radius_m[s] * g.shape_radius_m[s] + 4 * g.shape_half_length_m[s] * g.shape_radius_m[s];
+  for (double a : g.shape_area_m2) solid_area_ += a;
   // The initial total energy: the column starts at rest, with the elastic energy of its contacts.
   e0_ = initial.potentialEnergy_J() + initial.elasticEnergy_J();
   d_ = scene.column.diameter_m;

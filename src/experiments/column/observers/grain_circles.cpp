@@ -15,7 +15,7 @@ std::vector<CircleSample> grainCircles(const World& world) {
     for (int s = gs.first_shape[i]; s < gs.first_shape[i] + gs.shape_count[i]; ++s) {
       // A capsule is drawn as overlapping circles along its core, a quarter radius apart; a polygon
       // as the circle of its area (pictures only: every measurement uses its vertices).
-      const double r = gs.isPolygon(s) ? std::sqrt(polygonArea_m2(gs.worldPolygon(s)) / kPi) : gs.shape_radius_m[s];
+      const double r = gs.isPolygon(s) ? std::sqrt(gs.shape_area_m2[s] / kPi) : gs.shape_radius_m[s];
       const double h = gs.shape_half_length_m[s];
       const int steps = h > 0 ? static_cast<int>(std::ceil(8 * h / r)) : 0;
       for (int k = 0; k <= steps; ++k) {
