@@ -34,11 +34,6 @@ template <class Law, bool kRotation, class Out>
   return assemble.template apply<false>(gp, a, b, ra, rb, cp, history, out);
 }
 
-// Grain pair k through the narrow phase of its kind: its forces go to `out` (body_forces.hpp) and
-// it returns whether it pushes. It touches only pair k's own slots (history, overlap, fn, ft), so
-// pairs can be computed on several threads at once. A free function, not a lambda of the kernel:
-// a lambda shared with an OpenMP loop makes the serial loop keep its captures in memory (4% more
-// instructions per circle step, measured with callgrind).
 // A pair with a polygon: the area law, kept out of line as the capsule pairs.
 template <class Law, bool kRotation, class Out>
 [[gnu::noinline]] ContactForce polygonPairForce(const ContactAssembler<Law, kRotation>& assemble,
@@ -79,6 +74,11 @@ template <class Law, bool kRotation>
   ft_out[slot] = r.ft_N;
 }
 
+// Grain pair k through the narrow phase of its kind: its forces go to `out` (body_forces.hpp) and
+// it returns whether it pushes. It touches only pair k's own slots (history, overlap, fn, ft), so
+// pairs can be computed on several threads at once. A free function, not a lambda of the kernel:
+// a lambda shared with an OpenMP loop makes the serial loop keep its captures in memory (4% more
+// instructions per circle step, measured with callgrind).
 template <class Law, bool kRotation, class Out>
 [[gnu::always_inline]] inline bool pairContact(const ContactAssembler<Law, kRotation>& assemble,
                                                const typename Law::Params& gp, const NormalHooke::Params& area,
