@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "output/child_process.hpp"
 #include "output/csv_writer.hpp"
@@ -73,15 +74,30 @@ bool runGnuplotAnimation(const std::string& gif_path, const std::string& script,
                       script);
 }
 
-Beyond grainsBeyond(const std::vector<CircleSample>& circles, const FrameBox& frame) {
+double PolygonSample::centreX_m() const {
+  double sum = 0;
+  for (double x : x_m) sum += x;
+  return x_m.empty() ? 0 : sum / x_m.size();
+}
+
+double PolygonSample::centreY_m() const {
+  double sum = 0;
+  for (double y : y_m) sum += y;
+  return y_m.empty() ? 0 : sum / y_m.size();
+}
+
+Beyond grainsBeyond(const GrainOutlines& grains, const FrameBox& frame) {
   Beyond b;
-  int last = -1;
-  for (const CircleSample& c : circles) {
-    if (frame.containsX(c.x_m)) continue;
-    if (c.grain != last) ++b.grains;  // a grain's circles come together
-    last = c.grain;
-    b.farthest_m = std::max(b.farthest_m, std::fabs(c.x_m));
-  }
+  std::vector<int> ids;  // a glued grain or a capsule has several circles: count each grain once
+  auto note = [&](double x_m, int grain) {
+    if (frame.containsX(x_m)) return;
+    ids.push_back(grain);
+    b.farthest_m = std::max(b.farthest_m, std::fabs(x_m));
+  };
+  for (const CircleSample& c : grains.circles) note(c.x_m, c.grain);
+  for (const PolygonSample& p : grains.polygons) note(p.centreX_m(), p.grain);
+  std::sort(ids.begin(), ids.end());
+  b.grains = static_cast<int>(std::unique(ids.begin(), ids.end()) - ids.begin());
   return b;
 }
 
@@ -126,22 +142,51 @@ std::string grainData(const std::vector<CircleSample>& circles, const FrameBox& 
   return s.str();
 }
 
+std::string polygonData(const std::vector<PolygonSample>& polygons, const FrameBox& box) {
+  std::ostringstream s;
+  for (const PolygonSample& p : polygons) {
+    if (p.x_m.empty() || !box.containsX(p.centreX_m())) continue;
+    for (std::size_t k = 0; k <= p.x_m.size(); ++k) {
+      const std::size_t j = k % p.x_m.size();
+      s << p.x_m[j] << ' ' << p.y_m[j] << ' ' << p.speed_m_s << '\n';
+    }
+    s << '\n';
+  }
+  return s.str();
+}
+
+std::string grainPlotClauses(const std::string& circles, const std::string& polygons) {
+  std::string s = circles + " using 1:2:3:4 with circles lc palette lw 0.5 notitle";
+  // gnuplot's filled curves coloured from the palette take no border: the outline is drawn over
+  // the fill, as thin as the circles'.
+  if (!polygons.empty())
+    s += ", " + polygons + " using 1:2:3 with filledcurves closed fc palette notitle, " + polygons +
+         " using 1:2 with lines lc rgb '#202020' lw 0.5 notitle";
+  return s;
+}
+
 bool plotGrains(const std::string& png_path, const GrainPicture& p) {
   const FrameLayout l = frameLayout(p.frame, p.margin_m);
   std::ostringstream s;
   s << "set title " << gnuplotString(p.title) << "\n" << grainPlotSetup(l, p.max_speed_m_s);
-  const Beyond beyond = grainsBeyond(p.circles, l.box);
+  const Beyond beyond = grainsBeyond(p.grains, l.box);
   if (beyond.grains > 0) {
     char note[128];
     std::snprintf(note, sizeof note, "%d grain%s beyond the frame, farthest at |x| = %.3g m", beyond.grains,
                   beyond.grains == 1 ? "" : "s", beyond.farthest_m);
     s << "set label 1 " << gnuplotString(note) << " at graph 0.99, graph 0.96 right front\n";
   }
-  s << "$grains << EOD\n" << grainData(p.circles, l.box) << "EOD\n$beyond << EOD\n";
+  const std::string polygons = polygonData(p.grains.polygons, l.box);
+  s << "$grains << EOD\n" << grainData(p.grains.circles, l.box) << "EOD\n";
+  if (!polygons.empty()) s << "$polygons << EOD\n" << polygons << "EOD\n";
+  s << "$beyond << EOD\n";
   // A mark at the frame's edge, at the height of each grain beyond it.
-  for (const CircleSample& c : p.circles)
-    if (!l.box.containsX(c.x_m)) s << (c.x_m < l.box.x_lo_m ? l.box.x_lo_m : l.box.x_hi_m) << ' ' << c.y_m << '\n';
-  s << "EOD\nplot $grains using 1:2:3:4 with circles lc palette lw 0.5 notitle";
+  auto mark = [&](double x_m, double y_m) {
+    if (!l.box.containsX(x_m)) s << (x_m < l.box.x_lo_m ? l.box.x_lo_m : l.box.x_hi_m) << ' ' << y_m << '\n';
+  };
+  for (const CircleSample& c : p.grains.circles) mark(c.x_m, c.y_m);
+  for (const PolygonSample& q : p.grains.polygons) mark(q.centreX_m(), q.centreY_m());
+  s << "EOD\nplot " << grainPlotClauses("$grains", polygons.empty() ? "" : "$polygons");
   if (beyond.grains > 0) s << ", $beyond using 1:2 with points pt 9 ps 0.8 lc rgb '#c00000' notitle";
   s << "\n";
   return runGnuplot(png_path, s.str(), l.canvas_width_px, l.canvas_height_px);

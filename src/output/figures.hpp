@@ -15,10 +15,25 @@ struct CircleSample {
   int grain = 0;  // the grain it belongs to (a glued grain or a capsule is drawn as several)
 };
 
+/// A polygon grain's outline in the world frame, its vertices in order.
+struct PolygonSample {
+  std::vector<double> x_m, y_m;
+  double speed_m_s = 0;
+  int grain = 0;
+  double centreX_m() const;  // the mean of its vertices: where it counts as being
+  double centreY_m() const;
+};
+
+/// What a picture draws of a world's grains.
+struct GrainOutlines {
+  std::vector<CircleSample> circles;
+  std::vector<PolygonSample> polygons;
+};
+
 /// A picture of grains: those inside `frame` drawn to scale and coloured by speed (the thesis's
 /// Fig. 4.3) on a fixed scale, those beyond it counted and marked at the frame's edge.
 struct GrainPicture {
-  std::vector<CircleSample> circles;
+  GrainOutlines grains;
   FrameBox frame;              // what must be seen (grain_frame.hpp adds the margin and the aspect)
   double margin_m = 0;
   std::string title;
@@ -28,13 +43,13 @@ struct GrainPicture {
 /// Returns false (after a warning) on failure.
 bool plotGrains(const std::string& png_path, const GrainPicture& picture);
 
-/// The grains of `circles` with a circle beyond the frame's x range: how many, and the farthest
-/// |x| of their circles (0 when none).
+/// The grains with a circle (or a polygon's centre) beyond the frame's x range: how many, and the
+/// farthest |x| of those circles and centres (0 when none).
 struct Beyond {
   int grains = 0;
   double farthest_m = 0;
 };
-Beyond grainsBeyond(const std::vector<CircleSample>& circles, const FrameBox& frame);
+Beyond grainsBeyond(const GrainOutlines& grains, const FrameBox& frame);
 
 /// The gnuplot settings of a grain picture on `layout` (ranges, margins for equal scales, palette,
 /// colour bar). Shared by pictures and movie frames.
@@ -42,6 +57,14 @@ std::string grainPlotSetup(const FrameLayout& layout, double max_speed_m_s);
 
 /// The rows "x y r speed" of the circles whose centres lie within the box's x range.
 std::string grainData(const std::vector<CircleSample>& circles, const FrameBox& box);
+
+/// The closed outlines (rows "x y speed", the first vertex repeated, one blank line after each) of
+/// the polygons whose centres lie within the box's x range.
+std::string polygonData(const std::vector<PolygonSample>& polygons, const FrameBox& box);
+
+/// The gnuplot plot clauses drawing `circles_source` (rows of grainData) and `polygons_source`
+/// (rows of polygonData; "" when there are none) on grainPlotSetup's palette.
+std::string grainPlotClauses(const std::string& circles_source, const std::string& polygons_source);
 
 /// h*(tau) and x*(tau) from a timeseries.csv, side by side.
 bool plotHeightAndRunout(const std::string& png_path, const std::string& timeseries_csv,

@@ -46,11 +46,19 @@ TEST(Hostile, NoPathOrTitleReachesAShellOrEndsAGnuplotString) {
   // gnuplot's own strings (gnuplot's system() runs a shell).
   const std::string evil = dir + "/x';system('touch " + dir + "/PWNED');'";
   fs::create_directories(evil);
-  GrainPicture pic{{{0, 0, 1e-3, 0.1}}, {-0.01, 0.01, 0, 0.01}, 1e-3, "t';system('touch " + dir + "/PWNED2');'", 1};
+  GrainPicture pic;
+  pic.grains.circles = {{0, 0, 1e-3, 0.1}};
+  pic.grains.polygons = {{{0.002, 0.004, 0.003}, {0, 0, 0.002}, 0.2, 1}};  // the polygon data block too
+  pic.frame = {-0.01, 0.01, 0, 0.01};
+  pic.margin_m = 1e-3;
+  pic.title = "t';system('touch " + dir + "/PWNED2');'";
+  pic.max_speed_m_s = 1;
   const bool drawn = plotGrains(evil + "/grains.png", pic);
   EXPECT_FALSE(fs::exists(dir + "/PWNED"));
   EXPECT_FALSE(fs::exists(dir + "/PWNED2"));
-  if (drawn) EXPECT_TRUE(fs::exists(evil + "/grains.png")) << "gnuplot drew it under its odd name";
+  if (drawn) {
+    EXPECT_TRUE(fs::exists(evil + "/grains.png")) << "gnuplot drew it under its odd name";
+  }
   EXPECT_EQ(gnuplotString("it's"), "'it''s'");
   EXPECT_THROW(gnuplotString("a\nb"), std::invalid_argument);
   // And through the executable, as the issue reproduced it.

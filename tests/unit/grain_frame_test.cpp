@@ -48,14 +48,22 @@ TEST(GrainFrame, ATallColumnGetsFloorBesideIt) {
 TEST(GrainFrame, GrainsBeyondTheFrameAreCountedOncePerGrain) {
   const FrameBox box{-0.1, 0.1, 0, 0.01};
   // Grain 0 inside; grain 1 a capsule drawn as three circles, beyond on the right; grain 2 beyond
-  // on the left.
-  const std::vector<CircleSample> circles = {{0.0, 0.001, 1e-3, 0, 0},    {0.5, 0.001, 1e-3, 0, 1},
-                                             {0.501, 0.001, 1e-3, 0, 1}, {0.502, 0.001, 1e-3, 0, 1},
-                                             {-0.3, 0.001, 1e-3, 0, 2}};
-  const Beyond b = grainsBeyond(circles, box);
-  EXPECT_EQ(b.grains, 2);
-  EXPECT_DOUBLE_EQ(b.farthest_m, 0.502);
-  EXPECT_EQ(grainData(circles, box), "0 0.001 0.001 0\n");
+  // on the left; grain 3 a triangle beyond on the right (its centre at x = 0.6), grain 4 a square
+  // inside although a corner pokes out.
+  GrainOutlines g;
+  g.circles = {{0.0, 0.001, 1e-3, 0, 0},
+               {0.5, 0.001, 1e-3, 0, 1},
+               {0.501, 0.001, 1e-3, 0, 1},
+               {0.502, 0.001, 1e-3, 0, 1},
+               {-0.3, 0.001, 1e-3, 0, 2}};
+  g.polygons.push_back({{0.59, 0.61, 0.60}, {0.0, 0.0, 0.003}, 0.2, 3});
+  g.polygons.push_back({{0.095, 0.105, 0.105, 0.095}, {0.0, 0.0, 0.01, 0.01}, 0.1, 4});
+  const Beyond b = grainsBeyond(g, box);
+  EXPECT_EQ(b.grains, 3);
+  EXPECT_DOUBLE_EQ(b.farthest_m, 0.6);
+  EXPECT_EQ(grainData(g.circles, box), "0 0.001 0.001 0\n");
+  // The square's outline, closed, then a blank line; the triangle is beyond the frame.
+  EXPECT_EQ(polygonData(g.polygons, box), "0.095 0 0.1\n0.105 0 0.1\n0.105 0.01 0.1\n0.095 0.01 0.1\n0.095 0 0.1\n\n");
 }
 
 }  // namespace

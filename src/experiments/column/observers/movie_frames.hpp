@@ -2,7 +2,8 @@
 // [output] movie_interval_tau, drawn by gnuplot's animated GIF terminal at the end of the run. The
 // frame is fixed for the whole movie (every sample's deposit, deposit_frame.hpp) and the colour
 // scale too; grains beyond the frame are counted in each frame's title. The frames' data is kept
-// beside it (collapse_movie.dat, with collapse.gp) so that the movie can be restyled.
+// beside it (collapse_movie.dat, and collapse_movie_polygons.dat when there are polygon grains,
+// with collapse.gp) so that the movie can be restyled.
 #pragma once
 
 #include <vector>
@@ -21,7 +22,7 @@ class MovieFrames : public CollapseObserver {
  private:
   struct Frame {
     double tau;
-    std::vector<CircleSample> circles;
+    GrainOutlines grains;
   };
   double interval_tau_;
   double next_tau_ = 0;

@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "experiments/column/observers/deposit_frame.hpp"
-#include "experiments/column/observers/grain_circles.hpp"
+#include "experiments/column/observers/grain_outlines.hpp"
 #include "output/csv_writer.hpp"
 #include "output/figures.hpp"
 #include "output/output_schema.hpp"
@@ -32,7 +32,7 @@ void SnapshotFiles::frame(const CollapseContext& c, const std::string& name) {
   char title[160];
   std::snprintf(title, sizeof title, "%s  tau = %.2f  (t = %.4f s)", c.label.c_str(), c.tau(), t);
   GrainPicture p;
-  p.circles = grainCircles(c.world);
+  p.grains = grainOutlines(c.world);
   p.frame = depositFrame(last_);
   p.margin_m = frameMargin_m(c);
   p.title = title;
