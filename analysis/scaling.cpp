@@ -3,7 +3,8 @@
 // Writes DIR/points.csv (every run), DIR/fits.csv (power laws y = lambda a^beta per quantity and
 // group), DIR/regimes.csv (the break between the small-a regime and the power law),
 // DIR/linear_laws.csv (beta and lambda against mu), DIR/comparison.csv (our fits beside the
-// published values of data/reference/), DIR/timeseries_summary.csv and PNG plots, and prints a
+// published values of data/reference/), DIR/timeseries_summary.csv, DIR/flank_angles.csv (the
+// deposits' flank angles, for runs that kept their final snapshot) and PNG plots, and prints a
 // short report.
 #include "output/command_line.hpp"
 #include <CLI/CLI.hpp>
@@ -16,6 +17,7 @@
 #include <unordered_set>
 
 #include "column_means.hpp"
+#include "flank_angle.hpp"
 #include "output/csv_writer.hpp"
 #include "power_law_fit.hpp"
 #include "reference.hpp"
@@ -50,6 +52,39 @@ std::string groupName(const char* key, double v) {
   char b[48];
   std::snprintf(b, sizeof b, "%s=%.2f", key, v);
   return b;
+}
+
+// Each run's deposit flank angle (flank_angle.hpp), from its final snapshot, when it kept one and
+// its summary gives the grain diameter (the profile's bin width).
+void addFlankAngles(std::vector<RunResult>* runs) {
+  for (RunResult& r : *runs)
+    if (!r.final_grains.empty() && r.d_m > 0) {
+      const FlankAngles f = flankAngles(readGrainCentres(r.final_grains), r.d_m);
+      r.flank_deg = f.mean_deg();
+      r.flank_left_deg = f.left_deg;
+      r.flank_right_deg = f.right_deg;
+    }
+}
+
+// flank_angles.csv (one row per run with an angle) and, per column, the mean over its packings.
+void writeFlankAngles(const std::vector<RunResult>& runs, const std::string& out_dir) {
+  std::vector<const RunResult*> with;
+  for (const RunResult& r : runs)
+    if (!r.final_grains.empty() && r.d_m > 0) with.push_back(&r);
+  if (with.empty()) return;
+  gc::CsvWriter w(out_dir + "/flank_angles.csv",
+                  {"run", "shape", "a", "mu", "g_over_g0", "flank_left_deg", "flank_right_deg", "flank_deg"});
+  for (const RunResult* r : with) {
+    w << r->run << r->shape << r->a << r->mu << r->g_over_g0;
+    for (double v : {r->flank_left_deg, r->flank_right_deg, r->flank_deg})
+      if (std::isfinite(v)) w << v; else w.empty();
+    w.endRow();
+  }
+  w.commit();
+  std::printf("\nflank angles of the deposits (flank_angles.csv; the mean of both sides, over a column's packings):\n");
+  for (const ColumnMean& m : columnMeans(with, &RunResult::flank_deg))
+    std::printf("  %-24s %-12s a = %5.2f   %5.1f +- %.1f deg (%d run%s)\n", m.column.c_str(), m.shape.c_str(), m.a,
+                m.y, m.se, m.n, m.n == 1 ? "" : "s");
 }
 
 // Group name -> runs in it.
@@ -87,7 +122,8 @@ int main(int argc, char** argv) {
       return 2;
     }
     // Everything is read and checked before the first file is written.
-    const std::vector<RunResult> runs = readSummaries(files);
+    std::vector<RunResult> runs = readSummaries(files);
+    addFlankAngles(&runs);
     const std::vector<PublishedLaw> published = readPublishedScaling(reference_dir + "/published_scaling.csv");
     const std::vector<PublishedLine> published_lines = readPublishedLines(reference_dir + "/published_linear_laws.csv");
     std::printf("%zu runs from %zu summary file(s)\n", runs.size(), files.size());
@@ -272,13 +308,16 @@ int main(int argc, char** argv) {
     tss.commit();
     std::printf("\n%d runs with time series: free fall and final I in %s/timeseries_summary.csv\n", with_series,
                 out_dir.c_str());
+    writeFlankAngles(runs, out_dir);
 
     if (pictures) {
       const StudyAxes axes = studyAxes(runs);
       for (const Quantity& q : kQuantities) {
         const auto it = fitted.find({q.name, "all"});
         if (it == fitted.end()) continue;  // nothing to draw
-        ScalingLines lines{it->second.lambda, it->second.beta};
+        ScalingLines lines;
+        lines.lambda = it->second.lambda;
+        lines.beta = it->second.beta;
         for (const PublishedLaw& p : published)
           if (p.quantity == q.name && p.group == "all" && p.lambda > 0) {
             lines.published_lambda = p.lambda;

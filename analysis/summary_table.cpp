@@ -11,17 +11,18 @@ namespace gc::analysis {
 std::vector<RunResult> readSummaries(const std::vector<std::string>& files) {
   namespace fs = std::filesystem;
   std::vector<RunResult> out;
-  const std::array<std::string, 10> names = {"a", "h_inf_over_h0", "h_inf_over_x0", "x_star", "mu",
-                                            "g_over_g0", "shape", "run", "at_rest", "x_star_cluster"};
+  const std::array<std::string, 11> names = {"a", "h_inf_over_h0", "h_inf_over_x0", "x_star", "mu",
+                                            "g_over_g0", "shape", "run", "at_rest", "x_star_cluster", "d_m"};
   // h_inf/h0 and h_inf/x0 derive from each other through a = h0 / x0: one of them is enough.
-  const std::array<bool, 10> required = {true, false, false, true, true, true, true, false, false, false};
+  const std::array<bool, 11> required = {true, false, false, true, true, true, true, false, false, false, false};
   fs::path last_path;
   bool last_exists = false;
+  std::string last_final;
   for (const std::string& file : files) {
     const fs::path dir = fs::path(file).parent_path();
     int derived = 0;
     std::string derived_name;
-    for (const auto& row : readColumns<10>(file, names, required)) {
+    for (const auto& row : readColumns<11>(file, names, required)) {
       RunResult r;
       r.source = file;
       auto num = [&](int i) { return toNumber(row.fields[i], file, row.line, names[i]); };
@@ -51,12 +52,18 @@ std::vector<RunResult> readSummaries(const std::vector<std::string>& files) {
       r.run = row.fields[7];
       r.at_rest = row.fields[8].empty() || num(8) != 0;
       if (!row.fields[9].empty()) r.x_star_cluster = num(9);
+      if (!row.fields[10].empty()) r.d_m = num(10);
       // gravity_study: runs/<run>/timeseries.csv beside the summary; collapse: timeseries.csv.
-      const fs::path ts = r.run.empty() ? dir / schema::kTimeSeriesFile
-                                        : dir / schema::kRunsFolder / r.run / schema::kTimeSeriesFile;
+      const fs::path run_dir = r.run.empty() ? dir : dir / schema::kRunsFolder / r.run;
+      const fs::path ts = run_dir / schema::kTimeSeriesFile;
       // One look-up per distinct path: a collapse summary's rows share one.
-      if (ts != last_path) last_path = ts, last_exists = fs::exists(ts);
+      if (ts != last_path) {
+        last_path = ts, last_exists = fs::exists(ts);
+        const fs::path fin = run_dir / schema::kSnapshotsFolder / schema::kFinalSnapshotFile;
+        last_final = fs::exists(fin) ? fin.string() : "";
+      }
       if (last_exists) r.timeseries = ts.string();
+      r.final_grains = last_final;
       out.push_back(r);
     }
     if (derived > 0) std::fprintf(stderr, "note: %s: derived %s for %d rows\n", file.c_str(), derived_name.c_str(), derived);

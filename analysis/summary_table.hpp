@@ -17,7 +17,13 @@ struct RunResult {
   // has no such column (runs of versions before the deposit was told from the rollers).
   double x_star_cluster = std::numeric_limits<double>::quiet_NaN();
   bool at_rest = true;
+  double d_m = std::numeric_limits<double>::quiet_NaN();  // the mean grain diameter, NaN where not given
   std::string timeseries;  // its timeseries.csv, when that file exists
+  std::string final_grains;  // its snapshots/grains_final.csv (the deposit), when that file exists
+  // The deposit's flank angles (flank_angle.hpp), NaN unless scaling measured them.
+  double flank_deg = std::numeric_limits<double>::quiet_NaN();
+  double flank_left_deg = std::numeric_limits<double>::quiet_NaN();
+  double flank_right_deg = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Reads every row; throws CsvError naming file, line and column on a bad field.

@@ -12,6 +12,7 @@ inline constexpr const char* kSummaryFile = "summary.csv";
 inline constexpr const char* kTimeSeriesFile = "timeseries.csv";
 inline constexpr const char* kPackingFile = "packing.csv";
 inline constexpr const char* kSnapshotsFolder = "snapshots";
+inline constexpr const char* kFinalSnapshotFile = "grains_final.csv";  // in kSnapshotsFolder: the deposit
 inline constexpr const char* kParaViewFolder = "paraview";
 inline constexpr const char* kParaViewCollection = "collapse.pvd";
 // A study folder: runs/<run>/ (each a collapse run), packings/<column>.csv, summary.csv.
