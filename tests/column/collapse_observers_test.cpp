@@ -80,7 +80,9 @@ TEST(CollapseObservers, ParaViewFramesReadBackAsATimeSeries) {
   for (std::size_t k = 0; k < files.size(); ++k) {
     ASSERT_TRUE(std::filesystem::exists(pv + files[k])) << files[k];
     EXPECT_EQ(parts[k], k % 2 ? "1" : "0");
-    if (k >= 2) EXPECT_GE(std::stod(times[k]), std::stod(times[k - 2])) << "times increase";
+    if (k >= 2) {
+      EXPECT_GE(std::stod(times[k]), std::stod(times[k - 2])) << "times increase";
+    }
   }
   // The final grains: one point per shape, with the arrays the header promises.
   const std::string grains = test::readFile(pv + "grains_final.vtp");

@@ -12,8 +12,21 @@ namespace gc {
 
 struct ConvexPolygon {
   static constexpr int kMaxVertices = 16;
-  Vec2 v[kMaxVertices];
+  // Every polygon contact builds several of these (the two grains, the clipping buffers, the
+  // overlap): the vertices beyond `count` are never read, so they are left uninitialised and a
+  // copy copies `count` of them. Zeroing and copying all 16 was a fifth of a polygon contact's time.
+  union {
+    Vec2 v[kMaxVertices];
+  };
   int count = 0;
+
+  ConvexPolygon() {}
+  ConvexPolygon(const ConvexPolygon& o) { *this = o; }
+  ConvexPolygon& operator=(const ConvexPolygon& o) {
+    count = std::min(o.count, kMaxVertices);  // never more; said so that the compiler sees the bound
+    for (int i = 0; i < count; ++i) v[i] = o.v[i];
+    return *this;
+  }
   void add(Vec2 p) { v[count++] = p; }
 };
 

@@ -83,13 +83,14 @@ inline PolygonOverlap polygonOverlap(const ConvexPolygon& a, const ConvexPolygon
   double size = 0;
   for (int i = 0; i < b.count; ++i) size = std::max(size, std::fabs(b.v[i].x - b.v[0].x) + std::fabs(b.v[i].y - b.v[0].y));
   const double tol = 1e-9 * size;
-  // b's edges as unit vectors, once.
-  Vec2 unit[ConvexPolygon::kMaxVertices];
+  // b's edges as unit vectors, once (in a ConvexPolygon: storage left uninitialised).
+  ConvexPolygon edges;
   for (int k = 0; k < b.count; ++k) {
     const Vec2 e = b.v[(k + 1) % b.count] - b.v[k];
     const double len = std::sqrt(dot(e, e));
-    unit[k] = len > 0 ? (1.0 / len) * e : Vec2{0, 0};
+    edges.add(len > 0 ? (1.0 / len) * e : Vec2{0, 0});
   }
+  const Vec2* unit = edges.v;
   Vec2 G;
   double moment = 0;  // about the origin
   for (int i = 0; i < r.count; ++i) {
