@@ -30,10 +30,21 @@ struct NormalHooke {
   }
 
   static double stiffness(const Params& p, double Rstar_m, double mstar_kg) {
+    // The pow() is most of a Hooke contact's arithmetic, and in a column of one grain size every
+    // pair has the same R* and m*: the last result is kept per thread and returned when the same
+    // inputs come again (the same bits, so runs are unchanged).
+    struct Last {
+      double Rstar_m = -1, mstar_kg = -1, Ystar_Pa = -1, velocity_m_s = -1, k = 0;
+    };
+    thread_local Last last;
+    if (Rstar_m == last.Rstar_m && mstar_kg == last.mstar_kg && p.Ystar_Pa == last.Ystar_Pa &&
+        p.velocity_m_s == last.velocity_m_s)
+      return last.k;
     const double sr = std::sqrt(Rstar_m);
-    return 16.0 / 15.0 * sr * p.Ystar_Pa *
-           std::pow(15.0 * mstar_kg * p.velocity_m_s * p.velocity_m_s / (16.0 * sr * p.Ystar_Pa),
-                    0.2);
+    const double k = 16.0 / 15.0 * sr * p.Ystar_Pa *
+                     std::pow(15.0 * mstar_kg * p.velocity_m_s * p.velocity_m_s / (16.0 * sr * p.Ystar_Pa), 0.2);
+    last = {Rstar_m, mstar_kg, p.Ystar_Pa, p.velocity_m_s, k};
+    return k;
   }
 
   [[gnu::always_inline]] static NormalOutput force(const Params& p, const ContactInput& c) {
