@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/shapes.hpp"
+#include "engine/units.hpp"
 
 namespace gc {
 
@@ -56,6 +57,9 @@ struct GrainStore {
 
   bool isCapsule(std::size_t shape) const { return shape_half_length_m[shape] > 0; }
   bool isPolygon(std::size_t shape) const { return shape_poly_first[shape] >= 0; }
+  /// The radius of the circle of shape s's solid area: the size the area law's stiffness and the
+  /// numerical guard give a polygon.
+  double areaRadius_m(std::size_t s) const { return std::sqrt(shape_area_m2[s] / kPi); }
   /// The highest point of shape s: a circle's or capsule end's top, a polygon's highest vertex.
   double shapeTop_m(std::size_t s) const {
     if (!isPolygon(s)) {

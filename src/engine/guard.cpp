@@ -1,7 +1,5 @@
 #include "engine/guard.hpp"
 
-#include "engine/units.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -77,7 +75,7 @@ void checkWorld(const World& w, const GuardLimits& l) {
   // A polygon's size is the radius of the circle of its area (its bounding radius would let a
   // rectangle sink by half its length); its overlap with a grain is the area law's depth S / L.
   auto size = [&](std::size_t s) {
-    return g.isPolygon(s) ? std::sqrt(g.shape_area_m2[s] / kPi) : g.shape_radius_m[s];
+    return g.isPolygon(s) ? g.areaRadius_m(s) : g.shape_radius_m[s];
   };
   for (std::size_t k = 0; k < p.size(); ++k) {
     const double r = std::min(size(p.shape_a[k]), size(p.shape_b[k]));

@@ -66,9 +66,6 @@ inline ConvexPolygon asPolygon(const GrainStore& g, std::size_t s) {
   return p;
 }
 
-/// The radius of the circle of shape s's area (for the Hooke stiffness of the pair).
-inline double areaRadius_m(const GrainStore& g, std::size_t s) { return std::sqrt(g.shape_area_m2[s] / kPi); }
-
 /// The longest edge of shape s as the area law sees it (a circle's or capsule's polygon's).
 inline double longestEdgeOf_m(const GrainStore& g, std::size_t s, const ConvexPolygon& as_polygon) {
   return g.isPolygon(s) ? g.shape_longest_edge_m[s] : polygonLongestEdge_m(as_polygon);
@@ -122,14 +119,14 @@ inline PolygonGeometry polygonGeometry(const GrainStore& g, const NormalHooke::P
     w.add(foot - H * t - 2 * H * n);
     r.overlap = polygonOverlap(pa, w);  // the normal from the grain into the wall, as for other wall contacts
     l = longestEdgeOf_m(g, sa, pa);
-    r.Rstar_m = areaRadius_m(g, sa);
+    r.Rstar_m = g.areaRadius_m(sa);
     r.mstar_kg = g.mass_kg[r.a];
   } else {
     r.b = g.shape_body[sb];
     const ConvexPolygon pb = asPolygon(g, sb);
     r.overlap = polygonOverlap(pa, pb);
     l = std::max(longestEdgeOf_m(g, sa, pa), longestEdgeOf_m(g, sb, pb));
-    const double ra = areaRadius_m(g, sa), rb = areaRadius_m(g, sb);
+    const double ra = g.areaRadius_m(sa), rb = g.areaRadius_m(sb);
     r.Rstar_m = ra * rb / (ra + rb);
     r.mstar_kg = 1.0 / (g.inv_mass_1_kg[r.a] + g.inv_mass_1_kg[r.b]);
   }
