@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "csv_columns.hpp"
+#include "power_law_fit.hpp"
 
 namespace gc::analysis {
 
@@ -28,16 +29,7 @@ double FlankAngles::mean_deg() const {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// The angle of the least-squares line through (x_i, y_i), in degrees.
-double lineAngle_deg(const std::vector<double>& x, const std::vector<double>& y) {
-  const double n = static_cast<double>(x.size());
-  double mx = 0, my = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) mx += x[i] / n, my += y[i] / n;
-  double sxy = 0, sxx = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) sxy += (x[i] - mx) * (y[i] - my), sxx += (x[i] - mx) * (x[i] - mx);
-  return std::atan(std::fabs(sxy / sxx)) * 180.0 / 3.14159265358979323846;
-}
+constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
 
@@ -68,8 +60,10 @@ FlankAngles flankAngles(const GrainCentres& g, double bin_m, double lower, doubl
       x.push_back(x_lo + (k + 0.5) * bin_m);
       y.push_back(top[k]);
     }
+    // The least-squares line through the flank's bins (fitLine needs the kMinBins = 3 points).
     const int n = static_cast<int>(x.size());
-    const double angle = n >= FlankAngles::kMinBins ? lineAngle_deg(x, y) : kNaN;
+    const double angle =
+        n >= FlankAngles::kMinBins ? std::atan(std::fabs(fitLine(x, y, "flank").slope)) * 180.0 / kPi : kNaN;
     (side < 0 ? f.left_deg : f.right_deg) = angle;
     (side < 0 ? f.left_bins : f.right_bins) = n;
   }

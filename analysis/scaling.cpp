@@ -54,11 +54,14 @@ std::string groupName(const char* key, double v) {
   return b;
 }
 
-// Each run's deposit flank angle (flank_angle.hpp), from its final snapshot, when it kept one and
-// its summary gives the grain diameter (the profile's bin width).
+// A run whose deposit can be measured: it kept its final snapshot and its summary gives the grain
+// diameter (the profile's bin width).
+bool hasDeposit(const RunResult& r) { return !r.final_grains.empty() && r.d_m > 0; }
+
+// Each such run's deposit flank angle (flank_angle.hpp), from its final snapshot.
 void addFlankAngles(std::vector<RunResult>* runs) {
   for (RunResult& r : *runs)
-    if (!r.final_grains.empty() && r.d_m > 0) {
+    if (hasDeposit(r)) {
       const FlankAngles f = flankAngles(readGrainCentres(r.final_grains), r.d_m);
       r.flank_deg = f.mean_deg();
       r.flank_left_deg = f.left_deg;
@@ -70,7 +73,7 @@ void addFlankAngles(std::vector<RunResult>* runs) {
 void writeFlankAngles(const std::vector<RunResult>& runs, const std::string& out_dir) {
   std::vector<const RunResult*> with;
   for (const RunResult& r : runs)
-    if (!r.final_grains.empty() && r.d_m > 0) with.push_back(&r);
+    if (hasDeposit(r)) with.push_back(&r);
   if (with.empty()) return;
   gc::CsvWriter w(out_dir + "/flank_angles.csv",
                   {"run", "shape", "a", "mu", "g_over_g0", "flank_left_deg", "flank_right_deg", "flank_deg"});
