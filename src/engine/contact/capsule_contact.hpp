@@ -59,18 +59,22 @@ constexpr double kCos2Parallel = 0.96984631039295421;  // cos^2(10 degrees)
 
 /// Capsule a: core centre ca, half vector ha (the core is ca +- ha), radius ra; the same for b.
 /// It runs for every candidate pair of elongated grains, and most are rejected in a few
-/// multiplications, before the result is built. Defined here, but kept out of line: inlined into
-/// the pair loop it measured no faster.
-[[gnu::noinline]] inline ContactPoints capsuleContact(Vec2 ca, Vec2 ha, double ra, Vec2 cb, Vec2 hb, double rb) {
+/// multiplications, before the result is built. Inlined into capsulePair (narrow_phase.hpp): out
+/// of line, its Vec2 arguments went through the stack as two 8-byte stores read back as one
+/// 16-byte load, a failed store-to-load forwarding that `perf annotate` put at a quarter of its
+/// time.
+[[gnu::always_inline]] inline ContactPoints capsuleContact(Vec2 ca, Vec2 ha, double ra, Vec2 cb, Vec2 hb, double rb) {
+  // One result, returned from every exit, so that it is built in the caller's place (a second
+  // `return {}` made g++ build it apart and copy it out).
+  ContactPoints out;
   const double rsum = ra + rb;
   const double la2 = dot(ha, ha), lb2 = dot(hb, hb);
   const Vec2 g = cb - ca;
   if (capsule_detail::apartAcross(ha, la2, g, hb, rsum) || capsule_detail::apartAcross(hb, lb2, -1.0 * g, ha, rsum))
-    return {};
+    return out;
   const Vec2 a0 = ca - ha, a1 = ca + ha, b0 = cb - hb, b1 = cb + hb;
   const SegmentClosest c = closestPoints(a0, a1, b0, b1);
-  if (c.distance2 >= rsum * rsum) return {};  // the closest points are apart: so is everything
-  ContactPoints out;
+  if (c.distance2 >= rsum * rsum) return out;  // the closest points are apart: so is everything
 
   // Most touching pairs are not nearly parallel: the comparison cos^2 > cos^2(10 deg), written
   // without a division, sends them straight to the closest points.

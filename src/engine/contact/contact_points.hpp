@@ -2,6 +2,8 @@
 // capsules) or up to three weighted points (nearly parallel capsules, capsule_contact.hpp).
 #pragma once
 
+#include <algorithm>
+
 #include "engine/geometry/segment_distance.hpp"
 
 namespace gc {
@@ -17,8 +19,23 @@ struct ContactPoint {
 template <int kMax>
 struct ContactPointSet {
   static constexpr int kMaxPoints = kMax;
-  ContactPoint point[kMax];
+  // Every candidate pair of capsules builds one, and most build an empty one: the points beyond
+  // `count` are never read, so they are left uninitialised (as ConvexPolygon's vertices) and a
+  // copy copies `count` of them. Zeroing all three points of an empty set (152 bytes by
+  // `rep stos`) was a tenth of the capsule narrow phase's time in `perf record` of
+  // shape_cost_bench.
+  union {
+    ContactPoint point[kMax];
+  };
   int count = 0;
+
+  ContactPointSet() {}
+  ContactPointSet(const ContactPointSet& o) { *this = o; }
+  ContactPointSet& operator=(const ContactPointSet& o) {
+    count = std::min(o.count, kMax);  // never more; said so that the compiler sees the bound
+    for (int i = 0; i < count; ++i) point[i] = o.point[i];
+    return *this;
+  }
   void add(const ContactPoint& p) { point[count++] = p; }
 };
 

@@ -44,7 +44,7 @@ inline bool circleCircle(const GrainStore& g, int sa, int sb, SingleContact* out
 inline ContactPoints capsulePair(const GrainStore& g, int sa, int sb) {
   const double dx = g.shape_x_m[sb] - g.shape_x_m[sa], dy = g.shape_y_m[sb] - g.shape_y_m[sa];
   const double reach = g.shape_half_length_m[sa] + g.shape_half_length_m[sb] + g.shape_radius_m[sa] + g.shape_radius_m[sb];
-  if (dx * dx + dy * dy >= reach * reach) return {};
+  if (dx * dx + dy * dy >= reach * reach) return ContactPoints{};
   return capsuleContact({g.shape_x_m[sa], g.shape_y_m[sa]}, {g.shape_hx_m[sa], g.shape_hy_m[sa]}, g.shape_radius_m[sa],
                         {g.shape_x_m[sb], g.shape_y_m[sb]}, {g.shape_hx_m[sb], g.shape_hy_m[sb]}, g.shape_radius_m[sb]);
 }
