@@ -41,7 +41,9 @@ inline bool circleCircle(const GrainStore& g, int sa, int sb, SingleContact* out
 
 /// A pair with at least one capsule (capsule_contact.hpp). Most candidate pairs of elongated
 /// grains (their fat AABBs are large) do not touch: two bounding circles reject them first.
-inline ContactPoints capsulePair(const GrainStore& g, int sa, int sb) {
+/// Inlined into its one caller (world.cpp's capsulePairForce), so that the points stay in its frame
+/// (2% of a settled capsule column's step, shape_cost_bench).
+[[gnu::always_inline]] inline ContactPoints capsulePair(const GrainStore& g, int sa, int sb) {
   const double dx = g.shape_x_m[sb] - g.shape_x_m[sa], dy = g.shape_y_m[sb] - g.shape_y_m[sa];
   const double reach = g.shape_half_length_m[sa] + g.shape_half_length_m[sb] + g.shape_radius_m[sa] + g.shape_radius_m[sb];
   if (dx * dx + dy * dy >= reach * reach) return ContactPoints{};
