@@ -99,7 +99,7 @@ template <class Law, bool kRotation, class Out>
       overlap = cp.point[0].overlap_m;
     }
   } else if (p.kind[k] == PairKind::WithCapsule) {
-    f = capsulePairForce<Law, kRotation>(assemble, gp, g, sa, sb, history, &overlap, out);
+    if (!capsuleBoundsApart(g, sa, sb)) f = capsulePairForce<Law, kRotation>(assemble, gp, g, sa, sb, history, &overlap, out);
   } else {
     f = polygonPairForce<Law, kRotation>(assemble, gp, area, g, sa, sb, history, &overlap, out);
   }
