@@ -6,7 +6,7 @@
 add_library(gc_engine
   engine/material.cpp engine/shapes.cpp engine/grain_store.cpp engine/pair_list.cpp engine/broadphase.cpp
   engine/walls.cpp engine/integrator.cpp engine/time_step.cpp engine/world.cpp engine/guard.cpp
-  engine/freezing.cpp engine/grain_kind.cpp engine/contact/contact_model.cpp engine/contact/capsule_contact.cpp
+  engine/freezing.cpp engine/motion_bound.cpp engine/grain_kind.cpp engine/contact/contact_model.cpp engine/contact/capsule_contact.cpp
 )
 target_include_directories(gc_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gc_engine PUBLIC box2d::box2d OpenMP::OpenMP_CXX)

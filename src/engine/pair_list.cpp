@@ -22,6 +22,7 @@ bool PairList::add(int a, int b, PairKind k) {
   overlap_m.push_back(0);
   fn_N.push_back(0);
   ft_N.push_back(0);
+  apart_m.push_back(0);
   return true;
 }
 
@@ -36,6 +37,7 @@ void PairList::removeAt(std::size_t k) {
     overlap_m[k] = overlap_m[last];
     fn_N[k] = fn_N[last];
     ft_N[k] = ft_N[last];
+    apart_m[k] = apart_m[last];
     index_[key(shape_a[k], shape_b[k])] = static_cast<std::uint32_t>(k);
   }
   shape_a.pop_back();
@@ -45,6 +47,7 @@ void PairList::removeAt(std::size_t k) {
   overlap_m.pop_back();
   fn_N.pop_back();
   ft_N.pop_back();
+  apart_m.pop_back();
 }
 
 void PairList::clear() {
@@ -55,6 +58,7 @@ void PairList::clear() {
   overlap_m.clear();
   fn_N.clear();
   ft_N.clear();
+  apart_m.clear();
   index_.clear();
 }
 

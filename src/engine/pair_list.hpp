@@ -7,6 +7,7 @@
 // reset when the pair stops touching.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -21,6 +22,10 @@ struct PairList {
   std::vector<double> history;        // history_size per pair
   // Last force evaluation, for output and measurements (overlap 0: not touching).
   std::vector<double> overlap_m, fn_N, ft_N;
+  // For the pairs whose narrow phase is costly (with a capsule): the separation found when the
+  // pair was last computed apart, less both grains' motion bounds then (motion_bound.hpp). While
+  // the grains' bounds sum to less, the pair is still apart and is skipped. 0: compute it.
+  std::vector<double> apart_m;
 
   std::size_t size() const { return shape_a.size(); }
   int historySize() const { return history_size_; }
@@ -33,6 +38,8 @@ struct PairList {
   /// Removes pair k by moving the last pair into its place.
   void removeAt(std::size_t k);
   void clear();
+  /// Every pair computed at the next step (the motion bounds were reset).
+  void forgetSeparations() { std::fill(apart_m.begin(), apart_m.end(), 0.0); }
 
  private:
   static std::uint64_t key(int a, int b) {

@@ -2,6 +2,7 @@
 
 #include "engine/grain_store.hpp"
 
+#include <algorithm>
 #include <utility>
 
 namespace gc {
@@ -34,6 +35,7 @@ int WallSet::add(const Wall& w) {
   overlap_m.emplace_back();
   fn_N.emplace_back();
   ft_N.emplace_back();
+  apart_m.emplace_back();
   return static_cast<int>(walls.size()) - 1;
 }
 
@@ -43,19 +45,25 @@ int WallSet::find(const std::string& name) const {
   return -1;
 }
 
-void WallSet::resize(std::size_t slots, int history_size) {
+void WallSet::resize(std::size_t slots, std::size_t shapes, int history_size) {
   history_size_ = history_size;
   for (std::size_t i = 0; i < walls.size(); ++i) {
     history[i].resize(slots * history_size, 0.0);
     overlap_m[i].resize(slots, 0.0);
     fn_N[i].resize(slots, 0.0);
     ft_N[i].resize(slots, 0.0);
+    apart_m[i].assign(shapes, 0.0);
   }
 }
 
 void WallSet::forget(int w) {
   for (double& h : history[w]) h = 0;
   for (double& o : overlap_m[w]) o = 0;
+  for (double& a : apart_m[w]) a = 0;
+}
+
+void WallSet::forgetSeparations() {
+  for (std::vector<double>& a : apart_m) std::fill(a.begin(), a.end(), 0.0);
 }
 
 }  // namespace gc

@@ -40,13 +40,20 @@ struct WallSet {
   std::vector<Wall> walls;
   std::vector<std::vector<double>> history;
   std::vector<std::vector<double>> overlap_m, fn_N, ft_N;
+  // Per wall and per shape (not per slot), for capsules: as PairList::apart_m, the gap of both
+  // ends to the wall when last found apart less the grain's motion bound then (motion_bound.hpp);
+  // 0: compute them.
+  std::vector<std::vector<double>> apart_m;
 
   int add(const Wall& w);
   /// Index of the wall named `name`, or -1.
   int find(const std::string& name) const;
-  /// Makes sure every array holds `slots` slots; clears the history of wall w (a wall put back).
-  void resize(std::size_t slots, int history_size);
+  /// Makes sure every array holds `slots` slots (and `shapes` separations).
+  void resize(std::size_t slots, std::size_t shapes, int history_size);
+  /// Clears the history and the separations of wall w (a wall taken away or put back).
   void forget(int w);
+  /// Every shape computed against every wall at the next step (the motion bounds were reset).
+  void forgetSeparations();
   int historySize() const { return history_size_; }
 
  private:

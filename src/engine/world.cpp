@@ -18,10 +18,11 @@ namespace {
 template <class Law, bool kRotation, class Out>
 [[gnu::noinline]] ContactForce capsulePairForce(const ContactAssembler<Law, kRotation>& assemble,
                                                 const typename Law::Params& gp, const GrainStore& g, int sa, int sb,
-                                                double* history, double* overlap, const Out& out) {
+                                                bool touched, double* history, double* overlap,
+                                                double* separation_m, const Out& out) {
   const int a = g.shape_body[sa], b = g.shape_body[sb];
   const double ra = g.shape_radius_m[sa], rb = g.shape_radius_m[sb];
-  const ContactPoints cp = capsulePair(g, sa, sb);
+  const ContactPoints cp = capsulePair(g, sa, sb, separation_m, touched);
   *overlap = 0;
   if (cp.count == 1) {
     SingleContact one;  // crossing capsules, a capsule and a circle: one point, the simple path
@@ -82,8 +83,8 @@ template <class Law, bool kRotation>
 template <class Law, bool kRotation, class Out>
 [[gnu::always_inline]] inline bool pairContact(const ContactAssembler<Law, kRotation>& assemble,
                                                const typename Law::Params& gp, const NormalHooke::Params& area,
-                                               const GrainStore& g, PairList& p, const char* frozen, std::size_t k,
-                                               int a, int b, const Out& out) {
+                                               const GrainStore& g, PairList& p, const char* frozen,
+                                               const double* motion_m, std::size_t k, int a, int b, const Out& out) {
   constexpr int H = Law::kHistory;
   const int sa = p.shape_a[k], sb = p.shape_b[k];
   // Two frozen grains: their contact keeps its last force and history.
@@ -99,7 +100,18 @@ template <class Law, bool kRotation, class Out>
       overlap = cp.point[0].overlap_m;
     }
   } else if (p.kind[k] == PairKind::WithCapsule) {
-    if (!capsuleBoundsApart(g, sa, sb)) f = capsulePairForce<Law, kRotation>(assemble, gp, g, sa, sb, history, &overlap, out);
+    // A pair last found apart whose grains have since moved less than the gap it had is still
+    // apart (motion_bound.hpp): its overlap is 0 and its history already forgotten.
+    const double moved_m = motion_m[a] + motion_m[b];
+    if (moved_m < p.apart_m[k]) return false;
+    double separation_m = 0;  // stays 0 (compute it next step) when they touch
+    // A pair that touched at the last step mostly still does: straight to its closest points,
+    // without the tests that reject pairs apart (half the capsule pairs of a settled column touch).
+    const bool touched = p.overlap_m[k] > 0;
+    if (touched || !capsuleBoundsApart(g, sa, sb, &separation_m))
+      f = capsulePairForce<Law, kRotation>(assemble, gp, g, sa, sb, touched, history, &overlap, &separation_m, out);
+    // A small margin for the rounding of the shape positions (ulps of the coordinates).
+    p.apart_m[k] = separation_m - moved_m - 1e-9 * (ra + rb);
   } else {
     f = polygonPairForce<Law, kRotation>(assemble, gp, area, g, sa, sb, history, &overlap, out);
   }
@@ -119,13 +131,14 @@ template <class Law, bool kRotation, class Out>
 template <class Law, bool kRotation>
 [[gnu::noinline]] void parallelPairContacts(const ContactAssembler<Law, kRotation>& assemble,
                                             const typename Law::Params& gp, const NormalHooke::Params& area,
-                                            const GrainStore& g, PairList& p, const char* frozen, int threads,
-                                            BodyForces* forces, char* pushes) {
+                                            const GrainStore& g, PairList& p, const char* frozen,
+                                            const double* motion_m, int threads, BodyForces* forces, char* pushes) {
   const long long n_pairs = static_cast<long long>(p.size());
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (long long k = 0; k < n_pairs; ++k) {
     const int a = g.shape_body[p.shape_a[k]], b = g.shape_body[p.shape_b[k]];
-    pushes[k] = pairContact(assemble, gp, area, g, p, frozen, static_cast<std::size_t>(k), a, b, KeepInSlot{forces[k]});
+    pushes[k] = pairContact(assemble, gp, area, g, p, frozen, motion_m, static_cast<std::size_t>(k), a, b,
+                            KeepInSlot{forces[k]});
   }
 }
 
@@ -189,7 +202,16 @@ void World::prepare() {
   grains_.updateShapePositions();
   broadphase_->addShapes(grains_);
   broadphase_->update(grains_, pairs_);
-  walls_.resize(grains_.wallSlotCount(), pairs_.historySize());
+  walls_.resize(grains_.wallSlotCount(), grains_.shapeCount(), pairs_.historySize());
+  if (grains_.has_capsules) {
+    // Anchors reset when a grain has moved a twentieth of the smallest radius: by then the
+    // margins stored in the epoch have shrunk by as much (motion_bound.hpp).
+    double smallest_m = 1e300;
+    for (std::size_t s = 0; s < grains_.shapeCount(); ++s) smallest_m = std::min(smallest_m, grains_.shape_radius_m[s]);
+    motion_.reset(grains_, 0.05 * smallest_m);
+    pairs_.forgetSeparations();
+    walls_.forgetSeparations();
+  }
   // The forces of the current state; the history stays as it is, so that step 1 advances it once.
   const std::vector<double> pair_history = pairs_.history;
   const std::vector<std::vector<double>> wall_history = walls_.history;
@@ -215,6 +237,10 @@ void World::kickAndDrift() {
 void World::updateContacts() {
   grains_.updateShapePositions();
   broadphase_->update(grains_, pairs_, freezer_.frozen());
+  if (grains_.has_capsules && motion_.update(grains_)) {
+    pairs_.forgetSeparations();
+    walls_.forgetSeparations();
+  }
 }
 
 void World::computeForces() {
@@ -241,6 +267,7 @@ void World::forceKernel() {
   if (kRotation) std::fill(g.torque_N_m.begin(), g.torque_N_m.end(), 0.0);
   const ContactAssembler<Law, kRotation> assemble(g, settings_.dt_s);
   const char* frozen = freezer_.frozen();
+  const double* motion_m = motion_.moved_m();  // read by capsule pairs only
   constexpr int H = Law::kHistory;
 
   // Grain pairs, each through the narrow phase of its kind (pairContact).
@@ -251,14 +278,15 @@ void World::forceKernel() {
   if (threads <= 1) {
     for (std::size_t k = 0; k < count; ++k) {
       const int a = g.shape_body[p.shape_a[k]], b = g.shape_body[p.shape_b[k]];
-      pairContact(assemble, gp, area_grain_, g, p, frozen, k, a, b, AddToBodies<kRotation>{g, a, b});
+      pairContact(assemble, gp, area_grain_, g, p, frozen, motion_m, k, a, b, AddToBodies<kRotation>{g, a, b});
     }
   } else {
     // The pairs in parallel, each into its own slot; then their forces added to the bodies in
     // pair order, as the serial loop above adds them: the same sums for any number of threads.
     pair_forces_.resize(count);
     pair_pushes_.resize(count);
-    parallelPairContacts(assemble, gp, area_grain_, g, p, frozen, threads, pair_forces_.data(), pair_pushes_.data());
+    parallelPairContacts(assemble, gp, area_grain_, g, p, frozen, motion_m, threads, pair_forces_.data(),
+                         pair_pushes_.data());
     for (std::size_t k = 0; k < count; ++k)
       if (pair_pushes_[k])
         AddToBodies<kRotation>{g, g.shape_body[p.shape_a[k]], g.shape_body[p.shape_b[k]]}.take(pair_forces_[k]);
@@ -275,8 +303,9 @@ void World::forceKernel() {
     double* overlap_out = walls_.overlap_m[w].data();
     double* fn_out = walls_.fn_N[w].data();
     double* ft_out = walls_.ft_N[w].data();
+    double* apart_out = walls_.apart_m[w].data();
     // One end per shape and slot = shape for circles; two ends (slots 2s, 2s + 1) for capsules.
-    auto touch = [&](std::size_t s, std::size_t slot, bool hit, const SingleContact& cp) {
+    auto touch = [&](std::size_t s, std::size_t slot, bool hit, const SingleContact& cp) __attribute__((always_inline)) {
       if (!hit) {
         if (overlap_out[slot] != 0) {
           overlap_out[slot] = 0;
@@ -307,9 +336,25 @@ void World::forceKernel() {
                                            ft_out);
         continue;
       }
-      for (int e = 0; e < g.endCount(s); ++e) {
+      if (g.isCapsule(s)) {
+        // A capsule whose grain has moved less than its ends' gap to the wall when last found
+        // apart is still apart (motion_bound.hpp): both slots hold overlap 0 and no history.
+        const double moved_m = motion_m[g.shape_body[s]];
+        if (moved_m < apart_out[s]) continue;
+        // Both core ends (slots 2s, 2s + 1: grain_store.hpp's endX/endY and wallSlot), written
+        // out: the loop over endCount(s) ends cost a settled capsule column 13% of its step
+        // (callgrind, shape_cost_bench's column).
+        const double x = g.shape_x_m[s], y = g.shape_y_m[s], hx = g.shape_hx_m[s], hy = g.shape_hy_m[s];
+        const double r = g.shape_radius_m[s];
+        const double o0 = planeOverlap(wall, x - hx, y - hy, r), o1 = planeOverlap(wall, x + hx, y + hy, r);
         SingleContact cp;
-        touch(s, g.wallSlot(s, e), planeContact(wall, g, s, e, &cp), cp);
+        touch(s, 2 * s, planeAt(wall, x - hx, y - hy, r, &cp), cp);
+        touch(s, 2 * s + 1, planeAt(wall, x + hx, y + hy, r, &cp), cp);
+        // The gap of the nearer end (-overlap), with the pairs' margin for rounding.
+        apart_out[s] = o0 <= 0 && o1 <= 0 ? -std::max(o0, o1) - moved_m - 1e-9 * r : 0.0;
+      } else {
+        SingleContact cp;
+        touch(s, g.wallSlot(s, 0), planeCircle(wall, g, s, &cp), cp);
       }
     }
   }
@@ -330,7 +375,8 @@ double World::elasticEnergyOf() const {
       SingleContact cp;
       if (circleCircle(g, sa, sb, &cp)) e += Assembler::template energy<false>(gp, g, a, b, ra, rb, cp);
     } else if (pairs_.kind[k] == PairKind::WithCapsule) {
-      e += Assembler::template energy<false>(gp, g, a, b, ra, rb, capsulePair(g, sa, sb));
+      double separation_m = 0;  // not needed here
+      e += Assembler::template energy<false>(gp, g, a, b, ra, rb, capsulePair(g, sa, sb, &separation_m));
     } else {
       e += polygonEnergy_J(g, area_grain_, sa, sb, nullptr);
     }

@@ -18,6 +18,7 @@
 #include "engine/contact/normal_hooke.hpp"
 #include "engine/grain_store.hpp"
 #include "engine/material.hpp"
+#include "engine/motion_bound.hpp"
 #include "engine/pair_list.hpp"
 #include "engine/shapes.hpp"
 #include "engine/walls.hpp"
@@ -125,6 +126,7 @@ class World {
   double (World::*elastic_energy_)() const = nullptr;
   std::string kernel_name_;
   Freezer freezer_;
+  MotionBound motion_;  // scenes with capsules: skips the pairs known to be apart (world.cpp)
   std::vector<BodyForces> pair_forces_;  // per pair, when threads > 1 (world.cpp)
   std::vector<char> pair_pushes_;
   bool rotation_ = false;

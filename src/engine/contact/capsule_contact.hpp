@@ -49,32 +49,42 @@ constexpr double kCos2Parallel = 0.96984631039295421;  // cos^2(10 degrees)
 // that line than rsum plus b's own reach across it. |cross(ha, x)| / |ha| is the distance of x
 // from the line, so both sides are scaled by |ha| and squared (no square root). A circle (ha = 0)
 // never passes. Candidate pairs of elongated grains are mostly neighbours side by side or end to
-// end that do not touch; this drops the side-by-side ones before the closest points.
-[[gnu::always_inline]] inline bool apartAcross(Vec2 ha, double la2, Vec2 g, Vec2 hb, double rsum) {
+// end that do not touch; this drops the side-by-side ones before the closest points. When it
+// passes, the gap across the line less rsum is the pair's separation (a lower bound on it).
+[[gnu::always_inline]] inline bool apartAcross(Vec2 ha, double la2, Vec2 g, Vec2 hb, double rsum, double* separation_m) {
   const double gap = std::fabs(cross(ha, g)) - std::fabs(cross(ha, hb));
-  return gap > 0 && gap * gap >= rsum * rsum * la2;
+  if (!(gap > 0 && gap * gap >= rsum * rsum * la2)) return false;
+  *separation_m = gap / std::sqrt(la2) - rsum;
+  return true;
 }
 
 }  // namespace capsule_detail
 
 /// Capsule a: core centre ca, half vector ha (the core is ca +- ha), radius ra; the same for b.
-/// It runs for every candidate pair of elongated grains, and most are rejected in a few
+/// When they do not touch, *separation_m gets a lower bound on the gap between them (it is left
+/// as it is when they touch). `likely_touching` skips the quick tests for pairs apart and goes
+/// straight to the closest points (the result is the same). It runs for every candidate pair of elongated grains, and most are rejected in a few
 /// multiplications, before the result is built. Inlined into capsulePair (narrow_phase.hpp): out
 /// of line, its Vec2 arguments went through the stack as two 8-byte stores read back as one
 /// 16-byte load, a failed store-to-load forwarding that `perf annotate` put at a quarter of its
 /// time.
-[[gnu::always_inline]] inline ContactPoints capsuleContact(Vec2 ca, Vec2 ha, double ra, Vec2 cb, Vec2 hb, double rb) {
+[[gnu::always_inline]] inline ContactPoints capsuleContact(Vec2 ca, Vec2 ha, double ra, Vec2 cb, Vec2 hb, double rb,
+                                                          double* separation_m, bool likely_touching = false) {
   // One result, returned from every exit, so that it is built in the caller's place (a second
   // `return {}` made g++ build it apart and copy it out).
   ContactPoints out;
   const double rsum = ra + rb;
   const double la2 = dot(ha, ha), lb2 = dot(hb, hb);
   const Vec2 g = cb - ca;
-  if (capsule_detail::apartAcross(ha, la2, g, hb, rsum) || capsule_detail::apartAcross(hb, lb2, -1.0 * g, ha, rsum))
+  if (!likely_touching && (capsule_detail::apartAcross(ha, la2, g, hb, rsum, separation_m) ||
+                           capsule_detail::apartAcross(hb, lb2, -1.0 * g, ha, rsum, separation_m)))
     return out;
   const Vec2 a0 = ca - ha, a1 = ca + ha, b0 = cb - hb, b1 = cb + hb;
   const SegmentClosest c = closestPoints(a0, a1, b0, b1);
-  if (c.distance2 >= rsum * rsum) return out;  // the closest points are apart: so is everything
+  if (c.distance2 >= rsum * rsum) {  // the closest points are apart: so is everything
+    *separation_m = std::sqrt(c.distance2) - rsum;
+    return out;
+  }
 
   // Most touching pairs are not nearly parallel: the comparison cos^2 > cos^2(10 deg), written
   // without a division, sends them straight to the closest points.
@@ -108,6 +118,12 @@ constexpr double kCos2Parallel = 0.96984631039295421;  // cos^2(10 degrees)
     for (int i = 0; i < out.count; ++i) out.point[i].weight *= out.point[i].overlap_m * inv_sum;
   }
   return out;
+}
+
+/// The same, for callers that do not need the separation (the energy, tests).
+inline ContactPoints capsuleContact(Vec2 ca, Vec2 ha, double ra, Vec2 cb, Vec2 hb, double rb) {
+  double separation_m = 0;
+  return capsuleContact(ca, ha, ra, cb, hb, rb, &separation_m);
 }
 
 }  // namespace gc

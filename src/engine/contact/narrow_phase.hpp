@@ -39,21 +39,29 @@ inline bool circleCircle(const GrainStore& g, int sa, int sb, SingleContact* out
   return true;
 }
 
-/// True when the bounding circles of a pair with a capsule are apart. Most candidate pairs of
-/// elongated grains (their fat AABBs are large) do not touch, and a fifth of them fail this test:
-/// the pair loop asks it before it calls the capsule path at all.
-inline bool capsuleBoundsApart(const GrainStore& g, int sa, int sb) {
+/// True when the bounding circles of a pair with a capsule are apart; their gap is then the
+/// pair's separation. Most candidate pairs of elongated grains (their fat AABBs are large) do not
+/// touch, and a fifth of them fail this test: the pair loop asks it before it calls the capsule
+/// path at all.
+inline bool capsuleBoundsApart(const GrainStore& g, int sa, int sb, double* separation_m) {
   const double dx = g.shape_x_m[sb] - g.shape_x_m[sa], dy = g.shape_y_m[sb] - g.shape_y_m[sa];
   const double reach = g.shape_half_length_m[sa] + g.shape_half_length_m[sb] + g.shape_radius_m[sa] + g.shape_radius_m[sb];
-  return dx * dx + dy * dy >= reach * reach;
+  const double d2 = dx * dx + dy * dy;
+  if (d2 < reach * reach) return false;
+  *separation_m = std::sqrt(d2) - reach;
+  return true;
 }
 
 /// A pair with at least one capsule (capsule_contact.hpp) whose bounding circles overlap.
 /// Inlined into world.cpp's capsulePairForce (and the energy), so that the points stay in its frame
 /// (2% of a settled capsule column's step, shape_cost_bench).
-[[gnu::always_inline]] inline ContactPoints capsulePair(const GrainStore& g, int sa, int sb) {
+/// When they do not touch, *separation_m gets a lower bound on their gap. `likely_touching`
+/// (they touched at the last step) skips the quick tests for pairs apart.
+[[gnu::always_inline]] inline ContactPoints capsulePair(const GrainStore& g, int sa, int sb, double* separation_m,
+                                                        bool likely_touching = false) {
   return capsuleContact({g.shape_x_m[sa], g.shape_y_m[sa]}, {g.shape_hx_m[sa], g.shape_hy_m[sa]}, g.shape_radius_m[sa],
-                        {g.shape_x_m[sb], g.shape_y_m[sb]}, {g.shape_hx_m[sb], g.shape_hy_m[sb]}, g.shape_radius_m[sb]);
+                        {g.shape_x_m[sb], g.shape_y_m[sb]}, {g.shape_hx_m[sb], g.shape_hy_m[sb]}, g.shape_radius_m[sb],
+                        separation_m, likely_touching);
 }
 
 /// A disc of radius r at (px, py) against a wall; the normal points from the grain into the wall.
