@@ -52,43 +52,62 @@ void plotScaling(const std::string& png, const std::string& points_csv, const st
   runGnuplot(png, s.str());
 }
 
-void plotTimeSeries(const std::string& png, const std::vector<RunResult>& runs,
-                    const std::vector<std::string>& columns, const std::string& ylabel, bool log_y,
-                    bool free_fall) {
+std::string timeSeriesScript(const std::vector<RunResult>& runs, const std::vector<std::string>& columns,
+                             const std::string& ylabel, bool log_y, bool free_fall) {
   std::vector<const RunResult*> with;
   for (const RunResult& r : runs)
     if (!r.timeseries.empty()) with.push_back(&r);
-  if (with.empty()) return;
+  if (with.empty()) return "";
   const StudyAxes axes = studyAxes(runs);
+  // Several shapes: one colour per shape (named in the key), else the palette of what varies.
+  static const char* kShapeColours[] = {"#3050c0", "#e05020", "#40b060", "#9040c0", "#c0a000", "#00a0c0", "#a06040", "#606060"};
+  auto shapeColour = [&](const RunResult& r) {
+    const auto it = std::find(axes.shapes.begin(), axes.shapes.end(), r.shape);
+    return std::string(kShapeColours[(it - axes.shapes.begin()) % 8]);
+  };
+  const bool by_shape = !axes.shapes.empty();
   std::ostringstream s;
   s << "set datafile separator ','\nset datafile columnheaders\nset grid\nset key left top box opaque\n"
     << "set title " << fixedTitle(axes, ylabel + ", " + std::to_string(with.size()) + " runs") << "\n"
-    << colourScale(axes) << "set xlabel 'τ = t / √(2 h0 / g)'\nset ylabel '" << ylabel << "'\n";
+    << (by_shape ? "unset colorbox\n" : colourScale(axes)) << "set xlabel 'τ = t / √(2 h0 / g)'\nset ylabel '" << ylabel
+    << "'\n";
   if (log_y) s << "set logscale xy\nset format x '%g'\nset format y '%g'\n";
   if (free_fall) s << "set yrange [*:2]\n";  // dh* ends below 1; the free fall tau^2 goes on
-  if (columns.size() == 1 && !free_fall) s << "unset key\n";  // the colour bar says which run
+  if (columns.size() == 1 && !free_fall && !by_shape) s << "unset key\n";  // the colour bar says which run
   // The colour range is set from the runs so that the colour bar shows even for one run.
   double lo = 1e300, hi = -1e300;
   for (const RunResult* r : with) lo = std::min(lo, colourValue(axes, *r)), hi = std::max(hi, colourValue(axes, *r));
-  if (hi > lo) s << "set cbrange [" << lo << ":" << hi << "]\n";
+  if (hi > lo && !by_shape) s << "set cbrange [" << lo << ":" << hi << "]\n";
   s << "plot ";
   bool first = true;
   for (const RunResult* r : with) {
     int dash = 1;
     for (const std::string& c : columns) {
       s << (first ? "" : ", ") << gnuplotString(r->timeseries) << " using (column('tau')):(column('" << c
-        << "')) with lines lw 1.5 dt " << dash++ << " lc palette cb " << colourValue(axes, *r) << " notitle";
+        << "')) with lines lw 1.5 dt " << dash++;
+      if (by_shape) s << " lc rgb '" << shapeColour(*r) << "' notitle";
+      else s << " lc palette cb " << colourValue(axes, *r) << " notitle";
       first = false;
     }
   }
-  // One key entry per quantity (its dash), none per run: the colour says which run.
+  // One key entry per quantity (its dash), and per shape when they differ; none per run.
   if (columns.size() > 1) {
     int dash = 1;
     for (const std::string& c : columns) s << ", NaN with lines lw 2 dt " << dash++ << " lc rgb 'black' title '" << c << "'";
   }
+  for (const std::string& shape : axes.shapes)
+    s << ", NaN with lines lw 3 lc rgb '" << kShapeColours[(&shape - axes.shapes.data()) % 8] << "' title "
+      << gnuplotString(shape);
   if (free_fall) s << ", x**2 with lines lw 2 dt 2 lc rgb 'red' title 'free fall τ²'";
   s << "\n";
-  runGnuplot(png, s.str());
+  return s.str();
+}
+
+void plotTimeSeries(const std::string& png, const std::vector<RunResult>& runs,
+                    const std::vector<std::string>& columns, const std::string& ylabel, bool log_y,
+                    bool free_fall) {
+  const std::string script = timeSeriesScript(runs, columns, ylabel, log_y, free_fall);
+  if (!script.empty()) runGnuplot(png, script);
 }
 
 void plotHeightAgainstGravity(const std::string& png, const std::string& points_csv) {

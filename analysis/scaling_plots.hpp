@@ -23,10 +23,15 @@ void plotScaling(const std::string& png, const std::string& points_csv, const st
                  const std::string& ylabel, const StudyAxes& axes, const ScalingLines& lines);
 
 /// Every run's `columns` against tau from its timeseries.csv, coloured by what varies across the
-/// runs, one dash per column.
+/// runs (by shape, with a key entry per shape, when the runs have several shapes), one dash per
+/// column.
 void plotTimeSeries(const std::string& png, const std::vector<RunResult>& runs,
                     const std::vector<std::string>& columns, const std::string& ylabel, bool log_y,
                     bool free_fall);
+
+/// The gnuplot script plotTimeSeries runs.
+std::string timeSeriesScript(const std::vector<RunResult>& runs, const std::vector<std::string>& columns,
+                             const std::string& ylabel, bool log_y, bool free_fall);
 
 /// h_inf/h0 against g/g0, one curve per column (fixed a): the gravity article's Fig. 6.
 void plotHeightAgainstGravity(const std::string& png, const std::string& points_csv);

@@ -8,18 +8,20 @@ namespace gc::analysis {
 StudyAxes studyAxes(const std::vector<RunResult>& runs) {
   std::set<double> a, mu, g;
   std::set<std::string> shapes;
+  std::vector<std::string> shape_order;
   for (const RunResult& r : runs) {
     a.insert(r.a);
     mu.insert(r.mu);
     g.insert(r.g_over_g0);
-    shapes.insert(r.shape);
+    if (shapes.insert(r.shape).second) shape_order.push_back(r.shape);
   }
   StudyAxes x;
   if (a.size() <= 1 && mu.size() > 1) {
-    x = {"mu", "μ", false, ""};
+    x.colour_column = "mu", x.colour_label = "μ", x.log_colour = false;
   } else if (a.size() <= 1 && g.size() > 1) {
-    x = {"g_over_g0", "g / g0", true, ""};
+    x.colour_column = "g_over_g0", x.colour_label = "g / g0", x.log_colour = true;
   }
+  if (shape_order.size() > 1) x.shapes = shape_order;
   std::vector<std::string> fixed;
   char b[64];
   if (mu.size() == 1) std::snprintf(b, sizeof b, "μ = %g", *mu.begin()), fixed.push_back(b);

@@ -15,10 +15,14 @@ struct StudyAxes {
   std::string colour_label = "a";   // its name on the colour bar
   bool log_colour = true;           // a and g span decades: a log colour scale
   std::string fixed;                // "mu = 0.5, g/g0 = 1" for those with a single value
+  // The grain shapes, in the order the runs list them, when there are several: the time-series
+  // plots then colour each run by its shape (a circle, an N3 and a capsule column of one target a
+  // stand at different a, so a colour by a would not tell them apart).
+  std::vector<std::string> shapes;
 };
 
 /// Colours by mu when mu varies and a does not, by g when only g varies, else by a; lists what
-/// has one value across the runs.
+/// has one value across the runs, and the shapes when there are several.
 StudyAxes studyAxes(const std::vector<RunResult>& runs);
 
 /// The value of `axes.colour_column` for a run.

@@ -1,6 +1,7 @@
 // Study plots colour by what varies and name what is fixed.
 #include <gtest/gtest.h>
 
+#include "scaling_plots.hpp"
 #include "study_axes.hpp"
 
 namespace gc::analysis {
@@ -36,6 +37,36 @@ TEST(StudyAxes, SaysNothingIsFixedWhenEverythingVaries) {
   const StudyAxes x = studyAxes({run(1.5, 0.5, 1), capsule});
   EXPECT_EQ(x.colour_column, "a");
   EXPECT_EQ(x.fixed, "");
+}
+
+TEST(StudyAxes, ListsTheShapesOnlyWhenThereAreSeveral) {
+  EXPECT_TRUE(studyAxes({run(1.5, 0.5, 1), run(3, 0.5, 1)}).shapes.empty());
+  RunResult n3 = run(3.4, 0.5, 1), capsule = run(3.6, 0.5, 1);
+  n3.shape = "N3";
+  capsule.shape = "capsule3";
+  const StudyAxes x = studyAxes({run(3.2, 0.5, 1), n3, capsule, run(6, 0.5, 1)});
+  EXPECT_EQ(x.shapes, (std::vector<std::string>{"circle", "N3", "capsule3"})) << "in the order of the runs";
+}
+
+TEST(TimeSeriesPlot, ColoursByShapeWithAKeyEntryPerShapeWhenTheyDiffer) {
+  // A circle, an N3 and a capsule column of one target a stand at different a: coloured by a,
+  // the energy plot could not tell them apart.
+  RunResult circle = run(3.15, 0.5, 1), n3 = run(3.38, 0.5, 1);
+  n3.shape = "N3";
+  circle.timeseries = "c/timeseries.csv";
+  n3.timeseries = "n/timeseries.csv";
+  const std::string two = timeSeriesScript({circle, n3}, {"Ep_star", "Ek_star"}, "E", false, false);
+  EXPECT_NE(two.find("title 'circle'"), std::string::npos) << two;
+  EXPECT_NE(two.find("title 'N3'"), std::string::npos) << two;
+  EXPECT_NE(two.find("unset colorbox"), std::string::npos);
+  EXPECT_EQ(two.find("lc palette"), std::string::npos) << "no colour by a";
+  // One shape: the colour bar of a, as before.
+  RunResult circle2 = run(6, 0.5, 1);
+  circle2.timeseries = "d/timeseries.csv";
+  const std::string one = timeSeriesScript({circle, circle2}, {"Ep_star"}, "E", false, false);
+  EXPECT_NE(one.find("lc palette cb 6"), std::string::npos) << one;
+  EXPECT_EQ(one.find("title 'circle'"), std::string::npos);
+  EXPECT_TRUE(timeSeriesScript({run(2, 0.5, 1)}, {"I"}, "I", true, false).empty()) << "no time series, no plot";
 }
 
 }  // namespace
