@@ -294,9 +294,11 @@ int main(int argc, char** argv) {
     }
     cmp.commit();
 
-    // Time series: the free-fall phase and the final inertial number of every run that has one.
+    // Time series: the free-fall phase, the final inertial number, its plateau (1 < tau < 3) and the
+    // kinetic energy's peak (PRE Figs. 3-4) of every run that has one.
     gc::CsvWriter tss(out_dir + "/timeseries_summary.csv", {"run", "a", "mu", "g_over_g0", "tau_free_fall",
-                                                            "free_fall_tolerance", "I_final"});
+                                                            "free_fall_tolerance", "I_final", "I_median_tau1_3",
+                                                            "Ek_star_max", "tau_Ek_star_max"});
     int with_series = 0;
     for (const RunResult& r : runs) {
       if (r.timeseries.empty()) continue;
@@ -304,8 +306,11 @@ int main(int argc, char** argv) {
       ++with_series;
       tss << (r.run.empty() ? r.source : r.run) << r.a << r.mu << r.g_over_g0 << freeFallUntil(t, tolerance)
           << tolerance;
-      const double i_final = finalInertialNumber(t);
-      if (std::isfinite(i_final)) tss << i_final; else tss.empty();
+      // NaN (undefined, or no such column in an older run) is written as an empty field.
+      const KineticPeak peak = kineticPeak(t);
+      for (double v : {finalInertialNumber(t), inertialNumberBetween(t, 1.0, 3.0), peak.Ek_star, peak.tau}) {
+        if (std::isfinite(v)) tss << v; else tss.empty();
+      }
       tss.endRow();
     }
     tss.commit();

@@ -9,14 +9,15 @@
 namespace gc::analysis {
 
 TimeSeries readTimeSeries(const std::string& path) {
-  const std::array<std::string, 3> names = {"tau", "dh_star", "I"};
+  const std::array<std::string, 4> names = {"tau", "dh_star", "I", "Ek_star"};
   TimeSeries t;
-  for (const auto& row : readColumns<3>(path, names, {true, true, true})) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& row : readColumns<4>(path, names, {true, true, true, false})) {
     t.tau.push_back(toNumber(row.fields[0], path, row.line, "tau"));
     t.dh_star.push_back(toNumber(row.fields[1], path, row.line, "dh_star"));
     // An empty I is a value the run could not define (before the front moved), not an error.
-    t.I.push_back(row.fields[2].empty() ? std::numeric_limits<double>::quiet_NaN()
-                                        : toNumber(row.fields[2], path, row.line, "I"));
+    t.I.push_back(row.fields[2].empty() ? kNaN : toNumber(row.fields[2], path, row.line, "I"));
+    t.Ek_star.push_back(row.fields[3].empty() ? kNaN : toNumber(row.fields[3], path, row.line, "Ek_star"));
   }
   return t;
 }
@@ -39,6 +40,28 @@ double finalInertialNumber(const TimeSeries& t, double fraction) {
   std::vector<double> tail(defined.end() - keep, defined.end());
   std::nth_element(tail.begin(), tail.begin() + tail.size() / 2, tail.end());
   return tail[tail.size() / 2];
+}
+
+namespace {
+double median(std::vector<double> v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+}  // namespace
+
+double inertialNumberBetween(const TimeSeries& t, double tau_lo, double tau_hi) {
+  std::vector<double> inside;
+  for (std::size_t i = 0; i < t.tau.size(); ++i)
+    if (t.tau[i] > tau_lo && t.tau[i] < tau_hi && std::isfinite(t.I[i])) inside.push_back(t.I[i]);
+  return median(inside);
+}
+
+KineticPeak kineticPeak(const TimeSeries& t) {
+  KineticPeak p{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  for (std::size_t i = 0; i < t.tau.size(); ++i)
+    if (std::isfinite(t.Ek_star[i]) && !(t.Ek_star[i] <= p.Ek_star)) p = {t.Ek_star[i], t.tau[i]};
+  return p;
 }
 
 }  // namespace gc::analysis

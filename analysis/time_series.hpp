@@ -1,5 +1,5 @@
-// What the analysis reads from one run's timeseries.csv: the free-fall phase and the flow's
-// inertial number.
+// What the analysis reads from one run's timeseries.csv: the free-fall phase, the flow's
+// inertial number and the kinetic energy's peak (PRE article Figs. 3-4).
 #pragma once
 
 #include <string>
@@ -9,6 +9,7 @@ namespace gc::analysis {
 
 struct TimeSeries {
   std::vector<double> tau, dh_star, I;  // I is NaN where the run left it empty (undefined)
+  std::vector<double> Ek_star;           // NaN throughout when the file has no Ek_star column
 };
 
 TimeSeries readTimeSeries(const std::string& path);
@@ -19,5 +20,16 @@ double freeFallUntil(const TimeSeries& t, double tolerance);
 
 /// The median of I over the last `fraction` of the samples where I is defined (NaN if none).
 double finalInertialNumber(const TimeSeries& t, double fraction = 0.1);
+
+/// The median of I over the samples with tau_lo < tau < tau_hi where I is defined (NaN if none):
+/// the PRE article's plateau ("I reaches a value close to 0.02 for all cases" after tau = 1).
+double inertialNumberBetween(const TimeSeries& t, double tau_lo, double tau_hi);
+
+/// The largest Ek* of the run and the first tau at which it is reached (NaN, NaN without Ek*):
+/// the PRE article's Fig. 3 ("the shorter grains gain more kinetic energy").
+struct KineticPeak {
+  double Ek_star, tau;
+};
+KineticPeak kineticPeak(const TimeSeries& t);
 
 }  // namespace gc::analysis
