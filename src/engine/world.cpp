@@ -305,6 +305,8 @@ void World::forceKernel() {
     double* ft_out = walls_.ft_N[w].data();
     double* apart_out = walls_.apart_m[w].data();
     // One end per shape and slot = shape for circles; two ends (slots 2s, 2s + 1) for capsules.
+    // Always inlined: g++ compiled it out of line, and its call for every shape end and wall was
+    // 11% of a settled N3 column's instructions (callgrind).
     auto touch = [&](std::size_t s, std::size_t slot, bool hit, const SingleContact& cp) __attribute__((always_inline)) {
       if (!hit) {
         if (overlap_out[slot] != 0) {
