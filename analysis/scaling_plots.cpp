@@ -61,8 +61,8 @@ std::string timeSeriesScript(const std::vector<RunResult>& runs, const std::vect
   const StudyAxes axes = studyAxes(runs);
   // Several shapes: one colour per shape (named in the key), else the palette of what varies.
   static const char* kShapeColours[] = {"#3050c0", "#e05020", "#40b060", "#9040c0", "#c0a000", "#00a0c0", "#a06040", "#606060"};
-  auto shapeColour = [&](const RunResult& r) {
-    const auto it = std::find(axes.shapes.begin(), axes.shapes.end(), r.shape);
+  auto shapeColour = [&](const std::string& shape) {
+    const auto it = std::find(axes.shapes.begin(), axes.shapes.end(), shape);
     return std::string(kShapeColours[(it - axes.shapes.begin()) % 8]);
   };
   const bool by_shape = !axes.shapes.empty();
@@ -85,7 +85,7 @@ std::string timeSeriesScript(const std::vector<RunResult>& runs, const std::vect
     for (const std::string& c : columns) {
       s << (first ? "" : ", ") << gnuplotString(r->timeseries) << " using (column('tau')):(column('" << c
         << "')) with lines lw 1.5 dt " << dash++;
-      if (by_shape) s << " lc rgb '" << shapeColour(*r) << "' notitle";
+      if (by_shape) s << " lc rgb '" << shapeColour(r->shape) << "' notitle";
       else s << " lc palette cb " << colourValue(axes, *r) << " notitle";
       first = false;
     }
@@ -96,8 +96,7 @@ std::string timeSeriesScript(const std::vector<RunResult>& runs, const std::vect
     for (const std::string& c : columns) s << ", NaN with lines lw 2 dt " << dash++ << " lc rgb 'black' title '" << c << "'";
   }
   for (const std::string& shape : axes.shapes)
-    s << ", NaN with lines lw 3 lc rgb '" << kShapeColours[(&shape - axes.shapes.data()) % 8] << "' title "
-      << gnuplotString(shape);
+    s << ", NaN with lines lw 3 lc rgb '" << shapeColour(shape) << "' title " << gnuplotString(shape);
   if (free_fall) s << ", x**2 with lines lw 2 dt 2 lc rgb 'red' title 'free fall τ²'";
   s << "\n";
   return s.str();

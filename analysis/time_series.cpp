@@ -31,24 +31,23 @@ double freeFallUntil(const TimeSeries& t, double tolerance) {
   return until;
 }
 
-double finalInertialNumber(const TimeSeries& t, double fraction) {
-  std::vector<double> defined;
-  for (double v : t.I)
-    if (std::isfinite(v)) defined.push_back(v);
-  if (defined.empty()) return std::numeric_limits<double>::quiet_NaN();
-  const std::size_t keep = std::max<std::size_t>(1, static_cast<std::size_t>(fraction * defined.size()));
-  std::vector<double> tail(defined.end() - keep, defined.end());
-  std::nth_element(tail.begin(), tail.begin() + tail.size() / 2, tail.end());
-  return tail[tail.size() / 2];
-}
-
 namespace {
+// The upper median (the element at size / 2 once ordered); NaN for no values.
 double median(std::vector<double> v) {
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
   return v[v.size() / 2];
 }
 }  // namespace
+
+double finalInertialNumber(const TimeSeries& t, double fraction) {
+  std::vector<double> defined;
+  for (double v : t.I)
+    if (std::isfinite(v)) defined.push_back(v);
+  if (defined.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t keep = std::max<std::size_t>(1, static_cast<std::size_t>(fraction * defined.size()));
+  return median(std::vector<double>(defined.end() - keep, defined.end()));
+}
 
 double inertialNumberBetween(const TimeSeries& t, double tau_lo, double tau_hi) {
   std::vector<double> inside;

@@ -63,7 +63,9 @@ constexpr double kCos2Parallel = 0.96984631039295421;  // cos^2(10 degrees)
 /// Capsule a: core centre ca, half vector ha (the core is ca +- ha), radius ra; the same for b.
 /// When they do not touch, *separation_m gets a lower bound on the gap between them (it is left
 /// as it is when they touch). `likely_touching` skips the quick tests for pairs apart and goes
-/// straight to the closest points (the result is the same). It runs for every candidate pair of elongated grains, and most are rejected in a few
+/// straight to the closest points; the result can differ from the tested path only when the
+/// pair sits at the touching threshold to within rounding (every scene compared gave
+/// byte-identical time series). It runs for every candidate pair of elongated grains, and most are rejected in a few
 /// multiplications, before the result is built. Inlined into capsulePair (narrow_phase.hpp): out
 /// of line, its Vec2 arguments went through the stack as two 8-byte stores read back as one
 /// 16-byte load, a failed store-to-load forwarding that `perf annotate` put at a quarter of its
