@@ -9,6 +9,7 @@
 #include "output/command_line.hpp"
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -18,6 +19,7 @@
 
 #include "column_means.hpp"
 #include "flank_angle.hpp"
+#include "laws_of_mu.hpp"
 #include "output/csv_writer.hpp"
 #include "power_law_fit.hpp"
 #include "reference.hpp"
@@ -90,14 +92,29 @@ void writeFlankAngles(const std::vector<RunResult>& runs, const std::string& out
                 m.y, m.se, m.n, m.n == 1 ? "" : "s");
 }
 
-// Group name -> runs in it.
-std::map<std::string, std::vector<const RunResult*>> groups(const std::vector<RunResult>& runs) {
-  std::map<std::string, std::vector<const RunResult*>> g;
+// A group of runs fitted together; mu and g are set for a group that holds one of each.
+struct Group {
+  std::vector<const RunResult*> members;
+  double mu = std::nan(""), g_over_g0 = std::nan("");
+};
+
+// Group name -> runs in it: all, each mu, each g, each shape, and, when both mu and g vary, each
+// (mu, g) cell of the grid ("mu=0.70 g=0.10"), whose power laws give beta(mu) at each g.
+std::map<std::string, Group> groups(const std::vector<RunResult>& runs) {
+  std::set<double> mus, gs;
+  for (const RunResult& r : runs) mus.insert(r.mu), gs.insert(r.g_over_g0);
+  const bool cells = mus.size() > 1 && gs.size() > 1;
+  std::map<std::string, Group> g;
   for (const RunResult& r : runs) {
-    g["all"].push_back(&r);
-    g[groupName("mu", r.mu)].push_back(&r);
-    g[groupName("g", r.g_over_g0)].push_back(&r);
-    g["shape=" + r.shape].push_back(&r);
+    g["all"].members.push_back(&r);
+    Group& m = g[groupName("mu", r.mu)];
+    m.members.push_back(&r), m.mu = r.mu;
+    g[groupName("g", r.g_over_g0)].members.push_back(&r);
+    g["shape=" + r.shape].members.push_back(&r);
+    if (cells) {
+      Group& c = g[groupName("mu", r.mu) + " " + groupName("g", r.g_over_g0)];
+      c.members.push_back(&r), c.mu = r.mu, c.g_over_g0 = r.g_over_g0;
+    }
   }
   return g;
 }
@@ -185,7 +202,8 @@ int main(int argc, char** argv) {
     std::map<std::pair<std::string, std::string>, PowerLawFit> fitted;
     std::printf("\npower laws y = lambda a^beta (95%% intervals), a in [%g, %g]:\n", a_min, a_max);
     for (const Quantity& q : kQuantities)
-      for (const auto& [group, members] : by_group) {
+      for (const auto& [group, grouped] : by_group) {
+        const std::vector<const RunResult*>& members = grouped.members;
         std::vector<double> a, y, se;
         std::string errors = "residuals of the runs";
         if (averaged) {
@@ -240,28 +258,58 @@ int main(int argc, char** argv) {
     }
     regimes.commit();
 
-    // beta(mu) and log10 lambda(mu) from the per-mu fits of h_inf/h0 (gravity article).
-    std::vector<double> mus, betas, loglambdas;
-    for (const auto& [key, f] : fitted)
-      if (key.first == "h_inf_over_h0" && key.second.rfind("mu=", 0) == 0) {
-        mus.push_back(std::stod(key.second.substr(3)));
-        betas.push_back(f.beta);
-        loglambdas.push_back(std::log10(f.lambda));
+    // beta(mu) and log10 lambda(mu) from the per-mu fits of h_inf/h0 (gravity article Eqs. 10-11),
+    // and at each g from the fits of the grid's (mu, g) cells.
+    std::vector<PowerLawAtMu> at_mu;
+    for (const auto& [name, grouped] : by_group) {
+      const auto it = fitted.find({"h_inf_over_h0", name});
+      if (std::isnan(grouped.mu) || it == fitted.end()) continue;
+      at_mu.push_back({grouped.mu, grouped.g_over_g0, static_cast<int>(grouped.members.size()), it->second.beta,
+                       it->second.beta_se, it->second.lambda});
+    }
+    const std::vector<LawsOfMu> laws_of_mu = lawsOfMu(at_mu);
+    if (!laws_of_mu.empty()) {
+      // The points the lines go through: the power law of each mu over every g ("all") and of each cell.
+      gc::CsvWriter w(out_dir + "/laws_at_mu.csv", {"mu", "g_over_g0", "runs", "beta", "beta_se", "lambda", "log10_lambda"});
+      for (const PowerLawAtMu& l : at_mu) {
+        w << l.mu;
+        if (std::isnan(l.g_over_g0)) w << "all"; else w << l.g_over_g0;
+        w << l.runs << l.beta << l.beta_se << l.lambda << std::log10(l.lambda);
+        w.endRow();
       }
+      w.commit();
+    }
     gc::CsvWriter lines(out_dir + "/linear_laws.csv", {"law", "n", "slope", "slope_se", "intercept", "intercept_se"});
     std::map<std::string, LineFit> line_fits;
-    if (mus.size() >= 3) {
-      for (const auto& [law, ys] : std::vector<std::pair<std::string, std::vector<double>>>{
-               {"beta_of_mu", betas}, {"log10_lambda_of_mu", loglambdas}}) {
-        const LineFit l = fitLine(mus, ys, law);
+    if (!laws_of_mu.empty() && std::isnan(laws_of_mu.front().g_over_g0)) {
+      for (const auto& [law, l] : {std::pair{"beta_of_mu", laws_of_mu.front().beta},
+                                   std::pair{"log10_lambda_of_mu", laws_of_mu.front().log10_lambda}}) {
         line_fits[law] = l;
         lines << law << l.n << l.slope << l.slope_se << l.intercept << l.intercept_se;
         lines.endRow();
       }
     } else {
+      std::set<double> mus;
+      for (const RunResult& r : runs) mus.insert(r.mu);
       std::printf("\nbeta(mu), lambda(mu): %zu values of mu; need 3 or more\n", mus.size());
     }
     lines.commit();
+    if (std::any_of(laws_of_mu.begin(), laws_of_mu.end(), [](const LawsOfMu& l) { return !std::isnan(l.g_over_g0); })) {
+      gc::CsvWriter per_g(out_dir + "/laws_of_mu_per_g.csv", {"g_over_g0", "runs", "law", "n", "slope", "slope_se",
+                                                             "intercept", "intercept_se"});
+      std::printf("\nbeta(mu) and log10 lambda(mu) at each g (laws_of_mu_per_g.csv), through the (mu, g) cells' power laws:\n");
+      for (const LawsOfMu& l : laws_of_mu) {
+        if (std::isnan(l.g_over_g0)) continue;
+        for (const auto& [law, f] : {std::pair{"beta_of_mu", l.beta}, std::pair{"log10_lambda_of_mu", l.log10_lambda}}) {
+          per_g << l.g_over_g0 << l.runs << law << f.n << f.slope << f.slope_se << f.intercept << f.intercept_se;
+          per_g.endRow();
+        }
+        std::printf("  g/g0 = %-5g %3d runs, %2d mu: beta = %+.3f (+- %.3f) mu %+.3f (+- %.3f); log10 lambda = %+.3f (+- %.3f) mu %+.3f (+- %.3f)\n",
+                    l.g_over_g0, l.runs, l.mus, l.beta.slope, l.beta.slope_se, l.beta.intercept, l.beta.intercept_se,
+                    l.log10_lambda.slope, l.log10_lambda.slope_se, l.log10_lambda.intercept, l.log10_lambda.intercept_se);
+      }
+      per_g.commit();
+    }
 
     // Beside the published values.
     gc::CsvWriter cmp(out_dir + "/comparison.csv", {"quantity", "group", "source", "published_beta",
@@ -336,6 +384,14 @@ int main(int argc, char** argv) {
         plotScaling(out_dir + "/" + q.name + ".png", out_dir + "/points.csv", q.name, q.label, axes, lines);
       }
       plotHeightAgainstGravity(out_dir + "/height_vs_gravity.png", out_dir + "/points.csv");
+      if (!laws_of_mu.empty()) {
+        LineInMu fit, published;
+        if (const auto it = line_fits.find("beta_of_mu"); it != line_fits.end())
+          fit = {it->second.slope, it->second.intercept, "fit over every g"};
+        for (const PublishedLine& p : published_lines)
+          if (p.law == "beta_of_mu") published = {p.slope, p.intercept, p.source};
+        plotBetaOfMu(out_dir + "/beta_of_mu.png", out_dir + "/laws_at_mu.csv", fit, published);
+      }
       plotTimeSeries(out_dir + "/energy.png", runs, {"Ep_star", "Ek_star", "Edis_star"}, "Ep*, Ek*, Edis* (of the initial total)", false, false);
       plotTimeSeries(out_dir + "/inertial_number.png", runs, {"I"}, "I (gravity article Eq. 7)", true, false);
       plotTimeSeries(out_dir + "/dh_star.png", runs, {"dh_star"}, "dh* = 1 - h*", true, true);

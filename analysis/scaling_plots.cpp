@@ -118,4 +118,29 @@ void plotHeightAgainstGravity(const std::string& png, const std::string& points_
   runGnuplot(png, s.str());
 }
 
+void plotBetaOfMu(const std::string& png, const std::string& laws_at_mu_csv, const LineInMu& fit,
+                  const LineInMu& published) {
+  StudyAxes axes;
+  axes.colour_label = "g / g0";
+  std::ostringstream s;
+  // Column 2 is a cell's g, or "all" for a mu's power law over every g; the cells are
+  // drawn a little apart in mu so that their error bars do not hide each other.
+  s << "set datafile separator ','\nset datafile columnheaders\nset grid\nset key left top box opaque\n"
+    << colourScale(axes) << "set xlabel 'μ'\nset ylabel 'β of h∞ / h0 = λ a^β'\n"
+    << "set title 'β(μ): each (μ, g) cell, and each μ over every g'\nset offsets 0.03, 0.03, 0, 0\n"
+    << "plot " << gnuplotString(laws_at_mu_csv)
+    << " using (stringcolumn(2) eq 'all' ? NaN : $1 + 0.004 * log10($2)):4:5:2 with yerrorbars pt 7 ps 1 lc palette "
+       "title 'one g (colour)', '' using (stringcolumn(2) eq 'all' ? $1 : NaN):4:5 with yerrorbars pt 5 ps 1.5 lc rgb 'black' title 'every g'";
+  char line[240];
+  for (const auto& [l, style] : {std::pair{&fit, "lw 2 lc rgb 'black'"}, std::pair{&published, "lw 2 dt 2 lc rgb '#804000'"}})
+    if (!l->name.empty()) {
+      std::snprintf(line, sizeof line, ", %.6g * x + %.6g with lines %s title ", l->slope, l->intercept, style);
+      char key[160];
+      std::snprintf(key, sizeof key, "%s: %.3f μ %+.3f", l->name.c_str(), l->slope, l->intercept);
+      s << line << gnuplotString(key);
+    }
+  s << "\n";
+  runGnuplot(png, s.str());
+}
+
 }  // namespace gc::analysis

@@ -36,4 +36,16 @@ std::string timeSeriesScript(const std::vector<RunResult>& runs, const std::vect
 /// h_inf/h0 against g/g0, one curve per column (fixed a): the gravity article's Fig. 6.
 void plotHeightAgainstGravity(const std::string& png, const std::string& points_csv);
 
+/// A straight line in mu, y = slope mu + intercept, with its name in the key (an empty name: not drawn).
+struct LineInMu {
+  double slope = 0, intercept = 0;
+  std::string name;
+};
+
+/// beta of h_inf/h0 = lambda a^beta against mu (laws_at_mu.csv): each (mu, g) cell's with its error
+/// bar, coloured by g, and each mu's over every g in black, with the line fitted through the latter
+/// and the gravity article's Eq. 10.
+void plotBetaOfMu(const std::string& png, const std::string& laws_at_mu_csv, const LineInMu& fit,
+                  const LineInMu& published);
+
 }  // namespace gc::analysis
