@@ -385,12 +385,13 @@ int main(int argc, char** argv) {
       }
       plotHeightAgainstGravity(out_dir + "/height_vs_gravity.png", out_dir + "/points.csv");
       if (!laws_of_mu.empty()) {
+        const bool cells = std::any_of(at_mu.begin(), at_mu.end(), [](const PowerLawAtMu& l) { return !std::isnan(l.g_over_g0); });
         LineInMu fit, published;
         if (const auto it = line_fits.find("beta_of_mu"); it != line_fits.end())
-          fit = {it->second.slope, it->second.intercept, "fit over every g"};
+          fit = {it->second.slope, it->second.intercept, cells ? "fit over every g" : "fit"};
         for (const PublishedLine& p : published_lines)
           if (p.law == "beta_of_mu") published = {p.slope, p.intercept, p.source};
-        plotBetaOfMu(out_dir + "/beta_of_mu.png", out_dir + "/laws_at_mu.csv", fit, published);
+        plotBetaOfMu(out_dir + "/beta_of_mu.png", out_dir + "/laws_at_mu.csv", cells, fit, published);
       }
       plotTimeSeries(out_dir + "/energy.png", runs, {"Ep_star", "Ek_star", "Edis_star"}, "Ep*, Ek*, Edis* (of the initial total)", false, false);
       plotTimeSeries(out_dir + "/inertial_number.png", runs, {"I"}, "I (gravity article Eq. 7)", true, false);

@@ -118,19 +118,23 @@ void plotHeightAgainstGravity(const std::string& png, const std::string& points_
   runGnuplot(png, s.str());
 }
 
-void plotBetaOfMu(const std::string& png, const std::string& laws_at_mu_csv, const LineInMu& fit,
+void plotBetaOfMu(const std::string& png, const std::string& laws_at_mu_csv, bool cells, const LineInMu& fit,
                   const LineInMu& published) {
   StudyAxes axes;
   axes.colour_label = "g / g0";
   std::ostringstream s;
-  // Column 2 is a cell's g, or "all" for a mu's power law over every g; the cells are
-  // drawn a little apart in mu so that their error bars do not hide each other.
   s << "set datafile separator ','\nset datafile columnheaders\nset grid\nset key left top box opaque\n"
-    << colourScale(axes) << "set xlabel 'μ'\nset ylabel 'β of h∞ / h0 = λ a^β'\n"
-    << "set title 'β(μ): each (μ, g) cell, and each μ over every g'\nset offsets 0.03, 0.03, 0, 0\n"
-    << "plot " << gnuplotString(laws_at_mu_csv)
-    << " using (stringcolumn(2) eq 'all' ? NaN : $1 + 0.004 * log10($2)):4:5:2 with yerrorbars pt 7 ps 1 lc palette "
-       "title 'one g (colour)', '' using (stringcolumn(2) eq 'all' ? $1 : NaN):4:5 with yerrorbars pt 5 ps 1.5 lc rgb 'black' title 'every g'";
+    << (cells ? colourScale(axes) : "") << "set xlabel 'μ'\nset ylabel 'β of h∞ / h0 = λ a^β'\n"
+    << "set title '" << (cells ? "β(μ): each (μ, g) cell, and each μ over every g" : "β(μ)") << "'\n"
+    << "set offsets 0.03, 0.03, 0, 0\nplot ";
+  // Column 2 is a cell's g, or "all" for a mu's power law over every g; the cells are drawn a
+  // little apart in mu so that their error bars do not hide each other.
+  if (cells)
+    s << gnuplotString(laws_at_mu_csv)
+      << " using (stringcolumn(2) eq 'all' ? NaN : $1 + 0.004 * log10($2)):4:5:2 with yerrorbars pt 7 ps 1 lc palette "
+         "title 'one g (colour)', ";
+  s << gnuplotString(laws_at_mu_csv) << " using (stringcolumn(2) eq 'all' ? $1 : NaN):4:5 with yerrorbars pt 5 ps 1.5 "
+    << "lc rgb 'black' title '" << (cells ? "every g" : "each μ") << "'";
   char line[240];
   for (const auto& [l, style] : {std::pair{&fit, "lw 2 lc rgb 'black'"}, std::pair{&published, "lw 2 dt 2 lc rgb '#804000'"}})
     if (!l->name.empty()) {

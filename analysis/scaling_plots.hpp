@@ -42,10 +42,10 @@ struct LineInMu {
   std::string name;
 };
 
-/// beta of h_inf/h0 = lambda a^beta against mu (laws_at_mu.csv): each (mu, g) cell's with its error
-/// bar, coloured by g, and each mu's over every g in black, with the line fitted through the latter
-/// and the gravity article's Eq. 10.
-void plotBetaOfMu(const std::string& png, const std::string& laws_at_mu_csv, const LineInMu& fit,
+/// beta of h_inf/h0 = lambda a^beta against mu (laws_at_mu.csv): each mu's over every g in black
+/// and, when the runs vary g too (`cells`), each (mu, g) cell's coloured by g, all with error bars;
+/// with the line fitted through the former and the gravity article's Eq. 10.
+void plotBetaOfMu(const std::string& png, const std::string& laws_at_mu_csv, bool cells, const LineInMu& fit,
                   const LineInMu& published);
 
 }  // namespace gc::analysis
