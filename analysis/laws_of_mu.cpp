@@ -1,6 +1,5 @@
 #include "laws_of_mu.hpp"
 
-#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <string>

@@ -268,6 +268,7 @@ int main(int argc, char** argv) {
                        it->second.beta_se, it->second.lambda});
     }
     const std::vector<LawsOfMu> laws_of_mu = lawsOfMu(at_mu);
+    const bool cells = std::any_of(at_mu.begin(), at_mu.end(), [](const PowerLawAtMu& l) { return !std::isnan(l.g_over_g0); });
     if (!laws_of_mu.empty()) {
       // The points the lines go through: the power law of each mu over every g ("all") and of each cell.
       gc::CsvWriter w(out_dir + "/laws_at_mu.csv", {"mu", "g_over_g0", "runs", "beta", "beta_se", "lambda", "log10_lambda"});
@@ -289,9 +290,8 @@ int main(int argc, char** argv) {
         lines.endRow();
       }
     } else {
-      std::set<double> mus;
-      for (const RunResult& r : runs) mus.insert(r.mu);
-      std::printf("\nbeta(mu), lambda(mu): %zu values of mu; need 3 or more\n", mus.size());
+      const auto mus = std::count_if(at_mu.begin(), at_mu.end(), [](const PowerLawAtMu& l) { return std::isnan(l.g_over_g0); });
+      std::printf("\nbeta(mu), lambda(mu): %td values of mu; need 3 or more\n", mus);
     }
     lines.commit();
     if (std::any_of(laws_of_mu.begin(), laws_of_mu.end(), [](const LawsOfMu& l) { return !std::isnan(l.g_over_g0); })) {
@@ -385,7 +385,6 @@ int main(int argc, char** argv) {
       }
       plotHeightAgainstGravity(out_dir + "/height_vs_gravity.png", out_dir + "/points.csv");
       if (!laws_of_mu.empty()) {
-        const bool cells = std::any_of(at_mu.begin(), at_mu.end(), [](const PowerLawAtMu& l) { return !std::isnan(l.g_over_g0); });
         LineInMu fit, published;
         if (const auto it = line_fits.find("beta_of_mu"); it != line_fits.end())
           fit = {it->second.slope, it->second.intercept, cells ? "fit over every g" : "fit"};

@@ -125,7 +125,7 @@ void plotBetaOfMu(const std::string& png, const std::string& laws_at_mu_csv, boo
   std::ostringstream s;
   s << "set datafile separator ','\nset datafile columnheaders\nset grid\nset key left top box opaque\n"
     << (cells ? colourScale(axes) : "") << "set xlabel 'μ'\nset ylabel 'β of h∞ / h0 = λ a^β'\n"
-    << "set title '" << (cells ? "β(μ): each (μ, g) cell, and each μ over every g" : "β(μ)") << "'\n"
+    << "set title " << gnuplotString(cells ? "β(μ): each (μ, g) cell, and each μ over every g" : "β(μ)") << "\n"
     << "set offsets 0.03, 0.03, 0, 0\nplot ";
   // Column 2 is a cell's g, or "all" for a mu's power law over every g; the cells are drawn a
   // little apart in mu so that their error bars do not hide each other.
