@@ -5,6 +5,8 @@
 #include "output/command_line.hpp"
 #include <CLI/CLI.hpp>
 
+#include "output/output_folder.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -28,6 +30,8 @@ int main(int argc, char** argv) {
     // The DEM deposit's top profile, folded about the axis (both walls: symmetric) in bins of d.
     const auto summary = readColumns<3>(dem + "/summary.csv", {"d_m", "release", "x_inf_m"}, {true, true, true});
     const double d = toNumber(summary[0].fields[0], dem + "/summary.csv", summary[0].line, "d_m");
+    if (!(d > 0 && std::isfinite(d)))
+      throw CsvError(dem + "/summary.csv: d_m = " + summary[0].fields[0] + " is not a grain diameter (it must be > 0)");
     const bool fold = summary[0].fields[1] == "both_walls";
     // Grains beyond the main deposit's front (rolling away on the floor) are not the deposit.
     const double dem_front = toNumber(summary[0].fields[2], dem + "/summary.csv", summary[0].line, "x_inf_m");
@@ -47,7 +51,7 @@ int main(int argc, char** argv) {
     // The curves drawn below: a time series without them is an error, not a plot without them.
     readColumns<3>(dem + "/timeseries.csv", {"tau", "x_star", "h_star"}, {true, true, true});
     readColumns<3>(swe + "/front.csv", {"tau", "x_star", "h_star"}, {true, true, true});
-    std::filesystem::create_directories(out);
+    gc::OutputFolder folder(out, "swe_vs_dem", gc::FolderUse::Fresh);
     std::map<long, double> top;
     const std::string grains = dem + "/snapshots/grains_final.csv";
     for (const auto& row : readColumns<2>(grains, {"x_m", "y_m"}, {true, true})) {

@@ -39,7 +39,8 @@ struct Variant {
 int main(int argc, char** argv) {
   CLI::App app{"Error against wall time of the collapse for time steps, contact laws and shapes."};
   gc::StudyCommandLine cmd;
-  cmd.addTo(app, "the reference column's collapse scene", "");
+  // Its runs are compared with each other at the end, so it has no --plan/--task/--collect.
+  cmd.addTo(app, "the reference column's collapse scene", "", false);
   GC_PARSE(app, argc, argv);
   const std::string& scene_file = cmd.scene_file;
   const std::string& out_dir = cmd.out_dir;

@@ -7,13 +7,13 @@
 #include <cstdint>
 #include <cstdio>
 #include <optional>
-#include <filesystem>
 
 #include "experiments/column/collapse_run.hpp"
 #include "experiments/column/preparation.hpp"
 #include "engine/guard.hpp"
 #include "experiments/command_errors.hpp"
 #include "experiments/run_directory.hpp"
+#include "output/output_folder.hpp"
 #include "scene/table_reader.hpp"
 
 int main(int argc, char** argv) {
@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
   std::optional<int> threads;
   app.add_option("--threads", threads, "threads for the contact forces (overrides [simulation] threads; "
                                        "0: the cores available; default 1); the results do not depend on it")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, gc::kMaxThreads));
   app.add_flag("--quiet", quiet, "no progress lines");
   app.add_flag("--no-pictures", no_pictures, "write CSV files only");
   GC_PARSE(app, argc, argv);
@@ -41,6 +41,9 @@ int main(int argc, char** argv) {
   return gc::runReportingErrors(out_dir, [&]() {
     gc::ColumnScene scene = gc::loadColumnScene(scene_file);
     if (!packing_file.empty()) scene.column.packing_file = packing_file;
+    if (seed && !scene.column.packing_file.empty())
+      throw gc::SceneError("--seed " + std::to_string(*seed) + " has no effect on a run from a saved packing (" +
+                           scene.column.packing_file + "): the seed only shapes a preparation; leave one of them out");
     if (seed) scene.engine.seed = *seed;
     if (run_to_tau) {
       scene.run.max_tau = *run_to_tau;
@@ -53,12 +56,15 @@ int main(int argc, char** argv) {
                 scene.column.packing_file.empty() ? "preparing the column" : "loading the packing");
     gc::Packing packing;
     if (!scene.column.packing_file.empty()) {
-      packing = gc::loadPacking(scene.column.packing_file, scene.column);
+      packing = gc::loadPacking(scene.column.packing_file, scene.column, scene.engine.allow_initial_overlap);
       std::printf("loaded %zu grains from %s\n", packing.grains.size(), scene.column.packing_file.c_str());
     }
-    const bool created = gc::prepareRunDirectory(out_dir);
-    // Marks the folder as this tool's run from the start, so that a rerun may clear it; the
-    // complete manifest replaces it at the end.
+    // The folder is this run's from here: created, or an earlier collapse run's whose files go;
+    // a second process into it is refused.
+    gc::OutputFolder folder(out_dir, "collapse", gc::FolderUse::Fresh);
+    if (folder.removed() > 0)
+      std::fprintf(stderr, "note: %s held an earlier run; the %d files and folders it wrote were removed\n",
+                   out_dir.c_str(), folder.removed());
     gc::writeManifest(out_dir, scene_file, scene.engine.seed, gc::TimeStep{}, "status = incomplete (the run did not finish)");
     try {
       if (scene.column.packing_file.empty()) {
@@ -68,12 +74,7 @@ int main(int argc, char** argv) {
                     packing.grains.size(), prep.settle_time_s, prep.steps, prep.dt_s, prep.wall_s);
       }
     } catch (...) {
-      if (created) {
-        // A folder this run made and only its unfinished manifest holds: nothing to keep.
-        std::error_code ec;
-        std::filesystem::remove(out_dir + "/manifest.txt", ec);
-        gc::removeIfEmpty(out_dir);
-      }
+      folder.discard();  // only the unfinished manifest was written: nothing to keep
       throw;
     }
     gc::savePacking(packing, out_dir + "/packing.csv");

@@ -15,6 +15,8 @@
 #include "scene/engine_scene.hpp"
 #include "scene/table_reader.hpp"
 #include "experiments/run_directory.hpp"
+#include "output/number_format.hpp"
+#include "output/output_folder.hpp"
 
 namespace {
 
@@ -45,12 +47,30 @@ int main(int argc, char** argv) {
   return gc::runReportingErrors(out_dir, [&]() {
     const gc::EngineScene scene = gc::loadEngineScene(scene_file);
     double dmin = 1e300;
-    for (const auto& g : scene.grains) dmin = std::min(dmin, g.diameter_m);
-    const gc::TimeStep dt = gc::sceneTimeStep(scene, dmin, gc::estimatedImpactSpeed(scene));
+    bool polygons = false;  // the area law of polygon grains has a contact time of its own
+    for (const auto& g : scene.grains) {
+      dmin = std::min(dmin, g.diameter_m);
+      polygons = polygons || g.kind.isPolygon();
+    }
+    const gc::TimeStep dt = gc::sceneTimeStep(scene, dmin, gc::estimatedImpactSpeed(scene), polygons);
     gc::World world = gc::buildWorld(scene, dt.dt_s);
     world.prepare();
     gc::refuseImpossibleStart(world, scene);
-    gc::prepareOutputDirectory(out_dir);
+    long long total = 0;
+    try {
+      total = gc::checkedStepCount(scene.duration_s, dt.dt_s, scene_file + ": [simulation] duration_s and dt_s");
+    } catch (const std::invalid_argument& e) {
+      throw gc::SceneError(e.what());
+    }
+    const long long every = std::max(1LL, std::llround(scene.output_interval_s / dt.dt_s));
+    // grains.csv holds a row per grain per output: bounded before anything runs, as swe's profiles.
+    const double rows = (static_cast<double>(total / every) + 2) * static_cast<double>(scene.grains.size());
+    if (rows > gc::kMaxOutputRows)
+      throw gc::SceneError(scene_file + ": [simulation] output_interval_s = " + gc::shortestNumber(scene.output_interval_s) +
+                           " would write " + gc::shortestNumber(rows) + " rows of grains.csv (at most " +
+                           gc::shortestNumber(gc::kMaxOutputRows) + "): give an interval of at least " +
+                           gc::shortestNumber(scene.duration_s * static_cast<double>(scene.grains.size()) / gc::kMaxOutputRows) + " s");
+    gc::OutputFolder folder(out_dir, "dem", gc::FolderUse::Fresh);
     std::printf("%s: %zu grains, %s\n%s\n", scene_file.c_str(), scene.grains.size(),
                 gc::describe(scene.world.contact).c_str(), dt.describe().c_str());
 
@@ -61,13 +81,6 @@ int main(int argc, char** argv) {
                            {"t_s", "i", "j", "wall", "overlap_m", "fn_N", "ft_N"});
     gc::GuardLimits limits;
     limits.dt_bound_s = dt.bound_s;
-    long long total = 0;
-    try {
-      total = gc::checkedStepCount(scene.duration_s, dt.dt_s, scene_file + ": [simulation] duration_s and dt_s");
-    } catch (const std::invalid_argument& e) {
-      throw gc::SceneError(e.what());
-    }
-    const long long every = std::max(1LL, std::llround(scene.output_interval_s / dt.dt_s));
     gc::Progress progress("dem", 5.0, !quiet);
     world.prepare();
     limits.energy_ceiling_J = gc::energyCeiling(world, 0.01);

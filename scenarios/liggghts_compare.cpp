@@ -10,6 +10,11 @@
 #include "output/command_line.hpp"
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
+#include "output/new_file.hpp"
+#include "output/output_folder.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -41,6 +46,15 @@ std::string fileText(const std::string& path) {
   return in ? s.str() : std::string();
 }
 
+// Removes what an earlier LIGGGHTS run wrote into `dir`, before it runs again there (LIGGGHTS
+// would follow a link planted under these names): only names this folder's ledger lists.
+void removeEarlierOutput(const std::string& dir, const std::vector<std::string>& names) {
+  for (const std::string& n : names) {
+    const std::string path = dir + "/" + n;
+    if (gc::ledgerLists(path)) ::unlink(path.c_str());  // unlink removes a link, never its target
+  }
+}
+
 // The probes: this tool, LIGGGHTS (when installed), theory, into DIR/probes.csv.
 void runProbes(const gc::ColumnScene& scene, const std::string& out_dir, const std::string& program) {
   const std::string found = gc::findOnPath(program);
@@ -49,13 +63,16 @@ void runProbes(const gc::ColumnScene& scene, const std::string& out_dir, const s
   std::printf("%-18s %-12s %12s %12s %12s\n", "probe", "quantity", "theory", "this_tool", "liggghts");
   for (const gc::LiggghtsProbe& p : gc::liggghtsProbes(scene)) {
     const std::string dir = out_dir + "/probes/" + p.name;
-    gc::prepareOutputDirectory(dir);
+    gc::makeFolder(out_dir + "/probes");
+    gc::makeFolder(dir);
     gc::writeFileAtomically(dir + "/" + p.name + ".data", p.data);
     gc::writeFileAtomically(dir + "/in." + p.name, p.deck);
     const gc::ProbeMeasure theory = gc::probeTheory(scene, p), here = gc::runProbeHere(scene, p);
     gc::ProbeMeasure there{NAN, NAN, NAN};
     if (!found.empty()) {
+      removeEarlierOutput(dir, {"collapse.dump", "log." + p.name, "screen.txt"});
       gc::runLiggghts(found, dir, "in." + p.name, "log." + p.name);
+      for (const std::string& f : std::vector<std::string>{"collapse.dump", "log." + p.name}) gc::recordCreated(dir + "/" + f);
       there = gc::measureProbeFrames(p, gc::readLiggghtsDump(dir + "/collapse.dump"));
     }
     auto row = [&](const char* quantity, double t, double a, double b) {
@@ -118,18 +135,20 @@ int main(int argc, char** argv) {
     if (!packing_file.empty()) scene.column.packing_file = packing_file;
     if (seed) scene.engine.seed = *seed;
     if (quiet) scene.run.progress = false;
-    gc::prepareOutputDirectory(out_dir);
+    // The folder keeps a LIGGGHTS run made earlier from the same deck (it is measured, not run
+    // again), so an earlier comparison's files are replaced one by one, not all removed first.
+    gc::OutputFolder folder(out_dir, "liggghts_compare", gc::FolderUse::Resume);
     if (probes) {
       runProbes(scene, out_dir, program);
       return;
     }
     const std::string ours_dir = out_dir + "/this_tool", theirs_dir = out_dir + "/liggghts";
-    gc::prepareRunDirectory(ours_dir);
-    gc::prepareOutputDirectory(theirs_dir);
+    const gc::OutputFolder ours_folder(ours_dir, "collapse", gc::FolderUse::Fresh);
+    gc::makeFolder(theirs_dir);
 
     gc::Packing packing;
     if (!scene.column.packing_file.empty()) {
-      packing = gc::loadPacking(scene.column.packing_file, scene.column);
+      packing = gc::loadPacking(scene.column.packing_file, scene.column, scene.engine.allow_initial_overlap);
     } else {
       gc::PreparationReport prep;
       packing = gc::prepareColumn(scene, &prep);
@@ -160,9 +179,7 @@ int main(int argc, char** argv) {
     const bool reuse = same_deck && earlier && std::filesystem::exists(theirs_dir + "/collapse.dump");
     std::optional<gc::LiggghtsLoopTime> cost = earlier;
     if (!reuse) {
-      std::error_code ec;
-      for (const char* stale : {"collapse.dump", "log.collapse", "screen.txt"})
-        std::filesystem::remove(theirs_dir + "/" + stale, ec);
+      removeEarlierOutput(theirs_dir, {"collapse.dump", "log.collapse", "screen.txt"});
       gc::writeFileAtomically(theirs_dir + "/grains.data", gc::liggghtsDataFile(scene, packing));
       gc::writeFileAtomically(deck_path, deck);
       const std::string found = gc::findOnPath(program);
@@ -176,6 +193,7 @@ int main(int argc, char** argv) {
       std::printf("running %s -in in.collapse in %s (%.3f s simulated, %lld steps)\n", found.c_str(),
                   theirs_dir.c_str(), spec.duration_s, std::llround(spec.duration_s / spec.dt_s));
       cost = gc::runLiggghts(found, theirs_dir, "in.collapse", log);
+      for (const char* f : {"collapse.dump", "log.collapse"}) gc::recordCreated(theirs_dir + "/" + f);
     } else {
       std::printf("measuring the LIGGGHTS run already in %s (same deck)\n", theirs_dir.c_str());
     }

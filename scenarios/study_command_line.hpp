@@ -28,8 +28,9 @@ struct StudyCommandLine {
   bool plan = false, collect = false;
   int task = -1;
 
-  /// Adds the options to `app` (`quick_help` empty: no --quick flag).
-  void addTo(CLI::App& app, const std::string& scene_help, const std::string& quick_help) {
+  /// Adds the options to `app` (`quick_help` empty: no --quick flag; `tasks` false: no --plan,
+  /// --task, --collect, for a tool that runs its study whole).
+  void addTo(CLI::App& app, const std::string& scene_help, const std::string& quick_help, bool tasks = true) {
     app.add_option("scene", scene_file, scene_help)
         ->required()
         ->check(CLI::ExistingFile);
@@ -39,6 +40,7 @@ struct StudyCommandLine {
                    "collapse (default: SLURM_CPUS_PER_TASK, else 1)")
         ->check(CLI::Range(1, 64));
     if (!quick_help.empty()) app.add_flag("--quick", quick, quick_help);
+    if (!tasks) return;
     auto* p = app.add_flag("--plan", plan, "write DIR/tasks.csv (one row per preparation and collapse) and DIR/todo.txt, then stop");
     auto* t = app.add_option("--task", task, "run task ID of DIR/tasks.csv only (0 ... tasks - 1)")->check(CLI::NonNegativeNumber);
     auto* c = app.add_flag("--collect", collect, "write DIR/summary.csv from the finished runs, naming missing and failed tasks");
@@ -87,7 +89,8 @@ struct StudyCommandLine {
       checkTaskList(study, out_dir);
       const StudyReport r = collectStudy(study, out_dir);
       for (const auto& f : r.failures) std::fprintf(stderr, "missing: %s\n", f.c_str());
-      std::printf("%d of %zu runs collected into %s\n", r.collected, study.runs.size(), r.summary_csv.c_str());
+      if (!r.summary_csv.empty())
+        std::printf("%d of %zu runs collected into %s\n", r.collected, study.runs.size(), r.summary_csv.c_str());
       return r.failures.empty() ? 0 : 1;
     }
     return printStudyReport(runStudy(study.columns, study.runs, out_dir, resolvedThreads()));

@@ -13,6 +13,7 @@
 #include "experiments/command_errors.hpp"
 #include "output/csv_writer.hpp"
 #include "experiments/run_directory.hpp"
+#include "output/output_folder.hpp"
 #include "experiments/shallow_water/swe_run.hpp"
 #include "scene/table_reader.hpp"
 #include "experiments/shallow_water/swe_scene.hpp"
@@ -37,7 +38,7 @@ int main(int argc, char** argv) {
     o.interval_s = scene.output_interval_s;
     o.front_threshold = scene.front_threshold;
     const std::vector<double>& ratios = scene.aspect_ratios;
-    gc::prepareOutputDirectory(out_dir);
+    gc::OutputFolder folder(out_dir, "swe", gc::FolderUse::Fresh);
     std::printf("swe: h0 = %g m, x0 = %g m, mu = %g, K = %g, g = %g m/s^2\n", h0, x0, p.mu, p.K, p.g_m_s2);
     std::vector<gc::swe::RunResult> results;
     try {

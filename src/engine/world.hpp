@@ -39,6 +39,10 @@ struct WorldSettings {
   int threads = 1;
 };
 
+/// The most threads a scene or a command line may ask for (libgomp fails far above it, and no
+/// machine this runs on has more cores).
+inline constexpr int kMaxThreads = 1024;
+
 /// One touching contact, for output.
 struct ContactRecord {
   int grain_i = 0;

@@ -8,19 +8,31 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "output/new_file.hpp"
+
 extern char** environ;
 
 namespace gc {
 
 int runChildProcess(const ChildProcess& p) {
   if (p.argv.empty()) return -1;
+  // The output files are created here, as new files that follow no link (new_file.hpp), and
+  // handed to the child as its stdout and stderr; their paths are the caller's.
+  auto outputFd = [](const std::string& path) {
+    return path.empty() ? ::open("/dev/null", O_WRONLY | O_CLOEXEC) : createNewFileDescriptor(path);
+  };
+  const int out_fd = outputFd(p.stdout_path);
+  int err_fd = -1;
+  try {
+    err_fd = p.stderr_path == p.stdout_path && !p.stdout_path.empty() ? ::dup(out_fd) : outputFd(p.stderr_path);
+  } catch (...) {
+    ::close(out_fd);
+    throw;
+  }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  // The output files are opened before the change of folder: their paths are the caller's.
-  posix_spawn_file_actions_addopen(&actions, 1, p.stdout_path.empty() ? "/dev/null" : p.stdout_path.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, p.stderr_path.empty() ? "/dev/null" : p.stderr_path.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, out_fd, 1);
+  posix_spawn_file_actions_adddup2(&actions, err_fd, 2);
   if (!p.cwd.empty()) posix_spawn_file_actions_addchdir_np(&actions, p.cwd.c_str());
   std::vector<std::string> args = p.argv;
   std::vector<char*> argv;
@@ -29,6 +41,8 @@ int runChildProcess(const ChildProcess& p) {
   pid_t pid = 0;
   const int started = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
+  ::close(out_fd);
+  ::close(err_fd);
   if (started != 0) return -1;
   int status = 0;
   if (waitpid(pid, &status, 0) < 0) return -1;

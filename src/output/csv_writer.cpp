@@ -1,5 +1,6 @@
 #include "output/csv_writer.hpp"
 
+#include "output/new_file.hpp"
 #include "output/number_format.hpp"
 
 #include <cerrno>
@@ -11,9 +12,7 @@ namespace gc {
 
 CsvWriter::CsvWriter(std::string path, const std::vector<std::string>& columns)
     : path_(std::move(path)), columns_(columns.size()) {
-  const std::string part = path_ + ".part";
-  file_ = std::fopen(part.c_str(), "w");
-  if (!file_) throw std::runtime_error("cannot write " + part + ": " + std::strerror(errno));
+  file_ = createNewFile(path_ + ".part");  // a new file: a link planted there is refused, not followed
   for (const auto& c : columns) *this << c;
   endRow();
 }
@@ -75,18 +74,17 @@ void CsvWriter::commit() {
   file_ = nullptr;
   // The reason, e.g. "No space left on device".
   if (!ok) throw std::runtime_error("writing " + path_ + ".part failed: " + std::strerror(error ? error : EIO));
-  std::filesystem::rename(path_ + ".part", path_);
+  renameIntoPlace(path_ + ".part", path_);
 }
 
 void writeFileAtomically(const std::string& path, const std::string& text) {
   const std::string part = path + ".part";
-  std::FILE* f = std::fopen(part.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot write " + part + ": " + std::strerror(errno));
+  std::FILE* f = createNewFile(part);
   bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0;
   int error = ok ? 0 : errno;
   if (std::fclose(f) != 0 && ok) ok = false, error = errno;
   if (!ok) throw std::runtime_error("writing " + part + " failed: " + std::strerror(error ? error : EIO));
-  std::filesystem::rename(part, path);
+  renameIntoPlace(part, path);
 }
 
 }  // namespace gc

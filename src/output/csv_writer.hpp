@@ -8,6 +8,10 @@
 
 namespace gc {
 
+/// The most rows a run may plan to write to one CSV file (checked before it runs: a file of 1e7
+/// rows is about 1 GB, more than any plot or analysis of one run needs).
+inline constexpr double kMaxOutputRows = 1e7;
+
 class CsvWriter {
  public:
   /// Opens <path>.part and writes the header; throws std::runtime_error if it cannot.

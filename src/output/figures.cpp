@@ -11,6 +11,7 @@
 
 #include "output/child_process.hpp"
 #include "output/csv_writer.hpp"
+#include "output/new_file.hpp"
 
 namespace gc {
 
@@ -28,7 +29,9 @@ namespace {
 
 // gnuplot SCRIPT with stdout to /dev/null and stderr to LOG; its exit status (-1 if it could not start).
 int spawnGnuplot(const std::string& script, const std::string& log) {
-  return runChildProcess({{"gnuplot", script}, "", "", log});
+  // A relative path that starts with '-' would be read as an option ("--out -o"): "./" first.
+  const std::string arg = !script.empty() && script[0] == '-' ? "./" + script : script;
+  return runChildProcess({{"gnuplot", arg}, "", "", log});
 }
 
 }  // namespace
@@ -42,6 +45,8 @@ bool runGnuplotTo(const std::string& out_path, const std::string& terminal, cons
   std::ostringstream full;
   full << terminal << "\nset output " << gnuplotString(out_path + ".part") << "\n" << script;
   writeFileAtomically(gp, full.str());
+  // The picture's .part is made here, as a new file that follows no link; gnuplot writes into it.
+  std::fclose(createNewFile(out_path + ".part"));
   if (spawnGnuplot(gp, gp + ".log") != 0) {
     std::fprintf(stderr, "warning: gnuplot could not draw %s (see %s.log; is gnuplot-nox installed?)\n",
                  out_path.c_str(), gp.c_str());
@@ -49,7 +54,7 @@ bool runGnuplotTo(const std::string& out_path, const std::string& terminal, cons
   }
   std::error_code ec;
   std::filesystem::remove(gp + ".log", ec);
-  std::filesystem::rename(out_path + ".part", out_path);
+  renameIntoPlace(out_path + ".part", out_path);
   std::string text = full.str();
   const std::string from = gnuplotString(out_path + ".part");
   text.replace(text.find(from), from.size(), gnuplotString(out_path));

@@ -2,6 +2,7 @@
 // experiments and the readers of analysis/ share. A column renamed here is renamed on both sides.
 #pragma once
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,12 @@ inline constexpr const char* kPackingFile = "packing.csv";
 inline constexpr const char* kSnapshotsFolder = "snapshots";
 inline constexpr const char* kFinalSnapshotFile = "grains_final.csv";  // in kSnapshotsFolder: the deposit
 inline constexpr const char* kParaViewFolder = "paraview";
+// The name of the snapshot at tau in the file names of snapshots/ and paraview/: "tau_0.30".
+inline std::string snapshotName(double tau) {
+  char b[64];
+  std::snprintf(b, sizeof b, "tau_%.2f", tau);
+  return b;
+}
 inline constexpr const char* kParaViewCollection = "collapse.pvd";
 // A study folder: runs/<run>/ (each a collapse run), packings/<column>.csv, summary.csv.
 inline constexpr const char* kRunsFolder = "runs";

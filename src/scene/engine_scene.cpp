@@ -67,7 +67,7 @@ EngineScene readEngineScene(TableReader& r) {
   // 0: the cores this machine has. The results do not depend on it (world.hpp). One by default:
   // two threads make a 2000-5000 grain column only 1.1-1.2x faster here (README, speed), and
   // OpenMP's waiting threads spin, so runs side by side on a busy machine get much slower.
-  s.world.threads = static_cast<int>(sim.integer("threads", 1, 0, 1024));
+  s.world.threads = static_cast<int>(sim.integer("threads", 1, 0, kMaxThreads));
   FreezeSettings& fz = s.world.freeze;
   fz.enabled = sim.flag("freeze_resting", false);
   fz.speed_m_s = sim.number("freeze_speed_m_s", fz.speed_m_s, Range::positive());

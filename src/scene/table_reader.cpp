@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <sstream>
 
@@ -52,10 +55,66 @@ std::string Range::text() const {
   return s;
 }
 
+// Scene files are a few kB; a bound keeps a mistaken path (/dev/zero, a data file) from being
+// read for ever, and a bound on nesting keeps the TOML parser, which recurses per level, on its stack.
+constexpr std::uintmax_t kMaxSceneBytes = 1 << 20;
+constexpr int kMaxSceneNesting = 32;
+
+namespace {
+
+// The deepest nesting of arrays and inline tables in TOML `text` (strings and comments skipped).
+int tomlNesting(const std::string& text) {
+  int depth = 0, deepest = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '#') {
+      while (i < text.size() && text[i] != '\n') ++i;
+    } else if (c == '"' || c == '\'') {
+      const bool triple = text.compare(i, 3, std::string(3, c)) == 0;
+      i += triple ? 3 : 1;
+      for (; i < text.size(); ++i) {
+        if (c == '"' && text[i] == '\\') {
+          ++i;
+        } else if (triple ? text.compare(i, 3, std::string(3, c)) == 0 : text[i] == c) {
+          if (triple) i += 2;
+          break;
+        } else if (!triple && text[i] == '\n') {
+          break;
+        }
+      }
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
+}  // namespace
+
 TableReader TableReader::open(const std::string& file) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (ec || !std::filesystem::is_regular_file(status))
+    throw SceneError(file + ": cannot be read as a scene: " + (ec ? ec.message() : std::string("not a regular file")));
+  const std::uintmax_t bytes = std::filesystem::file_size(file, ec);
+  if (ec || bytes > kMaxSceneBytes)
+    throw SceneError(file + ": is " + std::to_string(bytes) + " bytes, more than a scene file holds (at most " +
+                     std::to_string(kMaxSceneBytes) + "): is it the right file?");
+  std::string text;
+  {
+    std::ifstream in(file, std::ios::binary);
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const int nesting = tomlNesting(text);
+  if (nesting > kMaxSceneNesting)
+    throw SceneError(file + ": arrays or tables nested " + std::to_string(nesting) + " deep (at most " +
+                     std::to_string(kMaxSceneNesting) + "; a scene needs 2)");
   std::shared_ptr<const toml::value> root;
   try {
-    root = std::make_shared<const toml::value>(toml::parse(file));
+    std::istringstream in(text);  // the text measured above, not the file read again
+    root = std::make_shared<const toml::value>(toml::parse(in, file));
   } catch (const toml::syntax_error& e) {
     throw SceneError(file + ": not a valid TOML file:\n" + e.what());
   } catch (const std::exception& e) {

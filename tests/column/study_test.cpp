@@ -7,6 +7,7 @@
 
 #include "experiments/study/study.hpp"
 #include "experiments/run_directory.hpp"
+#include "output/output_folder.hpp"
 #include "support/summary_rows.hpp"
 #include "support/temp_files.hpp"
 
@@ -51,7 +52,7 @@ TEST(Study, AnInterruptedStudyResumesWithoutRedoingFinishedRuns) {
 TEST(RunDirectory, AFolderThatCannotBeWrittenIsRefused) {
   const std::string file = test::writeFile(test::tempDir() + "/not_a_folder", "x");
   try {
-    prepareOutputDirectory(file + "/out");
+    OutputFolder folder(file + "/out", "collapse", FolderUse::Fresh);
     FAIL() << "accepted";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(file + "/out"), std::string::npos) << e.what();

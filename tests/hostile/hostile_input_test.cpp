@@ -2,6 +2,8 @@
 // nothing is lost or silently wrong, and every refusal names the file, the key and the range and
 // exits with the documented code (2 bad input, 3 numerical instability).
 #include <gtest/gtest.h>
+#include <csignal>
+#include <sys/resource.h>
 
 #include <filesystem>
 #include <fstream>
@@ -24,21 +26,9 @@ namespace {
 namespace fs = std::filesystem;
 using test::expectMentions;
 
-const char* kTinyColumn = R"(
-[column]
-grains = 40
-aspect_ratio = 1.0
-[run]
-max_tau = 2
-snapshot_tau = [0.0]
-[output]
-progress = false
-)";
+const char* const kTinyColumn = test::kTinyColumnScene;
 
-test::ProgramResult run(const std::string& dir, const std::string& program, const std::vector<std::string>& args,
-                        double seconds = 60) {
-  return test::runProgram(program, args, seconds, dir + "/program.log");
-}
+using test::runIn;
 
 TEST(Hostile, NoPathOrTitleReachesAShellOrEndsAGnuplotString) {
   const std::string dir = test::tempDir();
@@ -63,7 +53,7 @@ TEST(Hostile, NoPathOrTitleReachesAShellOrEndsAGnuplotString) {
   EXPECT_THROW(gnuplotString("a\nb"), std::invalid_argument);
   // And through the executable, as the issue reproduced it.
   const std::string scene = test::writeFile(dir + "/tiny.toml", kTinyColumn);
-  const auto r = run(dir, "scenarios/collapse", {scene, "--out", dir + "/y';touch " + dir + "/PWNED3;'"});
+  const auto r = runIn(dir, "scenarios/collapse", {scene, "--out", dir + "/y';touch " + dir + "/PWNED3;'"});
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_FALSE(fs::exists(dir + "/PWNED3"));
 }
@@ -76,15 +66,27 @@ TEST(Hostile, AStudyResumedWithAnotherSceneRefusesTheOldRuns) {
   StudyPlan plan = gravityStudyPlan(base, {1.0}, {0.5}, {1.0}, dir);
   const StudyReport first = runStudy(plan.columns, plan.runs, dir, 1, false);
   ASSERT_EQ(first.ran, 1);
-  // The same folder, another restitution and seed: nothing of the old study may count as done.
+  const std::string summary = test::readFile(dir + "/summary.csv");
+  // The same folder, another restitution (tasks.csv does not list it): nothing of the old study may
+  // count as done, and its summary stays as it was.
   ColumnScene other = base;
   other.engine.world.grain.restitution = 0.9;
-  other.engine.seed = 7;
   plan = gravityStudyPlan(other, {1.0}, {0.5}, {1.0}, dir);
   const StudyReport second = runStudy(plan.columns, plan.runs, dir, 1, false);
   EXPECT_EQ(second.skipped, 0);
   ASSERT_FALSE(second.failures.empty());
   expectMentions(second.failures[0], {"cannot be reused", "other inputs", "origin.txt"});
+  EXPECT_EQ(test::readFile(dir + "/summary.csv"), summary) << "a refused resume rewrote the summary";
+  // Another seed changes the plan itself (tasks.csv): refused before anything runs.
+  ColumnScene reseeded = base;
+  reseeded.engine.seed = 7;
+  plan = gravityStudyPlan(reseeded, {1.0}, {0.5}, {1.0}, dir);
+  try {
+    runStudy(plan.columns, plan.runs, dir, 1, false);
+    FAIL() << "another plan replaced tasks.csv";
+  } catch (const std::runtime_error& e) {
+    expectMentions(e.what(), {"tasks.csv", "another scene"});
+  }
   // The unchanged scene resumes.
   plan = gravityStudyPlan(base, {1.0}, {0.5}, {1.0}, dir);
   const StudyReport third = runStudy(plan.columns, plan.runs, dir, 1, false);
@@ -98,22 +100,22 @@ TEST(Hostile, CollapseClearsItsOwnOldRunAndRefusesAForeignFolder) {
   // A first run with a snapshot at tau = 1, then one without: the old snapshot must go.
   const std::string with_snapshot = test::writeFile(
       dir + "/snap.toml", std::string(kTinyColumn).replace(std::string(kTinyColumn).find("[0.0]"), 5, "[0.0, 1.0]"));
-  ASSERT_EQ(run(dir, "scenarios/collapse", {with_snapshot, "--out", dir + "/out", "--no-pictures"}).exit_code, 0);
+  ASSERT_EQ(runIn(dir, "scenarios/collapse", {with_snapshot, "--out", dir + "/out", "--no-pictures"}).exit_code, 0);
   ASSERT_TRUE(fs::exists(dir + "/out/snapshots/grains_tau_1.00.csv"));
-  const auto again = run(dir, "scenarios/collapse", {scene, "--out", dir + "/out", "--no-pictures"});
+  const auto again = runIn(dir, "scenarios/collapse", {scene, "--out", dir + "/out", "--no-pictures"});
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_FALSE(fs::exists(dir + "/out/snapshots/grains_tau_1.00.csv")) << "the old run's snapshot stayed";
   expectMentions(again.output, {"earlier run", "removed"});
   // A folder of someone else's files is refused, and left as it was.
   fs::create_directories(dir + "/mine");
   test::writeFile(dir + "/mine/notes.txt", "mine");
-  const auto foreign = run(dir, "scenarios/collapse", {scene, "--out", dir + "/mine"});
+  const auto foreign = runIn(dir, "scenarios/collapse", {scene, "--out", dir + "/mine"});
   EXPECT_EQ(foreign.exit_code, 2);
-  expectMentions(foreign.output, {"mine", "not empty"});
+  expectMentions(foreign.output, {"mine", "did not write", "--out"});
   EXPECT_TRUE(fs::exists(dir + "/mine/notes.txt"));
   // A run refused after its folder was made leaves no folder.
   const std::string bad = test::writeFile(dir + "/bad.toml", "[column]\ngrains = 5000\nhalf_width_m = 2e-3\n");
-  EXPECT_EQ(run(dir, "scenarios/collapse", {bad, "--out", dir + "/never"}).exit_code, 2);
+  EXPECT_EQ(runIn(dir, "scenarios/collapse", {bad, "--out", dir + "/never"}).exit_code, 2);
   EXPECT_FALSE(fs::exists(dir + "/never"));
 }
 
@@ -121,33 +123,37 @@ TEST(Hostile, StepCountsThatDoNotFitAreRefusedBeforeRunning) {
   const std::string dir = test::tempDir();
   const std::string dem = test::writeFile(dir + "/dem.toml",
                                           "[simulation]\ndt_s = 1e-30\n[[grain]]\ny_m = 1e-3\n[[wall]]\nkind = \"floor\"\n");
-  auto r = run(dir, "scenarios/dem", {dem, "--out", dir + "/d"});
+  auto r = runIn(dir, "scenarios/dem", {dem, "--out", dir + "/d"});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   expectMentions(r.output, {"dem.toml", "duration_s", "steps"});
-  for (const char* change : {"[simulation]\ngravity_g0 = 1e-300\n", "[run]\nmax_tau = 1e16\n"}) {
-    const std::string scene = test::writeFile(dir + "/c.toml", std::string(change) + "[column]\ngrains = 30\n");
-    r = run(dir, "scenarios/collapse", {scene, "--out", dir + "/c", "--no-pictures"}, 120);
-    EXPECT_EQ(r.exit_code, 2) << change << r.output;
-    expectMentions(r.output, {"c.toml", "steps"});
-  }
+  const std::string slow = test::writeFile(dir + "/c.toml", "[simulation]\ngravity_g0 = 1e-300\n[column]\ngrains = 30\n");
+  r = runIn(dir, "scenarios/collapse", {slow, "--out", dir + "/c", "--no-pictures"}, 120);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  expectMentions(r.output, {"c.toml", "steps"});
+  // A max_tau this long is refused by the rows it would write, before the column is prepared.
+  const std::string long_run = test::writeFile(dir + "/l.toml", "[run]\nmax_tau = 1e16\n[column]\ngrains = 30\n");
+  r = runIn(dir, "scenarios/collapse", {long_run, "--out", dir + "/l", "--no-pictures"}, 120);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  expectMentions(r.output, {"l.toml", "max_tau", "rows"});
+  EXPECT_EQ(r.output.find("prepared"), std::string::npos) << "refused only after the preparation";
 }
 
 TEST(Hostile, DemRefusesGrainsStartingInsideEachOtherOrAWall) {
   const std::string dir = test::tempDir();
   const std::string behind =
       test::writeFile(dir + "/behind.toml", "[[wall]]\nkind = \"left\"\nx_m = 0.0\n[[grain]]\nx_m = -5e-3\ny_m = 0.0\n");
-  auto r = run(dir, "scenarios/dem", {behind, "--out", dir + "/a"});
+  auto r = runIn(dir, "scenarios/dem", {behind, "--out", dir + "/a"});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   expectMentions(r.output, {"behind.toml", "[[grain]] #1", "wall", "allow_initial_overlap"});
   const std::string overlapped = test::writeFile(
       dir + "/pair.toml", "[simulation]\ngravity_g0 = 0\n[[grain]]\nx_m = 0.0\n[[grain]]\nx_m = 1e-4\n");
-  r = run(dir, "scenarios/dem", {overlapped, "--out", dir + "/b"});
+  r = runIn(dir, "scenarios/dem", {overlapped, "--out", dir + "/b"});
   EXPECT_EQ(r.exit_code, 2);
   expectMentions(r.output, {"pair.toml", "[[grain]] #1", "[[grain]] #2"});
   const std::string allowed = test::writeFile(
       dir + "/allowed.toml",
       "[simulation]\ngravity_g0 = 0\nallow_initial_overlap = true\nduration_s = 1e-4\n[[grain]]\nx_m = 0.0\n[[grain]]\nx_m = 8e-4\n");
-  r = run(dir, "scenarios/dem", {allowed, "--out", dir + "/c"});
+  r = runIn(dir, "scenarios/dem", {allowed, "--out", dir + "/c"});
   EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 
@@ -165,12 +171,12 @@ TEST(Hostile, ExtremeValuesNameTheirKeyAndRange) {
   };
   for (const Case& c : cases) {
     const std::string scene = test::writeFile(dir + "/x.toml", c.toml);
-    const auto r = run(dir, "scenarios/collapse", {scene, "--out", dir + "/o"});
+    const auto r = runIn(dir, "scenarios/collapse", {scene, "--out", dir + "/o"});
     EXPECT_EQ(r.exit_code, 2) << c.toml << r.output;
     for (const char* m : c.mentions) EXPECT_NE(r.output.find(m), std::string::npos) << c.toml << r.output;
   }
   const std::string swe = test::writeFile(dir + "/swe.toml", "[swe]\ncells_per_x0 = 1e9\n");
-  const auto r = run(dir, "scenarios/swe", {swe, "--out", dir + "/s"});
+  const auto r = runIn(dir, "scenarios/swe", {swe, "--out", dir + "/s"});
   EXPECT_EQ(r.exit_code, 2);
   expectMentions(r.output, {"swe.toml", "cells_per_x0", "[2, 100000]"});
 }
@@ -179,19 +185,21 @@ TEST(Hostile, CommandLineErrorsExitTwoAndThreadsAreBounded) {
   const std::string dir = test::tempDir();
   const std::string scene = test::writeFile(dir + "/tiny.toml", kTinyColumn);
   for (const char* threads : {"-1", "0", "1000"}) {
-    const auto r = run(dir, "scenarios/gravity_study", {scene, "--out", dir + "/g", "--threads", threads});
+    const auto r = runIn(dir, "scenarios/gravity_study", {scene, "--out", dir + "/g", "--threads", threads});
     EXPECT_EQ(r.exit_code, 2) << threads << r.output;
     expectMentions(r.output, {"--threads"});
   }
-  EXPECT_EQ(run(dir, "scenarios/collapse", {scene}).exit_code, 2) << "--out missing";
-  EXPECT_EQ(run(dir, "scenarios/collapse", {dir + "/absent.toml", "--out", dir + "/o"}).exit_code, 2);
-  EXPECT_EQ(run(dir, "scenarios/collapse", {"--help"}).exit_code, 0);
+  EXPECT_EQ(runIn(dir, "scenarios/collapse", {scene}).exit_code, 2) << "--out missing";
+  EXPECT_EQ(runIn(dir, "scenarios/collapse", {dir + "/absent.toml", "--out", dir + "/o"}).exit_code, 2);
+  EXPECT_EQ(runIn(dir, "scenarios/collapse", {"--help"}).exit_code, 0);
 }
 
-TEST(Hostile, AFullDiskSaysSo) {
-  const std::string dir = test::tempDir();
-  // The .part file is /dev/full: every flush fails with ENOSPC.
-  fs::create_symlink("/dev/full", dir + "/table.csv.part");
+// In a child process with a file-size limit of 4 kB: the writes past it fail (EFBIG), as a full
+// disk's do (ENOSPC); the writer must say so and leave only its .part file. Exits 0 when it did.
+void writePastAFileSizeLimit(const std::string& dir) {
+  std::signal(SIGXFSZ, SIG_IGN);
+  const rlimit limit{4096, 4096};
+  setrlimit(RLIMIT_FSIZE, &limit);
   try {
     CsvWriter w(dir + "/table.csv", {"a"});
     for (int i = 0; i < 100000; ++i) {
@@ -199,11 +207,35 @@ TEST(Hostile, AFullDiskSaysSo) {
       w.endRow();
     }
     w.commit();
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    const bool said = what.find("table.csv.part") != std::string::npos && what.find("File too large") != std::string::npos;
+    std::_Exit(said && !fs::exists(dir + "/table.csv") ? 0 : 3);
+  }
+  std::_Exit(4);
+}
+
+TEST(Hostile, AFailedWriteSaysWhyAndLeavesNothingComplete) {
+  const std::string dir = test::tempDir();
+  EXPECT_EXIT(writePastAFileSizeLimit(dir), ::testing::ExitedWithCode(0), "");
+}
+
+TEST(Hostile, APlantedLinkIsRefusedNotFollowed) {
+  const std::string dir = test::tempDir();
+  const std::string victim = test::writeFile(dir + "/victim.txt", "precious");
+  fs::create_symlink(victim, dir + "/table.csv.part");
+  try {
+    CsvWriter w(dir + "/table.csv", {"a"});
     FAIL() << "accepted";
   } catch (const std::runtime_error& e) {
-    expectMentions(e.what(), {"table.csv.part", "No space left on device"});
+    expectMentions(e.what(), {"table.csv.part", "symbolic link", "not followed"});
   }
-  EXPECT_FALSE(fs::exists(dir + "/table.csv")) << "nothing that looks complete";
+  EXPECT_EQ(test::readFile(victim), "precious");
+  // A hard link to a file is refused too: it is not a leftover of this tool.
+  fs::remove(dir + "/table.csv.part");
+  fs::create_hard_link(victim, dir + "/table.csv.part");
+  EXPECT_THROW(CsvWriter(dir + "/table.csv", {"a"}), std::runtime_error);
+  EXPECT_EQ(test::readFile(victim), "precious");
 }
 
 TEST(Hostile, SweOutputIsBoundedBeforeRunning) {
@@ -220,11 +252,11 @@ TEST(Hostile, SweOutputIsBoundedBeforeRunning) {
 TEST(Hostile, AnEmptyGridIsRefused) {
   const std::string dir = test::tempDir();
   const std::string scene = test::writeFile(dir + "/empty.toml", std::string(kTinyColumn) + "[study]\naspect_ratios = []\n");
-  auto r = run(dir, "scenarios/gravity_study", {scene, "--out", dir + "/g"});
+  auto r = runIn(dir, "scenarios/gravity_study", {scene, "--out", dir + "/g"});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   expectMentions(r.output, {"empty.toml", "[study] aspect_ratios", "empty"});
   const std::string shapes = test::writeFile(dir + "/shapes.toml", std::string(kTinyColumn) + "[study]\nshapes = \"\"\n");
-  r = run(dir, "scenarios/shape_study", {shapes, "--out", dir + "/s"});
+  r = runIn(dir, "scenarios/shape_study", {shapes, "--out", dir + "/s"});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   expectMentions(r.output, {"shapes.toml", "[study] shapes"});
   EXPECT_FALSE(fs::exists(dir + "/s/summary.csv"));
@@ -234,7 +266,7 @@ TEST(Hostile, GrainKindNamesCannotEscapeTheStudyFolder) {
   const std::string dir = test::tempDir();
   const std::string scene =
       test::writeFile(dir + "/esc.toml", std::string(kTinyColumn) + "[study]\nshapes = \"N1/../../../esc\"\n");
-  const auto r = run(dir, "scenarios/shape_study", {scene, "--out", dir + "/s"});
+  const auto r = runIn(dir, "scenarios/shape_study", {scene, "--out", dir + "/s"});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   expectMentions(r.output, {"esc.toml", "[study] shapes", "N<k>"});
   EXPECT_FALSE(fs::exists(dir + "/esc"));
@@ -252,24 +284,24 @@ std::string threeRunSummary(const std::string& dir, double first_a) {
 TEST(Hostile, ScalingRefusesBeforeWritingAnything) {
   const std::string dir = test::tempDir();
   const std::string good = threeRunSummary(dir, 1.0);
-  auto r = run(dir, "analysis/scaling", {good, "--out", dir + "/s1", "--a-min", "10", "--a-max", "1", "--no-pictures"});
+  auto r = runIn(dir, "analysis/scaling", {good, "--out", dir + "/s1", "--a-min", "10", "--a-max", "1", "--no-pictures"});
   EXPECT_EQ(r.exit_code, 2);
   expectMentions(r.output, {"--a-min", "--a-max"});
   EXPECT_FALSE(fs::exists(dir + "/s1"));
   // A reference folder without its files: refused before fits.csv is written.
   fs::create_directories(dir + "/noref");
-  r = run(dir, "analysis/scaling", {good, "--out", dir + "/s2", "--reference", dir + "/noref", "--no-pictures"});
+  r = runIn(dir, "analysis/scaling", {good, "--out", dir + "/s2", "--reference", dir + "/noref", "--no-pictures"});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   expectMentions(r.output, {"published_scaling.csv"});
   EXPECT_FALSE(fs::exists(dir + "/s2/fits.csv"));
   // A row with a <= 0 is an error naming the file and line, not a row dropped from some fits only.
   fs::create_directories(dir + "/neg");
   const std::string negative = threeRunSummary(dir + "/neg", -1.0);
-  r = run(dir, "analysis/scaling", {negative, "--out", dir + "/s3", "--no-pictures"});
+  r = runIn(dir, "analysis/scaling", {negative, "--out", dir + "/s3", "--no-pictures"});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   expectMentions(r.output, {"neg/summary.csv", "line 2", "'a'"});
   // The same summary twice: a warning.
-  r = run(dir, "analysis/scaling", {good, good, "--out", dir + "/s4", "--no-pictures"});
+  r = runIn(dir, "analysis/scaling", {good, good, "--out", dir + "/s4", "--no-pictures"});
   EXPECT_EQ(r.exit_code, 0) << r.output;
   expectMentions(r.output, {"warning: 6 rows repeat another row"});
 }
@@ -280,13 +312,13 @@ TEST(Hostile, SweVsDemRefusesTwoDifferentColumns) {
   fs::create_directories(dir + "/swe");
   test::writeFile(dir + "/dem/summary.csv", "d_m,release,x_inf_m,h0_m,x0_m\n0.0009,both_walls,0.05,0.028,0.014\n");
   test::writeFile(dir + "/swe/summary.csv", "x_inf_m,h0_m,x0_m\n0.1,0.05,0.014\n");
-  auto r = run(dir, "analysis/swe_vs_dem", {"--dem", dir + "/dem", "--swe", dir + "/swe", "--out", dir + "/o"});
+  auto r = runIn(dir, "analysis/swe_vs_dem", {"--dem", dir + "/dem", "--swe", dir + "/swe", "--out", dir + "/o"});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   expectMentions(r.output, {"not the same column", "h0_m"});
   // The same column, but a DEM time series without x_star: an error, not a plot without it.
   test::writeFile(dir + "/swe/summary.csv", "x_inf_m,h0_m,x0_m\n0.1,0.028,0.014\n");
   test::writeFile(dir + "/dem/timeseries.csv", "tau,h_star\n0,1\n");
-  r = run(dir, "analysis/swe_vs_dem", {"--dem", dir + "/dem", "--swe", dir + "/swe", "--out", dir + "/o"});
+  r = runIn(dir, "analysis/swe_vs_dem", {"--dem", dir + "/dem", "--swe", dir + "/swe", "--out", dir + "/o"});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   expectMentions(r.output, {"timeseries.csv", "x_star"});
 }

@@ -65,4 +65,23 @@ inline ProgramResult runProgram(const std::string& relative, const std::vector<s
   return r;
 }
 
+/// The same with its output in dir/program.log: how the hostile-input tests run a tool.
+inline ProgramResult runIn(const std::string& dir, const std::string& relative, const std::vector<std::string>& args,
+                           double seconds = 60) {
+  return runProgram(relative, args, seconds, dir + "/program.log");
+}
+
+/// A column scene of 40 grains at a = 1 that collapses in a fraction of a second (max_tau 2, one
+/// snapshot, no progress lines).
+inline constexpr const char* kTinyColumnScene = R"(
+[column]
+grains = 40
+aspect_ratio = 1.0
+[run]
+max_tau = 2
+snapshot_tau = [0.0]
+[output]
+progress = false
+)";
+
 }  // namespace gc::test

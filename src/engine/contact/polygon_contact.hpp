@@ -1,4 +1,4 @@
-// Contacts of polygon grains (issue 13): the energy-conserving area law of Feng & Owen (2004) and
+// Contacts of polygon grains: the energy-conserving area law of Feng & Owen (2004) and
 // Feng, Han & Owen (2012). The normal force derives from a potential of the overlap area S,
 //   W(S) = k S^2 / (2 l^2),   Fn = W'(S) L = k S L / l^2,
 // acting along the normal to the chord joining the two boundary crossings (length L), on the line
@@ -38,6 +38,10 @@ namespace gc {
 namespace polygon_detail {
 
 constexpr int kCircleSides = 24, kCapSides = 12;
+// The overlap of a stadium (2 (kCapSides + 1) points) and the largest grain polygon (8 sides) must
+// fit in a ConvexPolygon: with fewer slots a circle or capsule touching a polygon wrote past it.
+static_assert(2 * (kCapSides + 1) + 8 <= ConvexPolygon::kMaxVertices, "ConvexPolygon too small for a capsule");
+static_assert(kCircleSides + 8 <= ConvexPolygon::kMaxVertices, "ConvexPolygon too small for a circle");
 
 /// Shape s as a polygon in the world: itself, or the approximation of a circle or capsule.
 inline ConvexPolygon asPolygon(const GrainStore& g, std::size_t s) {

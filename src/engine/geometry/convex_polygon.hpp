@@ -1,6 +1,7 @@
-// Convex polygons in the plane: the shape of polygon grains (issue 13) and of the overlap of two
-// of them. Vertices counter-clockwise, at most kMaxVertices (a grain has 3-8; the overlap of two
-// convex polygons has at most the sum of their vertex counts).
+// Convex polygons in the plane: the shape of polygon grains and of the overlap of two of them.
+// Vertices counter-clockwise, at most kMaxVertices: a grain has 3-8, a circle meeting a polygon
+// takes part as a 24-gon and a capsule as a stadium of 26 points (polygon_contact.hpp), and the
+// overlap of two convex polygons has at most the sum of their vertex counts (26 + 8 = 34).
 #pragma once
 
 #include <algorithm>
@@ -11,10 +12,10 @@
 namespace gc {
 
 struct ConvexPolygon {
-  static constexpr int kMaxVertices = 16;
+  static constexpr int kMaxVertices = 40;
   // Every polygon contact builds several of these (the two grains, the clipping buffers, the
   // overlap): the vertices beyond `count` are never read, so they are left uninitialised and a
-  // copy copies `count` of them. Zeroing and copying all 16 was a fifth of a polygon contact's time.
+  // copy copies `count` of them. Zeroing and copying all of them was a fifth of a polygon contact's time.
   union {
     Vec2 v[kMaxVertices];
   };

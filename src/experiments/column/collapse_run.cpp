@@ -8,6 +8,7 @@
 
 #include "scene/table_reader.hpp"
 #include "experiments/column/collapse_meter.hpp"
+#include "output/output_schema.hpp"
 #include "experiments/column/column_world.hpp"
 #include "experiments/column/memory_estimate.hpp"
 #include "experiments/column/observers/guard_check.hpp"
@@ -20,16 +21,6 @@
 #include "experiments/column/observers/timeseries_csv.hpp"
 
 namespace gc {
-
-namespace {
-
-std::string tauName(double tau) {
-  char b[32];
-  std::snprintf(b, sizeof b, "tau_%.2f", tau);
-  return b;
-}
-
-}  // namespace
 
 CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, const std::string& dir,
                             const std::string& label, const std::vector<CollapseObserver*>& extra) {
@@ -76,7 +67,7 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
   std::size_t next_snapshot = 0;
   auto frames = [&](double tau) {
     for (; next_snapshot < snapshots.size() && tau >= snapshots[next_snapshot]; ++next_snapshot)
-      for (CollapseObserver* o : observers) o->frame(context, tauName(snapshots[next_snapshot]));
+      for (CollapseObserver* o : observers) o->frame(context, schema::snapshotName(snapshots[next_snapshot]));
   };
   auto emit = [&](const CollapseSample& s) {
     for (CollapseObserver* o : observers) o->sample(context, s);

@@ -1,6 +1,17 @@
 #include "experiments/column/column_scene.hpp"
 
+#include "output/csv_writer.hpp"
+#include "output/number_format.hpp"
+#include "output/output_schema.hpp"
+
 namespace gc {
+
+namespace {
+
+// The most frames of collapse.gif: more would take longer to draw than the run to compute.
+constexpr double kMaxMovieFrames = 1e4;
+
+}  // namespace
 
 ColumnScene loadColumnScene(const std::string& file) {
   TableReader r = TableReader::open(file);
@@ -40,8 +51,14 @@ ColumnScene readColumnScene(TableReader& r) {
   t.rejectUnknownKeys();
   const double grain_length = c.diameter_m * (1 + c.polydispersity) * c.grain.lengthInDiameters();
   if (c.half_width_m > 0 && c.half_width_m < grain_length)
-    throw SceneError(t.name("half_width_m") + " = " + std::to_string(c.half_width_m) +
-                     " m is smaller than one grain (" + std::to_string(grain_length) + " m)");
+    throw SceneError(t.name("half_width_m") + " = " + shortestNumber(c.half_width_m) +
+                     " m is smaller than one grain (" + shortestNumber(grain_length) + " m)");
+  // The base 2 x0 must hold fewer grains side by side than the column has: else it would be
+  // less than one layer high (and the lattice's cell counts would overflow).
+  if (c.half_width_m > 0 && 2 * c.half_width_m > c.grains * grain_length)
+    throw SceneError(t.name("half_width_m") + " = " + shortestNumber(c.half_width_m) + " m is wider than the " +
+                     std::to_string(c.grains) + " grains of [column] grains side by side (2 x0 at most " +
+                     shortestNumber(c.grains * grain_length) + " m): the column cannot hold one layer");
 
   RunSpec& u = s.run;
   TableReader run = r.table("run");
@@ -58,6 +75,19 @@ ColumnScene readColumnScene(TableReader& r) {
   u.stop_at_rest = run.flag("stop_at_rest", u.stop_at_rest);
   u.snapshot_tau = run.numbers("snapshot_tau", u.snapshot_tau, Range::nonNegative());
   run.rejectUnknownKeys();
+  // Rows of timeseries.csv, bounded before anything runs.
+  if (u.max_tau / u.output_interval_tau > kMaxOutputRows)
+    throw SceneError(run.name("output_interval_tau") + " = " + shortestNumber(u.output_interval_tau) + " would write " +
+                     shortestNumber(u.max_tau / u.output_interval_tau) + " rows of timeseries.csv up to max_tau = " +
+                     shortestNumber(u.max_tau) + " (at most " + shortestNumber(kMaxOutputRows) +
+                     "): give an interval of at least " + shortestNumber(u.max_tau / kMaxOutputRows));
+  // Snapshot files are named by tau to two decimals: two times of one name would be one file.
+  for (std::size_t i = 0; i < u.snapshot_tau.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (schema::snapshotName(u.snapshot_tau[i]) == schema::snapshotName(u.snapshot_tau[j]))
+        throw SceneError(run.name("snapshot_tau") + " holds " + shortestNumber(u.snapshot_tau[j]) + " and " +
+                         shortestNumber(u.snapshot_tau[i]) + ", which name one file (grains_" +
+                         schema::snapshotName(u.snapshot_tau[i]) + ".csv): give times at least 0.01 apart");
 
   TableReader out = r.table("output");
   u.pictures = out.flag("pictures", u.pictures);
@@ -66,6 +96,10 @@ ColumnScene readColumnScene(TableReader& r) {
   u.movie = out.flag("movie", u.movie);
   u.movie_interval_tau = out.number("movie_interval_tau", u.movie_interval_tau, Range::positive());
   out.rejectUnknownKeys();
+  if (u.movie && u.max_tau / u.movie_interval_tau > kMaxMovieFrames)
+    throw SceneError(out.name("movie_interval_tau") + " = " + shortestNumber(u.movie_interval_tau) + " would make " +
+                     shortestNumber(u.max_tau / u.movie_interval_tau) + " frames up to max_tau (at most " +
+                     shortestNumber(kMaxMovieFrames) + ")");
 
   if (s.engine.gravity_g0 <= 0)
     throw SceneError(file + ": [simulation] gravity_g0 must be > 0 for a column collapse");

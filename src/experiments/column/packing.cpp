@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
+#include <unordered_map>
 
 #include "output/csv_reader.hpp"
 #include "output/csv_writer.hpp"
+#include "scene/engine_scene.hpp"
 #include "scene/table_reader.hpp"
 
 namespace gc {
@@ -47,11 +50,88 @@ void savePacking(const Packing& p, const std::string& path) {
   w.commit();
 }
 
-Packing loadPacking(const std::string& path, const ColumnSpec& expected) {
+namespace {
+
+// What a settled column never holds (loadPacking's comment); `refuse` throws.
+template <class Refuse>
+void checkSettledStart(const Packing& p, const Refuse& refuse) {
+  const ColumnGeometry column = p.geometry();
+  const std::size_t n = p.grains.size();
+  double reach = 0, dsum = 0;  // the largest bounding radius; the mean diameter
+  for (const PackedGrain& g : p.grains) {
+    reach = std::max(reach, 0.5 * g.diameter_m * g.kind.boundingInDiameters());
+    dsum += g.diameter_m;
+  }
+  if (n == 0) return;
+  const double d_mean = dsum / static_cast<double>(n);
+  const double tol = 1e-12 * column.width_m();
+  for (std::size_t i = 0; i < n; ++i)
+    if (p.grains[i].x_m < column.backWall_m() - tol || p.grains[i].x_m > column.frontWall_m() + tol) {
+      std::ostringstream s;
+      s << "grain " << i << " has its centre at x = " << p.grains[i].x_m << " m, beyond the column's walls ["
+        << column.backWall_m() << ", " << column.frontWall_m() << "] m";
+      refuse(s.str());
+    }
+  // Neighbours through a grid of cells one search distance wide: reach + reach + one diameter.
+  const double cell = 2 * reach + d_mean;
+  std::unordered_map<long long, std::vector<std::size_t>> cells;
+  auto key = [&](long long cx, long long cy) { return cx * 1000003LL + cy; };
+  auto cellOf = [&](double v) { return static_cast<long long>(std::floor(v / cell)); };
+  for (std::size_t i = 0; i < n; ++i) cells[key(cellOf(p.grains[i].x_m), cellOf(p.grains[i].y_m))].push_back(i);
+  for (std::size_t i = 0; i < n; ++i) {
+    const PackedGrain& a = p.grains[i];
+    const double ra = 0.5 * a.diameter_m * a.kind.boundingInDiameters();
+    const bool circle_a = a.kind == GrainKind::circle();
+    double nearest_gap = a.y_m - ra;  // the floor
+    const long long cx = cellOf(a.x_m), cy = cellOf(a.y_m);
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy) {
+        const auto it = cells.find(key(cx + dx, cy + dy));
+        if (it == cells.end()) continue;
+        for (std::size_t j : it->second) {
+          if (j == i) continue;
+          const PackedGrain& b = p.grains[j];
+          const double rb = 0.5 * b.diameter_m * b.kind.boundingInDiameters();
+          const double dist = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+          nearest_gap = std::min(nearest_gap, dist - ra - rb);  // a lower bound for elongated grains
+          const bool circle_b = b.kind == GrainKind::circle();
+          const double r_min = 0.5 * std::min(a.diameter_m, b.diameter_m);
+          if (j > i && circle_a && circle_b && ra + rb - dist > kMaxInitialOverlap * r_min) {
+            std::ostringstream s;
+            s << "grains " << i << " and " << j << " overlap by " << (ra + rb - dist) / r_min
+              << " of the smaller radius (at most " << kMaxInitialOverlap << " in a settled packing)";
+            refuse(s.str());
+          }
+        }
+      }
+    if (nearest_gap > d_mean) {
+      std::ostringstream s;
+      s << "grain " << i << " at (" << a.x_m << ", " << a.y_m << ") m is " << nearest_gap / d_mean
+        << " diameters from every other grain and the floor: a settled column has no grain in the air";
+      refuse(s.str());
+    }
+  }
+}
+
+}  // namespace
+
+Packing loadPacking(const std::string& path, const ColumnSpec& expected, bool allow_initial_overlap) {
   Packing p;
   auto mismatch = [&](const std::string& what) {
     throw SceneError("the packing file " + path + " does not match the scene: " + what);
   };
+  {
+    // Bounded before it is read: a packing row is under 200 bytes.
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (ec || !std::filesystem::is_regular_file(status))
+      throw SceneError("cannot read the packing file " + path + ": " + (ec ? ec.message() : std::string("not a regular file")));
+    const double limit = 1024.0 * (static_cast<double>(expected.grains) + 2);
+    const double bytes = static_cast<double>(std::filesystem::file_size(path, ec));
+    if (ec || bytes > limit)
+      mismatch("it is " + std::to_string(static_cast<long long>(bytes)) + " bytes, more than " +
+               std::to_string(expected.grains) + " grains take (at most " + std::to_string(static_cast<long long>(limit)) + ")");
+  }
   try {
     io::CSVReader<10, io::trim_chars<' '>, io::double_quote_escape<',', '"'>> in(path);
     in.read_header(io::ignore_extra_column, "id", "shape", "spheres", "elongation", "diameter_m", "x_m", "y_m",
@@ -145,6 +225,11 @@ Packing loadPacking(const std::string& path, const ColumnSpec& expected) {
       mismatch(s.str());
     }
   }
+  if (!allow_initial_overlap)
+    checkSettledStart(p, [&](const std::string& why) {
+      throw SceneError("the packing file " + path + " is not a settled column: " + why +
+                       " (set [simulation] allow_initial_overlap = true to start from it all the same)");
+    });
   return p;
 }
 

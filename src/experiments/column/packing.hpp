@@ -38,7 +38,11 @@ void savePacking(const Packing& p, const std::string& path);
 
 /// Reads a packing and checks every field and its agreement with the scene's [column] (count,
 /// grain kind, diameters, walls, one x0 and one release mode for all rows, ids 0 ... N-1 in order,
-/// grains inside the column); throws SceneError naming the file, the line and the column.
-Packing loadPacking(const std::string& path, const ColumnSpec& expected);
+/// grains inside the column); throws SceneError naming the file, the line and the column. Unless
+/// `allow_initial_overlap` ([simulation] allow_initial_overlap), it also refuses what no settled
+/// column holds, as dem refuses such a start: two circles overlapping by more than
+/// kMaxInitialOverlap of a radius, a grain whose centre is beyond a wall, and a grain more than one
+/// diameter from every other grain and the floor (lifted above the column, it would set h0).
+Packing loadPacking(const std::string& path, const ColumnSpec& expected, bool allow_initial_overlap = false);
 
 }  // namespace gc

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "output/number_format.hpp"
 #include "scene/table_reader.hpp"
@@ -22,6 +23,23 @@ double largestRadius_m(const Packing& p) {
 double boxTop_m(const Packing& p) { return 3 * std::max(p.height_m(), p.half_width_m); }
 
 }  // namespace
+
+std::string liggghtsCommentText(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                       std::string(" ._/+=,:()-").find(c) != std::string::npos;
+    out += plain ? c : '?';
+  }
+  return out;
+}
+
+void checkLiggghtsFileName(const std::string& name) {
+  bool ok = !name.empty() && name[0] != '-';
+  for (char c : name)
+    ok = ok && ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '_' || c == '-');
+  if (!ok) throw std::invalid_argument("a LIGGGHTS deck names its files with letters, digits, . _ - only, not: " + name);
+}
 
 double liggghtsBoxHalfLength_m(const Packing& p) { return p.half_width_m + 100 * p.height_m(); }
 
@@ -44,7 +62,7 @@ void checkLiggghtsCanRun(const ColumnScene& scene) {
 std::string liggghtsDataText(const std::string& title, const std::vector<LiggghtsAtom>& atoms, double density_kg_m3,
                              double half_length_m, double half_thickness_m, double top_m) {
   std::ostringstream s;
-  s << "LIGGGHTS data file: " << title << "\n\n" << atoms.size() << " atoms\n3 atom types\n\n"
+  s << "LIGGGHTS data file: " << liggghtsCommentText(title) << "\n\n" << atoms.size() << " atoms\n3 atom types\n\n"
     << shortestNumber(-half_length_m) << " " << shortestNumber(half_length_m) << " xlo xhi\n"
     << shortestNumber(-half_thickness_m) << " " << shortestNumber(half_thickness_m) << " ylo yhi\n"
     << "0 " << shortestNumber(top_m) << " zlo zhi\n\nAtoms\n\n";
@@ -58,6 +76,7 @@ std::string liggghtsDataText(const std::string& title, const std::vector<Liggght
 std::string liggghtsDeckPreamble(const Material& gm, const Material& wm, double skin_m, double dt_s,
                                  const std::string& data_file) {
   auto n = [](double v) { return shortestNumber(v); };
+  checkLiggghtsFileName(data_file);
   std::ostringstream s;
   s << "atom_style     granular\natom_modify    map array\n"
     << "boundary       f f f        # a fixed box; grains leaving it are lost (the measurement names them)\n"
@@ -113,7 +132,7 @@ std::string liggghtsCollapseDeck(const ColumnScene& scene, const Packing& packin
   const long long steps = std::llround(run.duration_s / run.dt_s);
   auto n = [](double v) { return shortestNumber(v); };
   std::ostringstream s;
-  s << "# LIGGGHTS 3.8 deck written by liggghts_compare for " << scene.engine.file << ": the collapse of its packing\n"
+  s << "# LIGGGHTS 3.8 deck written by liggghts_compare for " << liggghtsCommentText(scene.engine.file) << ": the collapse of its packing\n"
     << "# (" << packing.grains.size() << " grains, x0 = " << n(packing.half_width_m) << " m, h0 = "
     << n(packing.height_m()) << " m) with this tool's materials, walls and time step.\n"
     << "# Run: liggghts -in in.collapse -log log.collapse   (then liggghts_compare again: it measures this run)\n\n"

@@ -42,6 +42,16 @@ std::string liggghtsDataFile(const ColumnScene& scene, const Packing& packing);
 std::string liggghtsCollapseDeck(const ColumnScene& scene, const Packing& packing, const LiggghtsRunSpec& run,
                                  const std::string& data_file);
 
+/// `text` as it may stand in a deck's comment: LIGGGHTS's parser ends a comment at a line break,
+/// joins a line ending in '&' to the next and substitutes '$' variables, and quotes change where a
+/// '#' starts one; so only letters, digits, space and . _ / + = , : ( ) - are kept, every other
+/// byte becomes '?'. A scene path thus never becomes a command.
+std::string liggghtsCommentText(const std::string& text);
+
+/// Throws std::invalid_argument unless `name` is a plain file name LIGGGHTS reads as one word
+/// (letters, digits, . _ -; not starting with '-'): the decks name their data files only so.
+void checkLiggghtsFileName(const std::string& name);
+
 // The parts every deck is made of (the collapse's here, the probes' in liggghts_probes.cpp).
 struct LiggghtsAtom {
   double diameter_m = 0, x_m = 0, y_m = 0;  // this tool's plane

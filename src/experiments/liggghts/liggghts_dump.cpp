@@ -1,5 +1,7 @@
 #include "experiments/liggghts/liggghts_dump.hpp"
 
+#include <filesystem>
+
 #include <algorithm>
 #include <fstream>
 #include <sstream>
@@ -52,6 +54,8 @@ long long wholeNumber(DumpLines& in, const std::string& text, const std::string&
 
 std::vector<LiggghtsFrame> readLiggghtsDump(const std::string& path) {
   DumpLines in(path);
+  std::error_code ec;
+  const double bytes = static_cast<double>(std::filesystem::file_size(path, ec));
   std::vector<LiggghtsFrame> frames;
   std::string line;
   while (in.next(&line)) {
@@ -62,6 +66,11 @@ std::vector<LiggghtsFrame> readLiggghtsDump(const std::string& path) {
     if (in.expect("ITEM: NUMBER OF ATOMS").rfind("ITEM: NUMBER OF ATOMS", 0) != 0)
       in.fail("expected 'ITEM: NUMBER OF ATOMS'");
     const long long n = wholeNumber(in, in.expect("the number of atoms"), "the number of atoms");
+    // An atom's row holds seven numbers, 14 bytes at the least: a count the file cannot hold is
+    // refused before anything is allocated for it.
+    if (ec || static_cast<double>(n) * 14 > bytes)
+      in.fail("NUMBER OF ATOMS " + std::to_string(n) + " cannot be: the file holds " +
+              std::to_string(static_cast<long long>(bytes)) + " bytes, 14 or more per atom (a corrupt or foreign dump)");
     if (in.expect("ITEM: BOX BOUNDS").rfind("ITEM: BOX BOUNDS", 0) != 0) in.fail("expected 'ITEM: BOX BOUNDS'");
     for (int k = 0; k < 3; ++k) in.expect("the box bounds");
     const std::string header = in.expect("ITEM: ATOMS");

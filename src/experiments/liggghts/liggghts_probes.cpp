@@ -64,7 +64,7 @@ LiggghtsProbe makeProbe(const ColumnScene& s, const std::string& name, double v,
   p.data = liggghtsDataText("probe " + name + " of the granular column collapse tool", atoms, gm.density_kg_m3,
                             0.5 + 4 * d, d, 4 * d);
   std::ostringstream k;
-  k << "# LIGGGHTS 3.8 deck written by liggghts_compare --probes for " << s.engine.file << ": probe " << name << "\n\n"
+  k << "# LIGGGHTS 3.8 deck written by liggghts_compare --probes for " << liggghtsCommentText(s.engine.file) << ": probe " << name << "\n\n"
     << liggghtsDeckPreamble(gm, wm, 0.5 * d, p.dt_s, name + ".data") << liggghtsSlabPlanes(0.5 * d);
   const std::vector<Start> start = probeStart(s, p);
   for (std::size_t i = 0; i < start.size(); ++i)

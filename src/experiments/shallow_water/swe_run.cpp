@@ -16,7 +16,16 @@ RunResult runColumn(const Parameters& p, double h0, double x0, const RunOptions&
   // Long enough for the run-out: the friction dam break travels at most 2 K h0 / mu.
   Grid grid;
   grid.length_m = o.length_m > 0 ? o.length_m : 3 * x0 + 4 * p.K * h0 / std::max(p.mu, 0.05);
-  grid.cells = static_cast<int>(std::ceil(grid.length_m / x0 * o.cells_per_x0));
+  // Counted as a double first: a very thin column (a = 1e12) has more cells than an int holds.
+  const double cells = std::ceil(grid.length_m / x0 * o.cells_per_x0);
+  if (!(cells <= kMaxProfileRows)) {
+    std::ostringstream s;
+    s << "the column of h0 = " << h0 << " m, x0 = " << x0 << " m (a = " << h0 / x0 << ") needs " << cells
+      << " cells of x0 / " << o.cells_per_x0 << " over its " << grid.length_m
+      << " m domain, above the 1e7 allowed: lower [swe] cells_per_x0 or the aspect ratio";
+    throw std::invalid_argument(s.str());
+  }
+  grid.cells = static_cast<int>(cells);
   grid.dry_depth_m = 1e-9 * h0;
   const double outputs = std::ceil(o.max_time_s / o.interval_s) + 1;
   // Also without writing: the output times are the loop's stops, and 1e-300 s would never advance.

@@ -1,5 +1,6 @@
 #include "experiments/study/study.hpp"
 #include "experiments/study/study_tasks.hpp"
+#include "output/output_folder.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -39,7 +40,7 @@ int printStudyReport(const StudyReport& rep) {
   std::printf("columns: %d prepared, %d reused; runs: %d ran, %d skipped (already done), %d failed\n",
               rep.prepared, rep.columns_reused, rep.ran, rep.skipped, rep.failed);
   for (const auto& f : rep.failures) std::fprintf(stderr, "failed: %s\n", f.c_str());
-  std::printf("summary: %s\n", rep.summary_csv.c_str());
+  if (!rep.summary_csv.empty()) std::printf("summary: %s\n", rep.summary_csv.c_str());
   return rep.failed > 0 ? 1 : 0;
 }
 
@@ -47,6 +48,9 @@ StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<
                      const std::string& out_dir, int threads, bool verbose) {
   const StudyPlan plan{columns, runs};
   StudyReport report;
+  // The study folder stays open (and shared-locked) for the whole run, its ledger recording every
+  // file of the study; each task opens it again for itself (runStudyTask).
+  const OutputFolder study(out_dir, "study", FolderUse::Resume, FolderLock::Shared);
   std::mutex lock;
   writeTaskList(plan, out_dir);  // the same plan a cluster runs, task by task
   const auto start = std::chrono::steady_clock::now();

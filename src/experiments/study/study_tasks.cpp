@@ -16,6 +16,8 @@
 #include "experiments/study/file_lock.hpp"
 #include "output/csv_writer.hpp"
 #include "output/number_format.hpp"
+#include "output/new_file.hpp"
+#include "output/output_folder.hpp"
 #include "output/output_schema.hpp"
 
 namespace gc {
@@ -26,6 +28,13 @@ namespace fs = std::filesystem;
 
 constexpr const char* kFailedFile = "failed.txt";  // in a run folder: why its task failed
 constexpr const char* kOriginFile = "origin.txt";  // in a run folder: the inputs it was made from
+constexpr const char* kStudyTool = "study";         // the tool named in a study folder's marker
+
+// The study folder, shared by every process of the study (its tasks coordinate through FileLock).
+struct StudyFolder {
+  explicit StudyFolder(const std::string& dir) : folder(dir, kStudyTool, FolderUse::Resume, FolderLock::Shared) {}
+  OutputFolder folder;
+};
 
 // Beside every packing (<packing>.origin.txt) and in every run folder (origin.txt): the
 // fingerprint of the inputs it was made from, then their description.
@@ -79,7 +88,7 @@ bool packingDone(const StudyColumn& c) {
 
 // Prepares the column unless its packing exists (made from the same inputs: reused; else refused).
 TaskResult preparePacking(const StudyColumn& c, int threads) {
-  fs::create_directories(fs::path(c.packing_path).parent_path());
+  makeFolder(fs::path(c.packing_path).parent_path().string());
   FileLock lock(c.packing_path + ".lock");
   const std::string origin = c.packing_path + ".origin.txt";
   if (fs::exists(c.packing_path)) {
@@ -105,7 +114,7 @@ TaskResult preparePacking(const StudyColumn& c, int threads) {
 
 TaskResult collapseRun(const StudyPlan& plan, const std::string& out_dir, const StudyRun& r, int threads) {
   const std::string dir = runDir(out_dir, r);
-  fs::create_directories(out_dir + "/" + schema::kRunsFolder);
+  makeFolder(out_dir + "/" + schema::kRunsFolder);
   FileLock lock(dir + ".lock");
   std::string why;
   switch (runState(dir, r, &why)) {
@@ -118,17 +127,17 @@ TaskResult collapseRun(const StudyPlan& plan, const std::string& out_dir, const 
     case RunState::Missing:
       break;
   }
-  // A run that failed or was stopped before its summary: start it again from nothing, so that no
-  // snapshot of the stopped attempt stands beside the new run's.
-  fs::remove_all(dir);
-  prepareOutputDirectory(dir);
+  // A run that failed or was stopped before its summary starts again from nothing: what the
+  // stopped attempt wrote (its folder's ledger lists it) goes, so that no snapshot of it stands
+  // beside the new run's; nothing else in the folder is touched.
+  OutputFolder folder(dir, "collapse", FolderUse::Fresh);
   try {
     const int column = columnOf(plan, r);
     if (column >= 0) preparePacking(plan.columns[column], threads);
     ColumnScene scene = r.scene;
     scene.run.progress = false;
     scene.engine.world.threads = threads;
-    const Packing packing = loadPacking(r.packing_path, scene.column);
+    const Packing packing = loadPacking(r.packing_path, scene.column, scene.engine.allow_initial_overlap);
     writeFileAtomically(dir + "/" + kOriginFile, originText(r.scene, FingerprintScope::Collapse));
     const CollapseSummary s = runCollapse(scene, packing, dir, r.name);
     char line[256];
@@ -191,7 +200,8 @@ std::string taskListCsv(const StudyPlan& plan, const std::string& out_dir) {
 }
 
 TasksToDo writeTaskList(const StudyPlan& plan, const std::string& out_dir) {
-  prepareOutputDirectory(out_dir);
+  const StudyFolder study(out_dir);
+  checkTaskList(plan, out_dir);  // another plan's tasks.csv is refused, never replaced
   writeFileAtomically(out_dir + "/tasks.csv", taskListCsv(plan, out_dir));
   const TasksToDo todo = tasksToDo(plan, out_dir);
   writeFileAtomically(out_dir + "/todo.txt", "prepare=" + todo.prepare + "\ncollapse=" + todo.collapse + "\n");
@@ -231,6 +241,7 @@ TaskResult runStudyTask(const StudyPlan& plan, const std::string& out_dir, int i
     throw std::out_of_range("task " + std::to_string(id) + " is not in the plan: its ids are 0 ... " +
                             std::to_string(tasks - 1) + " (tasks.csv lists them)");
   try {
+    const StudyFolder study(out_dir);
     if (id < columns) return preparePacking(plan.columns[id], threads);
     return collapseRun(plan, out_dir, plan.runs[id - columns], threads);
   } catch (const std::exception& e) {
@@ -240,7 +251,9 @@ TaskResult runStudyTask(const StudyPlan& plan, const std::string& out_dir, int i
 }
 
 StudyReport collectStudy(const StudyPlan& plan, const std::string& out_dir, const std::map<int, std::string>& errors) {
+  const StudyFolder study(out_dir);
   StudyReport report;
+  bool foreign = false;
   const int columns = static_cast<int>(plan.columns.size());
   // Each run's summary is a header and one row: the header once, with a "run" column in front.
   std::string table;
@@ -261,6 +274,7 @@ StudyReport collectStudy(const StudyPlan& plan, const std::string& out_dir, cons
         break;
       }
       case RunState::Foreign:
+        foreign = true;
         report.failures.push_back(task + " in " + dir + " is not this study's: " + why +
                                   "; remove it or give the study another --out");
         break;
@@ -283,6 +297,15 @@ StudyReport collectStudy(const StudyPlan& plan, const std::string& out_dir, cons
   }
   report.failed = static_cast<int>(report.failures.size());
   report.summary_csv = out_dir + "/" + schema::kSummaryFile;
+  if (foreign) {
+    // Runs of other inputs in the folder: this scene is not the folder's, so its table would
+    // replace the study's own with the wrong rows. The summary that stands is left as it is.
+    report.failures.push_back("summary.csv not written: the folder holds runs of other inputs (above), so this "
+                              "scene is not the one it was made from; " + report.summary_csv + " is left as it was");
+    report.failed = static_cast<int>(report.failures.size());
+    report.summary_csv.clear();
+    return report;
+  }
   writeFileAtomically(report.summary_csv, table);
   return report;
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "output/new_file.hpp"
 #include "output/output_schema.hpp"
 
 namespace gc {
@@ -53,7 +54,7 @@ VtpData contactLines(const World& world) {
 }
 
 void ParaViewFrames::start(const CollapseContext& c) {
-  std::filesystem::create_directories(c.dir + "/" + schema::kParaViewFolder);
+  makeFolder(c.dir + "/" + schema::kParaViewFolder);  // refuses a planted link
 }
 
 void ParaViewFrames::frame(const CollapseContext& c, const std::string& name) {

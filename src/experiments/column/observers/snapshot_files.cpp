@@ -7,13 +7,14 @@
 #include "experiments/column/observers/deposit_frame.hpp"
 #include "experiments/column/observers/grain_outlines.hpp"
 #include "output/csv_writer.hpp"
+#include "output/new_file.hpp"
 #include "output/figures.hpp"
 #include "output/output_schema.hpp"
 
 namespace gc {
 
 void SnapshotFiles::start(const CollapseContext& c) {
-  std::filesystem::create_directories(c.dir + "/" + schema::kSnapshotsFolder);
+  makeFolder(c.dir + "/" + schema::kSnapshotsFolder);  // refuses a planted link
 }
 
 void SnapshotFiles::frame(const CollapseContext& c, const std::string& name) {

@@ -1,0 +1,79 @@
+#include "output/new_file.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+#include "output/output_folder.hpp"
+
+namespace gc {
+
+namespace {
+
+int openNew(const std::string& path) {
+  return ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+}
+
+}  // namespace
+
+int createNewFileDescriptor(const std::string& path) {
+  int fd = openNew(path);
+  if (fd < 0 && errno == EEXIST) {
+    struct stat st;
+    if (::lstat(path.c_str(), &st) == 0) {
+      if (S_ISLNK(st.st_mode))
+        throw std::runtime_error("cannot write " + path + ": a symbolic link stands there (refused, not followed)");
+      // A leftover of this tool (a stopped run's unfinished file) may go; nothing else does.
+      if (S_ISREG(st.st_mode) && st.st_nlink == 1 && ledgerLists(path) && ::unlink(path.c_str()) == 0)
+        fd = openNew(path);
+    }
+    if (fd < 0 && errno == EEXIST)
+      throw std::runtime_error("cannot write " + path + ": a file this tool did not write stands there (not "
+                               "overwritten): move it away or give another --out");
+  }
+  if (fd < 0) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+  recordCreated(path);
+  return fd;
+}
+
+std::FILE* createNewFile(const std::string& path) {
+  const int fd = createNewFileDescriptor(path);
+  std::FILE* f = ::fdopen(fd, "w");
+  if (!f) {
+    ::close(fd);
+    throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+  }
+  return f;
+}
+
+void renameIntoPlace(const std::string& part, const std::string& path) {
+  struct stat st;
+  if (::lstat(path.c_str(), &st) == 0 && !ledgerLists(path) && holdsOutputFolder(path))
+    throw std::runtime_error("cannot write " + path + ": a file this tool did not write stands there (not "
+                             "overwritten): move it away or give another --out");
+  if (::rename(part.c_str(), path.c_str()) != 0)
+    throw std::runtime_error("cannot rename " + part + " to " + path + ": " + std::strerror(errno));
+  recordCreated(path);
+}
+
+void makeFolder(const std::string& path) {
+  if (::mkdir(path.c_str(), 0755) == 0) {
+    recordCreated(path);
+    return;
+  }
+  const int error = errno;
+  struct stat st;
+  if (error == EEXIST && ::lstat(path.c_str(), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) return;
+    if (S_ISLNK(st.st_mode))
+      throw std::runtime_error("cannot use the folder " + path + ": a symbolic link stands there (refused, not followed)");
+    throw std::runtime_error("cannot create the folder " + path + ": a file stands there");
+  }
+  throw std::runtime_error("cannot create the folder " + path + ": " + std::strerror(error));
+}
+
+}  // namespace gc
