@@ -13,8 +13,10 @@ namespace {
 using Key = std::tuple<std::string, std::string, std::string, double, double>;
 
 Key keyOf(const RunResult& r) {
-  // A collapse summary (no run name) is a column of its own.
-  return {r.source, r.shape, r.run.empty() ? r.source : schema::columnOfRun(r.run), r.mu, r.g_over_g0};
+  // A row without a run name (a collapse summary, collapse summaries concatenated by hand, another
+  // code's results) is a column of its own: packings are grouped only where run names say so.
+  const std::string column = r.run.empty() ? r.source + ", line " + std::to_string(r.line) : schema::columnOfRun(r.run);
+  return {r.source, r.shape, column, r.mu, r.g_over_g0};
 }
 
 }  // namespace

@@ -168,6 +168,21 @@ RegimeFit fitTwoRegimes(const std::vector<double>& a, const std::vector<double>&
   r.n_upper = static_cast<int>(a.size()) - best.below;
   r.rss_log = best.rss;
 
+  // One power law through all points, in the same space: z = c + q ln a (y = e^c a^(q + shift)).
+  {
+    const LineFit one = fitLine(la, z, what + " (one power law)");
+    const double rss = one.rss;
+    r.single_beta = one.slope + (linear ? 1.0 : 0.0);
+    r.single_beta_se = one.slope_se;
+    const double n = static_cast<double>(la.size());
+    auto aicc = [n](double rss_value, double k) {
+      // A residual sum of zero (points exactly on the law) would be -inf: floor it at rounding.
+      return n * std::log(std::max(rss_value, 1e-300) / n) + 2 * k + 2 * k * (k + 1) / std::max(1.0, n - k - 1);
+    };
+    r.delta_aicc = aicc(rss, 3) - aicc(best.rss, linear ? 4 : 3);
+    r.break_supported = r.delta_aicc > kBreakDeltaAicc;
+  }
+
   // Residual bootstrap around the fitted law.
   std::vector<double> model(la.size()), resid(la.size());
   for (std::size_t i = 0; i < la.size(); ++i) {

@@ -9,6 +9,8 @@
 #include "output/command_line.hpp"
 #include <CLI/CLI.hpp>
 
+#include "output/output_folder.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -45,6 +47,12 @@ const std::vector<Quantity> kQuantities = {
     {"h_inf_over_h0", "h∞ / h0", &RunResult::h_inf_over_h0},
     {"h_inf_over_x0", "h∞ / x0", &RunResult::h_inf_over_x0},
     {"x_star", "x* = (x∞ - x0) / x0", &RunResult::x_star},
+    // The PRE's run-out quantity, r∞/r0 (its Eq. 1): Table I's p_k are its exponents.
+    {"x_inf_over_x0", "x∞ / x0 = r∞ / r0", &RunResult::x_inf_over_x0},
+    // The run-out by the experiments' definition, where the continuous thickness falls below one d
+    // (summaries that have it): x* and x_inf / x0 fitted side by side with the deposit front's.
+    {"x_star_thickness", "x* to where the thickness falls below d", &RunResult::x_star_thickness},
+    {"x_inf_thickness_over_x0", "x∞ / x0 to where the thickness falls below d", &RunResult::x_inf_thickness_over_x0},
     // The run-out of the main contact cluster, trains touching the deposit included: fitted when the
     // summaries have it, to show what the rollers would do to the law.
     {"x_star_cluster", "x* of the main cluster", &RunResult::x_star_cluster},
@@ -126,7 +134,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> files;
   std::string out_dir, reference_dir = std::string(GC_SOURCE_DIR) + "/data/reference";
   double a_min = 0, a_max = 1e300, tolerance = 0.05;
-  bool pictures = true;
+  bool pictures = true, include_not_at_rest = false;
   app.add_option("summaries", files, "summary.csv files (collapse, gravity_study, shape_study)")->required()->check(CLI::ExistingFile);
   app.add_option("--out", out_dir, "output folder")->required();
   app.add_option("--a-min", a_min, "fit only runs with a >= this");
@@ -134,6 +142,8 @@ int main(int argc, char** argv) {
   app.add_option("--reference", reference_dir, "folder of the published values")->check(CLI::ExistingDirectory);
   app.add_option("--free-fall-tolerance", tolerance, "|dh* - tau^2| allowed in the free-fall phase");
   app.add_flag("!--no-pictures", pictures, "CSV tables only");
+  app.add_flag("--include-not-at-rest", include_not_at_rest,
+               "fit runs that stopped at max_tau before their deposit came to rest too (left out by default)");
   GC_PARSE(app, argc, argv);
 
   try {
@@ -143,10 +153,25 @@ int main(int argc, char** argv) {
     }
     // Everything is read and checked before the first file is written.
     std::vector<RunResult> runs = readSummaries(files);
+    // A run stopped at max_tau before its deposit came to rest has no final deposit: its numbers
+    // are of a flow still going, and are left out of every fit unless asked for.
+    std::vector<RunResult> not_at_rest;
+    if (!include_not_at_rest) {
+      const auto moving = std::stable_partition(runs.begin(), runs.end(), [](const RunResult& r) { return r.at_rest; });
+      not_at_rest.assign(moving, runs.end());
+      runs.erase(moving, runs.end());
+    }
     addFlankAngles(&runs);
     const std::vector<PublishedLaw> published = readPublishedScaling(reference_dir + "/published_scaling.csv");
     const std::vector<PublishedLine> published_lines = readPublishedLines(reference_dir + "/published_linear_laws.csv");
-    std::printf("%zu runs from %zu summary file(s)\n", runs.size(), files.size());
+    std::printf("%zu runs from %zu summary file(s)\n", runs.size() + not_at_rest.size(), files.size());
+    if (!not_at_rest.empty()) {
+      std::printf("left out of the fits: %zu run%s not at rest (stopped at max_tau; --include-not-at-rest keeps them):",
+                  not_at_rest.size(), not_at_rest.size() == 1 ? "" : "s");
+      for (const RunResult& r : not_at_rest)
+        std::printf(" %s", r.run.empty() ? (r.source + ", line " + std::to_string(r.line)).c_str() : r.run.c_str());
+      std::printf("\n");
+    }
     // The same run listed twice (a summary given twice, or a study summary and its runs' own)
     // counts twice in every fit and shrinks the standard errors.
     std::unordered_set<std::string> seen;
@@ -161,7 +186,7 @@ int main(int argc, char** argv) {
     if (duplicated > 0)
       std::fprintf(stderr, "warning: %d rows repeat another row exactly (the same run listed twice?); they weigh "
                            "twice in the fits and shrink the standard errors\n", duplicated);
-    std::filesystem::create_directories(out_dir);
+    gc::OutputFolder folder(out_dir, "scaling", gc::FolderUse::Fresh);
 
     gc::CsvWriter points(out_dir + "/points.csv", {"run", "shape", "a", "mu", "g_over_g0", "h_inf_over_h0",
                                                    "h_inf_over_x0", "x_star", "at_rest", "x_star_cluster"});
@@ -238,7 +263,8 @@ int main(int argc, char** argv) {
 
     // Two regimes over all runs.
     gc::CsvWriter regimes(out_dir + "/regimes.csv", {"quantity", "group", "break_a", "break_a_se", "n_lower",
-                                                     "n_upper", "lower_coefficient", "beta", "beta_se", "lambda"});
+                                                     "n_upper", "lower_coefficient", "beta", "beta_se", "lambda",
+                                                     "single_law_beta", "single_law_beta_se", "delta_aicc", "break"});
     std::printf("\ntwo regimes (all runs):\n");
     for (const auto& [name, kind] : std::vector<std::pair<std::string, LowerRegime>>{
              {"h_inf_over_h0", LowerRegime::Unity}, {"x_star", LowerRegime::Linear}}) {
@@ -248,10 +274,17 @@ int main(int argc, char** argv) {
       try {
         const RegimeFit f = fitTwoRegimes(a, y, kind, name);
         regimes << name << "all" << f.break_a << f.break_a_se << f.n_lower << f.n_upper << f.lower_coefficient
-                << f.beta << f.beta_se << f.lambda;
+                << f.beta << f.beta_se << f.lambda << f.single_beta << f.single_beta_se << f.delta_aicc
+                << (f.break_supported ? "yes" : "no");
         regimes.endRow();
-        std::printf("  %-14s break at a = %.2f +- %.2f (%d below, %d above); above: beta = %+.3f +- %.3f\n",
-                    name.c_str(), f.break_a, f.break_a_se, f.n_lower, f.n_upper, f.beta, f.beta_se);
+        if (f.break_supported)
+          std::printf("  %-14s break at a = %.2f +- %.2f (%d below, %d above); above: beta = %+.3f +- %.3f "
+                      "(AICc %.1f below one power law)\n",
+                      name.c_str(), f.break_a, f.break_a_se, f.n_lower, f.n_upper, f.beta, f.beta_se, f.delta_aicc);
+        else
+          std::printf("  %-14s no break: one power law (exponent %+.3f +- %.3f) does as well (AICc of two regimes "
+                      "lower by %.1f, not more than %.0f)\n",
+                      name.c_str(), f.single_beta, f.single_beta_se, f.delta_aicc, gc::analysis::kBreakDeltaAicc);
       } catch (const FitError& e) {
         std::printf("  %s\n", e.what());
       }
@@ -280,16 +313,33 @@ int main(int argc, char** argv) {
       }
       w.commit();
     }
-    gc::CsvWriter lines(out_dir + "/linear_laws.csv", {"law", "n", "slope", "slope_se", "intercept", "intercept_se"});
-    std::map<std::string, LineFit> line_fits;
-    if (!laws_of_mu.empty() && std::isnan(laws_of_mu.front().g_over_g0)) {
-      for (const auto& [law, l] : {std::pair{"beta_of_mu", laws_of_mu.front().beta},
-                                   std::pair{"log10_lambda_of_mu", laws_of_mu.front().log10_lambda}}) {
-        line_fits[law] = l;
-        lines << law << l.n << l.slope << l.slope_se << l.intercept << l.intercept_se;
+    // The lines over every g (the per-mu laws of all the runs), and at g0 alone: the subset the
+    // gravity article fits them on (its section 4.1, "Reference case: g = g0"). A study whose runs
+    // are all at g0 has no cells, and its every-g lines are the g0 lines.
+    const bool all_at_g0 = std::all_of(runs.begin(), runs.end(), [](const RunResult& r) { return r.g_over_g0 == 1.0; });
+    const LawsOfMu* every_g = nullptr;
+    const LawsOfMu* at_g0 = nullptr;
+    for (const LawsOfMu& l : laws_of_mu) {
+      if (std::isnan(l.g_over_g0)) every_g = &l;
+      if (l.g_over_g0 == 1.0) at_g0 = &l;
+    }
+    if (!at_g0 && all_at_g0) at_g0 = every_g;
+    gc::CsvWriter lines(out_dir + "/linear_laws.csv", {"law", "g_over_g0", "n", "slope", "slope_se", "intercept", "intercept_se"});
+    std::map<std::pair<std::string, std::string>, LineFit> line_fits;  // (law, "all" or "1") -> line
+    auto addLines = [&](const LawsOfMu& l, const std::string& g) {
+      // ln lambda is log10 lambda times ln 10: the same fit in the other logarithm.
+      LineFit ln = l.log10_lambda;
+      for (double* v : {&ln.slope, &ln.slope_se, &ln.intercept, &ln.intercept_se}) *v *= std::log(10.0);
+      for (const auto& [law, f] : {std::pair{"beta_of_mu", l.beta}, std::pair{"log10_lambda_of_mu", l.log10_lambda},
+                                   std::pair{"ln_lambda_of_mu", ln}}) {
+        line_fits[{law, g}] = f;
+        lines << law << g << f.n << f.slope << f.slope_se << f.intercept << f.intercept_se;
         lines.endRow();
       }
-    } else {
+    };
+    if (every_g) addLines(*every_g, all_at_g0 ? "1" : "all");
+    if (at_g0 && at_g0 != every_g) addLines(*at_g0, "1");
+    if (!every_g) {
       const auto mus = std::count_if(at_mu.begin(), at_mu.end(), [](const PowerLawAtMu& l) { return std::isnan(l.g_over_g0); });
       std::printf("\nbeta(mu), lambda(mu): %td values of mu; need 3 or more\n", mus);
     }
@@ -323,22 +373,51 @@ int main(int argc, char** argv) {
       const double sigma = std::sqrt(f.beta_se * f.beta_se + p.beta_se * p.beta_se);
       const double diff = f.beta - p.beta;
       cmp << p.quantity << p.group << p.source << p.beta << p.beta_se << f.beta << f.beta_se << diff
-          << (sigma > 0 ? diff / sigma : 0.0) << p.note;
+          << (sigma > 0 ? diff / sigma : 0.0) << (p.subset + "; " + p.note);
       cmp.endRow();
       std::printf("  %-14s %-13s ours %+.3f +- %.3f   %-40s %+.3f%s   diff %+.3f = %+.1f sigma\n",
                   p.quantity.c_str(), p.group.c_str(), f.beta, f.beta_se, p.source.c_str(), p.beta,
                   p.beta_se > 0 ? (" +- " + std::to_string(p.beta_se).substr(0, 4)).c_str() : "        ", diff,
                   sigma > 0 ? diff / sigma : 0.0);
     }
+    // The published lines on the seed's subset (g0), with the every-g lines as extra rows; and the
+    // prefactor lambda itself at the study's smallest and largest mu, from the power law of that mu
+    // at g0, beside each reading of the printed lambda(mu).
     for (const PublishedLine& p : published_lines) {
-      auto it = line_fits.find(p.law);
-      if (it == line_fits.end()) continue;
-      const LineFit& l = it->second;
-      std::printf("  %-20s ours %.3f (+- %.3f) mu %+.3f (+- %.3f)   %s: %.2f mu %+.2f\n", p.law.c_str(), l.slope,
-                  l.slope_se, l.intercept, l.intercept_se, p.source.c_str(), p.slope, p.intercept);
-      cmp << p.law << "mu" << p.source << p.slope << 0.0 << l.slope << l.slope_se << l.slope - p.slope
-          << (l.slope_se > 0 ? (l.slope - p.slope) / l.slope_se : 0.0) << ("slope; " + p.note);
-      cmp.endRow();
+      const std::string reading = p.preferred ? "" : "the other reading; ";
+      for (const std::string g : {"1", "all"}) {
+        auto it = line_fits.find({p.law, g});
+        if (it == line_fits.end()) continue;
+        const LineFit& l = it->second;
+        const std::string subset = g == "1" ? "g=1.00" : "all";
+        const std::string note = reading + (g == "1" ? "slope at g0, the seed's subset" : "extra row: slope over every g");
+        std::printf("  %-20s %-7s ours %.3f (+- %.3f) mu %+.3f (+- %.3f)   %s: %.2f mu %+.2f%s\n", p.law.c_str(),
+                    subset.c_str(), l.slope, l.slope_se, l.intercept, l.intercept_se, p.source.c_str(), p.slope,
+                    p.intercept, p.preferred ? "" : " (the other reading)");
+        cmp << p.law << subset << p.source << p.slope << 0.0 << l.slope << l.slope_se << l.slope - p.slope
+            << (l.slope_se > 0 ? (l.slope - p.slope) / l.slope_se : 0.0) << note;
+        cmp.endRow();
+      }
+      if (p.law == "beta_of_mu") continue;
+      const bool ln = p.law == "ln_lambda_of_mu";
+      std::set<double> mus;
+      for (const RunResult& r : runs)
+        if (r.g_over_g0 == 1.0) mus.insert(r.mu);
+      if (mus.empty()) continue;
+      for (const double mu : {*mus.begin(), *mus.rbegin()}) {
+        const std::string cell = groupName("mu", mu) + (all_at_g0 ? "" : " " + groupName("g", 1.0));
+        const auto it = fitted.find({"h_inf_over_h0", cell});
+        if (it == fitted.end()) continue;
+        const double published_lambda = ln ? std::exp(p.slope * mu + p.intercept) : std::pow(10.0, p.slope * mu + p.intercept);
+        const PowerLawFit& f = it->second;
+        const double diff = f.lambda - published_lambda;
+        std::printf("  lambda at mu = %.2f, g0: ours %.3f +- %.3f, %s reading %.3f: %+.1f sigma\n", mu, f.lambda,
+                    f.lambda_se, ln ? "ln" : "log10", published_lambda, f.lambda_se > 0 ? diff / f.lambda_se : 0.0);
+        cmp << "lambda" << cell << p.source + " (" + (ln ? "ln" : "log10") + " reading of lambda(mu))" << published_lambda
+            << 0.0 << f.lambda << f.lambda_se << diff << (f.lambda_se > 0 ? diff / f.lambda_se : 0.0)
+            << reading + "the prefactor of h_inf/h0 = lambda a^beta at one mu, g0";
+        cmp.endRow();
+      }
     }
     cmp.commit();
 
@@ -386,7 +465,7 @@ int main(int argc, char** argv) {
       plotHeightAgainstGravity(out_dir + "/height_vs_gravity.png", out_dir + "/points.csv");
       if (!laws_of_mu.empty()) {
         LineInMu fit, published;
-        if (const auto it = line_fits.find("beta_of_mu"); it != line_fits.end())
+        if (const auto it = line_fits.find({"beta_of_mu", all_at_g0 ? "1" : "all"}); it != line_fits.end())
           fit = {it->second.slope, it->second.intercept, cells ? "fit over every g" : "fit"};
         for (const PublishedLine& p : published_lines)
           if (p.law == "beta_of_mu") published = {p.slope, p.intercept, p.source};

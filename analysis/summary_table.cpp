@@ -11,10 +11,10 @@ namespace gc::analysis {
 std::vector<RunResult> readSummaries(const std::vector<std::string>& files) {
   namespace fs = std::filesystem;
   std::vector<RunResult> out;
-  const std::array<std::string, 11> names = {"a", "h_inf_over_h0", "h_inf_over_x0", "x_star", "mu",
-                                            "g_over_g0", "shape", "run", "at_rest", "x_star_cluster", "d_m"};
+  const std::array<std::string, 12> names = {"a", "h_inf_over_h0", "h_inf_over_x0", "x_star", "mu", "g_over_g0",
+                                            "shape", "run", "at_rest", "x_star_cluster", "d_m", "x_star_thickness"};
   // h_inf/h0 and h_inf/x0 derive from each other through a = h0 / x0: one of them is enough.
-  const std::array<bool, 11> required = {true, false, false, true, true, true, true, false, false, false, false};
+  const std::array<bool, 12> required = {true, false, false, true, true, true, true, false, false, false, false, false};
   fs::path last_path;
   bool last_exists = false;
   std::string last_final;
@@ -22,9 +22,10 @@ std::vector<RunResult> readSummaries(const std::vector<std::string>& files) {
     const fs::path dir = fs::path(file).parent_path();
     int derived = 0;
     std::string derived_name;
-    for (const auto& row : readColumns<11>(file, names, required)) {
+    for (const auto& row : readColumns<12>(file, names, required)) {
       RunResult r;
       r.source = file;
+      r.line = row.line;
       auto num = [&](int i) { return toNumber(row.fields[i], file, row.line, names[i]); };
       r.a = num(0);
       if (!(r.a > 0))
@@ -46,6 +47,7 @@ std::vector<RunResult> readSummaries(const std::vector<std::string>& files) {
         r.h_inf_over_x0 = num(2);
       }
       r.x_star = num(3);
+      r.x_inf_over_x0 = 1 + r.x_star;
       r.mu = num(4);
       r.g_over_g0 = num(5);
       r.shape = row.fields[6];
@@ -53,6 +55,10 @@ std::vector<RunResult> readSummaries(const std::vector<std::string>& files) {
       r.at_rest = row.fields[8].empty() || num(8) != 0;
       if (!row.fields[9].empty()) r.x_star_cluster = num(9);
       if (!row.fields[10].empty()) r.d_m = num(10);
+      if (!row.fields[11].empty()) {
+        r.x_star_thickness = num(11);
+        r.x_inf_thickness_over_x0 = 1 + r.x_star_thickness;
+      }
       // gravity_study: runs/<run>/timeseries.csv beside the summary; collapse: timeseries.csv.
       const fs::path run_dir = r.run.empty() ? dir : dir / schema::kRunsFolder / r.run;
       const fs::path ts = run_dir / schema::kTimeSeriesFile;

@@ -47,7 +47,7 @@ inline const std::vector<std::string>& summaryColumns() {
       "g_over_g0", "dt_s", "seed", "solid_fraction", "psi6", "h_inf_m", "h_inf_over_h0", "h_inf_over_x0", "x_inf_m", "x_star",
       "t_rest_s", "tau_rest", "at_rest", "end_reason", "Ep_star_final", "Ek_star_final",
       "Edis_star_final", "deposit_grains", "escaped_grains", "escaped_mass_fraction", "x_star_cluster",
-      "x_star_farthest", "t_end_s", "steps", "wall_s", "us_per_grain_step"};
+      "x_star_farthest", "x_inf_thickness_m", "x_star_thickness", "t_end_s", "steps", "wall_s", "us_per_grain_step"};
   return c;
 }
 
@@ -57,7 +57,7 @@ inline const std::vector<std::string>& timeSeriesColumns() {
       "t_s", "tau", "h_m_m", "h_star", "dh_star", "x_front_m", "x_star", "x_front_right_m", "x_front_left_m",
       "Ep_star", "Ek_star", "Eel_star", "Edis_star", "I", "contacts", "max_overlap_over_d", "deposit_grains",
       "escaped_grains", "escaped_mass_fraction", "moving_fraction", "x_cluster_m", "x_star_cluster",
-      "x_farthest_m", "x_star_farthest"};
+      "x_farthest_m", "x_star_farthest", "x_thickness_m", "x_star_thickness"};
   return c;
 }
 

@@ -83,6 +83,7 @@ TEST(RegimeFit, RecoversTheBreakOfSyntheticHeightData) {
     y.push_back((ai < 1.7 ? 1.0 : std::pow(ai / 1.7, -0.7)) * std::exp(noise(rng)));
   }
   const RegimeFit f = fitTwoRegimes(a, y, LowerRegime::Unity, "h");
+  EXPECT_TRUE(f.break_supported) << "delta AICc " << f.delta_aicc;
   EXPECT_NEAR(f.break_a, 1.7, 3 * f.break_a_se + 0.05) << "+- " << f.break_a_se;
   EXPECT_LT(f.break_a_se, 0.3);
   EXPECT_NEAR(f.beta, -0.7, 3 * f.beta_se);
@@ -99,9 +100,42 @@ TEST(RegimeFit, RecoversTheBreakOfSyntheticRunOutData) {
     y.push_back((ai < 2.5 ? 1.2 * ai : 1.2 * 2.5 * std::pow(ai / 2.5, 2.0 / 3.0)) * std::exp(noise(rng)));
   }
   const RegimeFit f = fitTwoRegimes(a, y, LowerRegime::Linear, "x");
+  EXPECT_TRUE(f.break_supported) << "delta AICc " << f.delta_aicc;
   EXPECT_NEAR(f.break_a, 2.5, 3 * f.break_a_se + 0.05) << "+- " << f.break_a_se;
   EXPECT_NEAR(f.lower_coefficient, 1.2, 0.05);
   EXPECT_NEAR(f.beta, 2.0 / 3.0, 3 * f.beta_se);
+}
+
+TEST(RegimeFit, OnePowerLawWithNoiseHasNoBreak) {
+  // 24 points of x* = 1.5 a^0.7 with 3% noise, a in [1.5, 22.5]: the case that reported a break
+  // at a = 1.75 (2 below, 22 above) before the break had to beat one power law. Over 20 noise
+  // draws a break may pass the AICc test by chance, as a test of its kind does: at most 4 of 20.
+  int breaks = 0;
+  for (int seed = 0; seed < 20; ++seed) {
+    std::mt19937_64 rng(100 + seed);
+    std::normal_distribution<double> noise(0.0, 0.03);
+    std::vector<double> a, y;
+    for (int i = 0; i < 24; ++i) {
+      const double ai = 1.5 * std::pow(15.0, i / 23.0);
+      a.push_back(ai);
+      y.push_back(1.5 * std::pow(ai, 0.7) * std::exp(noise(rng)));
+    }
+    const RegimeFit f = fitTwoRegimes(a, y, LowerRegime::Linear, "x", 0);
+    EXPECT_NEAR(f.single_beta, 0.7, 4 * f.single_beta_se) << seed;
+    if (f.break_supported) ++breaks;
+    if (seed == 4) EXPECT_FALSE(f.break_supported) << "the draw of the issue's kind: delta AICc " << f.delta_aicc;
+  }
+  EXPECT_LE(breaks, 4);
+  // The same for h_inf / h0 = 0.9 a^-0.8 (all points above the unit regime's reach).
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.03);
+  std::vector<double> a, y;
+  for (int i = 0; i < 24; ++i) {
+    const double ai = 1.5 * std::pow(15.0, i / 23.0);
+    a.push_back(ai);
+    y.push_back(0.9 * std::pow(ai, -0.8) * std::exp(noise(rng)));
+  }
+  EXPECT_FALSE(fitTwoRegimes(a, y, LowerRegime::Unity, "h", 0).break_supported);
 }
 
 TEST(RegimeFit, TooFewPointsAreRefused) {

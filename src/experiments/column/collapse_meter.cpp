@@ -24,6 +24,7 @@ CollapseMeter::CollapseMeter(const ColumnScene& scene, const Packing& packing, c
   h0_ = packing.height_m();
   x0_ = packing.half_width_m;
   g_ = scene.engine.world.gravity_m_s2;
+  for (int b = 0; b < static_cast<int>(g.bodyCount()); ++b) all_bodies_.push_back(b);
   // Grains closer than 0.05 d count as connected: it keeps the front of a flowing deposit from
   // flickering as its grains touch and part. The rest speed is given in sqrt(g d), the escape
   // and settle times in tau.
@@ -57,6 +58,7 @@ CollapseSample CollapseMeter::measure(const World& w, DepositState* state) {
   s.escaped_grains = dep.escaped_grains;
   s.escaped_mass_fraction = dep.escaped_mass_fraction;
   s.moving_fraction = dep.moving_fraction;
+  s.x_thickness_m = thicknessFront(surfaceProfile(w, all_bodies_, d_), d_).front_m(symmetric_);
   *state = {s.t_s, s.h_m, s.x_front_m, s.moving_fraction, surfaceProfile(w, dep.bodies, d_)};
   for (double top : state->profile.top_m) s.deposit_top_m = std::max(s.deposit_top_m, top);
   return s;
@@ -118,6 +120,8 @@ CollapseSummary summariseCollapse(const ColumnScene& scene, const Packing& packi
   s.escaped_mass_fraction = last.escaped_mass_fraction;
   s.x_star_cluster = (last.x_cluster_m - s.x0_m) / s.x0_m;
   s.x_star_farthest = (last.x_farthest_m - s.x0_m) / s.x0_m;
+  s.x_inf_thickness_m = last.x_thickness_m;
+  s.x_star_thickness = (last.x_thickness_m - s.x0_m) / s.x0_m;
   s.t_end_s = t_end_s;
   s.steps = steps;
   return s;

@@ -4,6 +4,8 @@
 // liggghts_compare measures the frames of a LIGGGHTS run with the same code (experiments/liggghts/).
 #pragma once
 
+#include <vector>
+
 #include "engine/time_step.hpp"
 #include "engine/world.hpp"
 #include "experiments/column/collapse_observer.hpp"
@@ -30,6 +32,7 @@ class CollapseMeter {
   DepositTracker tracker_{DepositRule{}};
   double solid_area_ = 0, e0_ = 0, d_ = 0, d_eff_ = 0, h0_ = 0, x0_ = 0, g_ = 0;
   bool symmetric_ = false;
+  std::vector<int> all_bodies_;  // every grain: the thickness run-out's profile takes them all
 };
 
 /// The rest test of the scene's [run] rest_* keys for a column whose time unit is t_unit_s.

@@ -40,6 +40,7 @@ struct CollapseSample {
   double deposit_top_m = 0;                   // the highest point of the deposit's grains
   double x_cluster_m = 0;                     // the front of the main cluster, rollers included
   double x_farthest_m = 0;                    // the front of all grains
+  double x_thickness_m = 0;                   // where the continuous thickness falls below d (surface_profile.hpp)
   double Ep_star = 0, Ek_star = 0, Eel_star = 0;
   std::optional<double> I;                    // Eq. 7 with x_front_m; undefined before the front moves
   int contacts = 0;

@@ -12,7 +12,7 @@ void writeSummaryColumns(CsvWriter& w, const CollapseSummary& s) {
     << s.h_inf_m << s.h_inf_over_h0 << s.h_inf_over_x0 << s.x_inf_m << s.x_star << s.t_rest_s
     << s.tau_rest << (s.at_rest ? 1 : 0) << s.end_reason << s.Ep_star << s.Ek_star << s.Edis_star
     << s.deposit_grains << s.escaped_grains << s.escaped_mass_fraction << s.x_star_cluster << s.x_star_farthest
-    << s.t_end_s << s.steps << s.wall_s << s.us_per_grain_step;
+    << s.x_inf_thickness_m << s.x_star_thickness << s.t_end_s << s.steps << s.wall_s << s.us_per_grain_step;
 }
 
 void writeSummaryRow(CsvWriter& w, const CollapseSummary& s) {

@@ -31,6 +31,9 @@ struct CollapseSummary {
   int deposit_grains = 0, escaped_grains = 0;
   double escaped_mass_fraction = 0;
   double x_star_cluster = 0, x_star_farthest = 0;  // x* of the main cluster's and of the farthest grain's front
+  // The run-out where the deposit's continuous thickness falls below one diameter (the field's
+  // definition, surface_profile.hpp: thicknessFront), and its x*.
+  double x_inf_thickness_m = 0, x_star_thickness = 0;
   double t_end_s = 0;      // when the run stopped: t_rest_s + the rest window, or max_tau
   double wall_s = 0;
   long long steps = 0;

@@ -45,4 +45,12 @@ double largestDifference_m(const SurfaceProfile& a, const SurfaceProfile& b) {
   return worst;
 }
 
+ThicknessFront thicknessFront(const SurfaceProfile& p, double thickness_m) {
+  ThicknessFront f;
+  // Bin i covers [i d, (i + 1) d): bin 0 starts at the axis going right, bin -1 going left.
+  for (int i = 0; p.at(i) >= thickness_m; ++i) f.right_m = (i + 1) * p.bin_m;
+  for (int i = -1; p.at(i) >= thickness_m; --i) f.left_m = i * p.bin_m;
+  return f;
+}
+
 }  // namespace gc

@@ -18,7 +18,8 @@ void writeSampleColumns(CsvWriter& w, const CollapseSample& s, double h0_m, doub
     w.empty();
   }
   w << s.contacts << s.max_overlap_over_d << s.deposit_grains << s.escaped_grains << s.escaped_mass_fraction
-    << s.moving_fraction << s.x_cluster_m << star(s.x_cluster_m) << s.x_farthest_m << star(s.x_farthest_m);
+    << s.moving_fraction << s.x_cluster_m << star(s.x_cluster_m) << s.x_farthest_m << star(s.x_farthest_m)
+    << s.x_thickness_m << star(s.x_thickness_m);
 }
 
 void TimeSeriesCsv::sample(const CollapseContext& c, const CollapseSample& s) {

@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# The g-dependence measurement (docs/validation.md, "What carries the g-dependence"). From the
+# project root, after the README's build:
+#   bash data/results/g_dependence/run.sh OUT
+# 1. gravity_study of scenarios/scenes/thesis_g_dependence.toml: 5 packings of the a = 14.63 column,
+#    each collapsed at 0.1, 1 and 10 g0 (15 runs);
+# 2. the 0.1 and 10 g0 collapses of the same packings again, (a) with Y and the wall's Y scaled
+#    with g (0.4 MPa at 0.1 g0, 40 MPa at 10 g0: the stiffness number Y d / (rho g h0) of g0), and
+#    (b) with dt held at the g0 run's dt_s (20 runs, collapse --packing);
+# 3. OUT/variants_summary.csv: every summary row of step 2, with a column naming the variant.
+set -euo pipefail
+out=${1:?usage: run.sh OUT}
+bin=${GC_BIN:-./build/scenarios}   # the executables (a copy keeps a long run apart from rebuilds)
+"$bin"/gravity_study scenarios/scenes/thesis_g_dependence.toml --out "$out/study" --threads 1
+mkdir -p "$out/variants"
+for packing in "$out"/study/packings/*.csv; do
+  column=$(basename "$packing" .csv)                     # e.g. a14.63_p3
+  for g in 0.1 10; do
+    case $g in 0.1) y=4.0e5 ;; 10) y=4.0e7 ;; esac
+    # The g0 run of this packing gives the dt to hold.
+    g0_run=${column}_mu0.5_g1
+    dt=$(awk -F, -v run="$g0_run" 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "dt_s") c = i; next }
+                                     $1 == run { print $c }' "$out/study/summary.csv")
+    [ -n "$dt" ] || { echo "no g0 run $g0_run in $out/study/summary.csv" >&2; exit 1; }
+    for variant in stiffness_scaled dt_g0; do
+      name=${column}_g${g}_${variant}
+      [ -f "$out/variants/$name/summary.csv" ] && continue   # done: a rerun resumes
+      scene="$out/variants/$name.toml"
+      {
+        printf '[simulation]\nseed = 1\ngravity_g0 = %s\n' "$g"
+        [ "$variant" = dt_g0 ] && printf 'dt_s = %s\n' "$dt"
+        if [ "$variant" = stiffness_scaled ]; then
+          printf '[material]\nyoungs_modulus_Pa = %s\n[wall_material]\nyoungs_modulus_Pa = %s\n' "$y" "$y"
+        fi
+        printf '[column]\ngrains = 2000\ndiameter_m = 0.9e-3\n[output]\npictures = false\nprogress = false\n'
+      } > "$scene"
+      "$bin"/collapse "$scene" --packing "$packing" --out "$out/variants/$name" --quiet
+    done
+  done
+done
+first=1
+for d in "$out"/variants/*/; do
+  name=$(basename "$d")
+  [ -f "$d/summary.csv" ] || continue
+  if [ $first = 1 ]; then head -1 "$d/summary.csv" | sed 's/^/variant,column,/'; first=0; fi
+  case $name in
+    *_stiffness_scaled) variant=stiffness_scaled ;;
+    *_dt_g0) variant=dt_g0 ;;
+  esac
+  tail -n +2 "$d/summary.csv" | sed "s/^/${variant},${name%_g*_*},/"
+done > "$out/variants_summary.csv"
+echo "variants: $out/variants_summary.csv"
