@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.18)
-project(granular_collapse VERSION 0.1.0 LANGUAGES CXX)
+project(granular_collapse VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -9,6 +9,19 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 add_compile_options(-Wall -Wextra)
+
+# The git revision the build is made from, recorded now (configure time): --version, manifest.txt
+# and summary.csv name it. Outside a git checkout (a source archive) it is "unknown".
+set(GC_GIT_REVISION "unknown")
+find_package(Git QUIET)
+if(GIT_FOUND AND EXISTS "${PROJECT_SOURCE_DIR}/.git")
+  execute_process(COMMAND "${GIT_EXECUTABLE}" describe --always --dirty --tags
+                  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" OUTPUT_VARIABLE GC_GIT_REVISION
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE gc_git_result)
+  if(NOT gc_git_result EQUAL 0 OR GC_GIT_REVISION STREQUAL "")
+    set(GC_GIT_REVISION "unknown")
+  endif()
+endif()
 
 # Every dependency is a Debian package (see README.md for why each is there).
 find_package(box2d 2.4 REQUIRED)          # libbox2d-dev: shapes, AABBs, broadphase
@@ -20,9 +33,21 @@ find_package(Threads REQUIRED)
 find_package(OpenMP REQUIRED)
 find_path(FCCP_INCLUDE_DIR libfccp/csv.h REQUIRED) # libfccp-dev: fast-cpp-csv-parser (header only)
 
+include(GNUInstallDirs)
 add_subdirectory(src)
 add_subdirectory(scenarios)
 add_subdirectory(analysis)
+
+# cmake --install build --prefix P: the executables in P/bin, the shipped scenes, the starter
+# examples and the published values (which scaling reads) in P/share/granular_collapse, the docs
+# in P/share/doc/granular_collapse.
+install(TARGETS collapse dem swe gravity_study shape_study accuracy_cost liggghts_compare scaling swe_vs_dem
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY scenarios/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granular_collapse/scenes)
+install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granular_collapse/examples)
+install(DIRECTORY data/reference/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granular_collapse/reference)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md CHANGELOG.md LICENSE CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 option(GC_BUILD_TESTS "Build the GoogleTest suite and the benchmarks" ON)
 if(GC_BUILD_TESTS)

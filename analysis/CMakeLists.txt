@@ -9,7 +9,9 @@ target_link_libraries(gc_analysis PUBLIC gc_output Eigen3::Eigen Threads::Thread
 
 add_executable(scaling scaling.cpp)
 target_link_libraries(scaling PRIVATE gc_analysis CLI11::CLI11)
-target_compile_definitions(scaling PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The published values: the source tree's, or where cmake --install put them.
+target_compile_definitions(scaling PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           GC_INSTALLED_REFERENCE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/granular_collapse/reference")
 
 add_executable(swe_vs_dem swe_vs_dem.cpp)
 target_link_libraries(swe_vs_dem PRIVATE gc_analysis CLI11::CLI11)

@@ -1,5 +1,5 @@
 // The angle of a deposit's flanks: how steep a pile of grains stands (the angle of repose of a
-// collapsed column; issue 13 compares polygons with circles).
+// collapsed column; it compares polygons with circles).
 //
 // Read from a snapshot (snapshots/grains_*.csv), from the grains' centres only: the surface is the
 // highest centre in each bin one mean diameter d wide; from the highest bin outwards on each side,

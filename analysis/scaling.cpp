@@ -33,6 +33,9 @@
 #ifndef GC_SOURCE_DIR
 #define GC_SOURCE_DIR "."
 #endif
+#ifndef GC_INSTALLED_REFERENCE_DIR
+#define GC_INSTALLED_REFERENCE_DIR "."
+#endif
 
 namespace {
 
@@ -132,7 +135,9 @@ std::map<std::string, Group> groups(const std::vector<RunResult>& runs) {
 int main(int argc, char** argv) {
   CLI::App app{"Scaling laws of granular column collapses, from the summary CSVs of collapse runs."};
   std::vector<std::string> files;
+  // The published values of the source tree this was built from, or of the installed copy.
   std::string out_dir, reference_dir = std::string(GC_SOURCE_DIR) + "/data/reference";
+  if (!std::filesystem::is_directory(reference_dir)) reference_dir = GC_INSTALLED_REFERENCE_DIR;
   double a_min = 0, a_max = 1e300, tolerance = 0.05;
   bool pictures = true, include_not_at_rest = false;
   app.add_option("summaries", files, "summary.csv files (collapse, gravity_study, shape_study)")->required()->check(CLI::ExistingFile);
@@ -203,7 +208,7 @@ int main(int argc, char** argv) {
     points.commit();
 
     // Power laws per quantity and group. A study with several packings per column is fitted
-    // through the columns' means, each weighted by its packings' scatter (issue 15); otherwise
+    // through the columns' means, each weighted by its packings' scatter; otherwise
     // through every run, with the residuals as the error.
     const bool averaged = hasSeveralPackings(runs);
     if (averaged) {

@@ -1,4 +1,4 @@
-// liggghts_compare SCENE --out DIR: one collapse by both codes from the same packing (issue 15).
+// liggghts_compare SCENE --out DIR: one collapse by both codes from the same packing.
 // Prepares (or loads) the scene's packing, collapses it with this tool (DIR/this_tool/), writes a
 // LIGGGHTS deck for exactly that packing and physics (DIR/liggghts/in.collapse, grains.data), runs
 // LIGGGHTS when it is installed, measures its frames with this tool's own measurement code, and

@@ -15,7 +15,7 @@ target_link_libraries(gc_engine PUBLIC box2d::box2d OpenMP::OpenMP_CXX)
 # gnuplot pictures, the output schema): shared by the experiments and analysis/, which must not
 # link the engine.
 add_library(gc_output output/csv_writer.cpp output/progress.cpp output/figures.cpp output/grain_frame.cpp
-  output/paraview_writer.cpp output/child_process.cpp output/new_file.cpp output/output_folder.cpp)
+  output/paraview_writer.cpp output/child_process.cpp output/new_file.cpp output/output_folder.cpp output/version.cpp)
 target_include_directories(gc_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(gc_output SYSTEM PUBLIC ${FCCP_INCLUDE_DIR})
 
@@ -44,4 +44,4 @@ add_library(gc_experiments
   experiments/liggghts/liggghts_process.cpp experiments/liggghts/code_comparison.cpp experiments/liggghts/liggghts_probes.cpp
 )
 target_link_libraries(gc_experiments PUBLIC gc_scene gc_output Threads::Threads)
-target_compile_definitions(gc_experiments PRIVATE GC_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(gc_output PRIVATE GC_VERSION="${PROJECT_VERSION}" GC_GIT_REVISION="${GC_GIT_REVISION}")

@@ -25,6 +25,11 @@ add_dependencies(gc_tests collapse dem swe gravity_study shape_study scaling swe
 # multi-threaded test would then wait for a core the other test holds.
 gtest_discover_tests(gc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
+# cmake --install into a temporary prefix (tests/install_test.cmake).
+add_test(NAME Install.IntoATemporaryPrefix
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install_test
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+
 # Google Benchmark programs (not tests: run by hand, figures quoted in README.md).
 find_package(benchmark REQUIRED)
 file(GLOB GC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)

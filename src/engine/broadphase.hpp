@@ -1,6 +1,6 @@
 // Candidate contact pairs from Box2D's b2BroadPhase (a dynamic AABB tree with fat AABBs).
 //
-// Measured (shared/design/measurements.md): MoveProxy for every shape each step plus UpdatePairs
+// Measured on this machine kind (Box2D 2.4.1, 2 cores): MoveProxy for every shape each step plus UpdatePairs
 // costs about as little as a hand-made cell list, where stepping a full b2World costs 6x more.
 // UpdatePairs reports only pairs of proxies whose fat AABB was re-inserted, and re-reports pairs
 // that exist already, so the persistent PairList deduplicates, and pairs whose fat AABBs no longer

@@ -1,7 +1,7 @@
 // The state of every grain, as flat arrays (structure of arrays) that the step walks in order.
 //
 // A grain is a rigid body (double precision: Box2D's float positions would freeze slow grains
-// high in a column, see shared/design/measurements.md) carrying one or more shapes: circles,
+// high in a column, measured on Box2D 2.4.1: a float step there is 7.6e-6 d) carrying one or more shapes: circles,
 // capsules and convex polygons (shapes.hpp).
 #pragma once
 

@@ -57,7 +57,7 @@ GrainShape capsuleGrain(double elongation, double diameter_m);
 
 /// A regular polygon of k sides (3 ... 8) with the area of the circle of diameter d, a vertex on the
 /// body x axis; and a rectangle of length L = e d with the area of the capsule of the same
-/// elongation (width (pi/4 + e - 1) d / e, a little less than d): the polygon grains of issue 13,
+/// elongation (width (pi/4 + e - 1) d / e, a little less than d): the polygon grains,
 /// sized to compare with circles and capsules.
 GrainShape regularPolygonGrain(int sides, double diameter_m);
 GrainShape rectangleGrain(double elongation, double diameter_m);

@@ -17,7 +17,7 @@ int runReportingErrors(const std::string& out_dir, const std::function<void()>& 
     return kExitUnstable;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "error: out of memory (the scene needs more memory than this machine gives it; "
-                         "fewer grains, or see README \"Limits\")\n");
+                         "fewer grains: scenarios/scenes/README.md gives the memory a grain takes)\n");
     return kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -6,18 +6,13 @@
 
 #include "output/csv_writer.hpp"
 
-#ifndef GC_VERSION
-#define GC_VERSION "unknown"
-#endif
-
 namespace gc {
-
-std::string toolVersion() { return GC_VERSION; }
 
 void writeManifest(const std::string& dir, const std::string& scene_file, std::uint64_t seed,
                    const TimeStep& dt, const std::string& extra) {
   std::ostringstream m;
   m << "tool = granular_collapse " << toolVersion() << "\n"
+    << "revision = " << gitRevision() << "\n"
     << "scene = " << scene_file << "\n"
     << "seed = " << seed << "\n"
     << dt.describe() << "\n"

@@ -6,13 +6,12 @@
 #include <string>
 
 #include "engine/time_step.hpp"
+#include "output/version.hpp"
 
 namespace gc {
 
-/// The version of this tool, as in CMakeLists.txt.
-std::string toolVersion();
 
-/// Writes dir/manifest.txt: tool version, scene file (and a copy of its text), seed, time step.
+/// Writes dir/manifest.txt: tool version and git revision, scene file (and a copy of its text), seed, time step.
 void writeManifest(const std::string& dir, const std::string& scene_file, std::uint64_t seed,
                    const TimeStep& dt, const std::string& extra = "");
 

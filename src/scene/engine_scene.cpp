@@ -65,7 +65,7 @@ EngineScene readEngineScene(TableReader& r) {
   s.seed = static_cast<std::uint64_t>(sim.integer("seed", 1, 0, (1LL << 62)));
   s.allow_initial_overlap = sim.flag("allow_initial_overlap", false);
   // 0: the cores this machine has. The results do not depend on it (world.hpp). One by default:
-  // two threads make a 2000-5000 grain column only 1.1-1.2x faster here (README, speed), and
+  // two threads make a 2000-5000 grain column only 1.1-1.2x faster here (docs/performance.md), and
   // OpenMP's waiting threads spin, so runs side by side on a busy machine get much slower.
   s.world.threads = static_cast<int>(sim.integer("threads", 1, 0, kMaxThreads));
   FreezeSettings& fz = s.world.freeze;

@@ -123,7 +123,7 @@ TEST(RegimeFit, OnePowerLawWithNoiseHasNoBreak) {
     const RegimeFit f = fitTwoRegimes(a, y, LowerRegime::Linear, "x", 0);
     EXPECT_NEAR(f.single_beta, 0.7, 4 * f.single_beta_se) << seed;
     if (f.break_supported) ++breaks;
-    if (seed == 4) EXPECT_FALSE(f.break_supported) << "the draw of the issue's kind: delta AICc " << f.delta_aicc;
+    if (seed == 4) EXPECT_FALSE(f.break_supported) << "the draw that once reported a break: delta AICc " << f.delta_aicc;
   }
   EXPECT_LE(breaks, 4);
   // The same for h_inf / h0 = 0.9 a^-0.8 (all points above the unit regime's reach).

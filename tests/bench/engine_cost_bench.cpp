@@ -91,7 +91,7 @@ void BM_Integration(benchmark::State& state) {
 BENCHMARK(BM_StepResting)->Arg(2000)->Arg(5000)->Unit(benchmark::kMicrosecond);
 // Args: grains, threads (the results do not depend on the threads: thread_count_test.cpp).
 BENCHMARK(BM_StepJustReleased)->Args({2000, 1})->Args({2000, 2})->Args({5000, 1})->Args({5000, 2})->Unit(benchmark::kMicrosecond);
-// Cost against N (issue 11): the just-released step from 500 to 20000 grains, one thread. The
+// Cost against N: the just-released step from 500 to 20000 grains, one thread. The
 // 20000-grain packing takes a few minutes to prepare: run it on its own,
 //   ./build/tests/engine_cost_bench --benchmark_filter=AgainstN --benchmark_repetitions=3
 BENCHMARK(BM_StepJustReleased)->Name("AgainstN")->Args({500, 1})->Args({1000, 1})->Args({2000, 1})->Args({5000, 1})->Args({20000, 1})->Unit(benchmark::kMicrosecond);

@@ -56,7 +56,7 @@ TEST(Collapse, DefaultColumnEndToEndComesToRestInTime) {
   const CollapseSummary s = runCollapse(scene, p, dir);
   ASSERT_TRUE(s.at_rest) << s.end_reason;
   EXPECT_EQ(s.end_reason, "deposit");
-  // Seeds 1-12 of this scene (README "The end of a collapse"): 11 came to rest, ending at
+  // Seeds 1-12 of this scene (docs/end_of_collapse.md): 11 came to rest, ending at
   // t = 0.51 ... 1.28 s; seed 1 ends at 1.054 s.
   EXPECT_LT(s.t_end_s, 1.3) << "ends before the stated time";
   // Regression against the stored result of seed 1 (h_inf/h0 = 0.3699, x* = 4.069), the tolerance

@@ -24,7 +24,7 @@ TEST(StudyGrid, NamesAreUniqueForDistinctValuesAndDuplicatesAreRefused) {
   EXPECT_NE(plan.columns[0].packing_path, plan.columns[1].packing_path);
 }
 
-// The measurement: with the box taken from a string field, capsule3 columns got N1's x0
+// The measurement that found it: with the box taken from a string field, capsule3 columns got N1's x0
 // and stood 3x taller than N3 columns of the same target a.
 TEST(StudyGrid, NkAndCapsulesOfOneTargetShareTheirBoxAndStandAlike) {
   const ColumnScene base = test::smallColumnScene(200, 2.0);

@@ -1,4 +1,4 @@
-// The engine gives the same trajectory, to the last bit, for any thread count (issue 11): pair
+// The engine gives the same trajectory, to the last bit, for any thread count: pair
 // forces are computed in parallel into per-pair slots and added to the grains in pair order,
 // which is the order of the serial loop.
 #include <gtest/gtest.h>

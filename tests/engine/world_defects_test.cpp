@@ -13,7 +13,7 @@ const double d = test::kDiameter_m;
 
 double floorTimeStep(const Material& m, double v) { return test::sphereWall(m, d).contactTime_s(v) / 20; }
 
-// The reproduction: one capsule (elongation 5, d = 0.9 mm) released at y = 3 mm, angle
+// The reproduction: one capsule (elongation 5, d = 0.9 mm) released at y = 3 mm, angle
 // 0.5 rad, without friction, e = 0.5, g0, for 0.15 s. Normal forces at its end caps turn it, so
 // it must fall flat (angle ~0, centre at d/2) instead of standing on one cap at y = 1.31 mm.
 TEST(WorldDefects, AFrictionlessCapsuleFallsFlat) {

@@ -4,7 +4,7 @@
 // (Edis* never falls), no grain through the floor (the guard's y >= 0 bound), and the deposit at
 // rest, lower than the column. The columns have 300 grains: 150-grain columns of disks break up into
 // multi-layer slabs that roll for longer than max_tau = 40 (ten_g0, polydisperse and e_0_05 did,
-// measured with the deposit rest test of issue 18).
+// measured with the deposit rest test).
 #include <gtest/gtest.h>
 
 #include <cmath>

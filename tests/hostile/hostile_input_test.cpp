@@ -51,7 +51,7 @@ TEST(Hostile, NoPathOrTitleReachesAShellOrEndsAGnuplotString) {
   }
   EXPECT_EQ(gnuplotString("it's"), "'it''s'");
   EXPECT_THROW(gnuplotString("a\nb"), std::invalid_argument);
-  // And through the executable, as the issue reproduced it.
+  // And through the executable, as a user reproduced it.
   const std::string scene = test::writeFile(dir + "/tiny.toml", kTinyColumn);
   const auto r = runIn(dir, "scenarios/collapse", {scene, "--out", dir + "/y';touch " + dir + "/PWNED3;'"});
   EXPECT_EQ(r.exit_code, 0) << r.output;

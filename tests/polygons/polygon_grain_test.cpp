@@ -1,4 +1,4 @@
-// Polygon grains and the area law (issue 13, polygon_contact.hpp), each against an analytic or
+// Polygon grains and the area law (polygon_contact.hpp), each against an analytic or
 // independent value: Box2D's mass properties, the restitution of a flat impact, no force jump as a
 // square lands from its corner onto its face, energy in an elastic box, a square at rest, and a
 // square on a slope below and above its friction angle.

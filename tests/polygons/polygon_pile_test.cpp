@@ -1,4 +1,4 @@
-// A pile of square grains stands steeper than a pile of circles of the same friction (issue 13).
+// A pile of square grains stands steeper than a pile of circles of the same friction.
 //
 // The pile is the deposit of a column of aspect ratio 1 released on both sides (200 thesis grains,
 // mu = 0.5 for grains and floor, no rolling resistance); its angle is the flank angle of

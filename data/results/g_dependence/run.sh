@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The g-dependence measurement (docs/validation.md, "What carries the g-dependence"). From the
 # project root, after the README's build:
-#   bash data/results/g_dependence/run.sh OUT
+#   bash data/results/g_dependence/run.sh OUT [study|variants|gather]
+# (no stage: all three in turn; "variants" collapses the packings whose g0 run is done, so it can
+# run beside the study on a second core, and again to finish).
 # 1. gravity_study of scenarios/scenes/thesis_g_dependence.toml: 5 packings of the a = 14.63 column,
 #    each collapsed at 0.1, 1 and 10 g0 (15 runs);
 # 2. the 0.1 and 10 g0 collapses of the same packings again, (a) with Y and the wall's Y scaled
@@ -9,19 +11,27 @@
 #    (b) with dt held at the g0 run's dt_s (20 runs, collapse --packing);
 # 3. OUT/variants_summary.csv: every summary row of step 2, with a column naming the variant.
 set -euo pipefail
-out=${1:?usage: run.sh OUT}
+out=${1:?usage: run.sh OUT [study|variants|gather]}
+stage=${2:-all}
 bin=${GC_BIN:-./build/scenarios}   # the executables (a copy keeps a long run apart from rebuilds)
-"$bin"/gravity_study scenarios/scenes/thesis_g_dependence.toml --out "$out/study" --threads 1
+if [ "$stage" = all ] || [ "$stage" = study ]; then
+  "$bin"/gravity_study scenarios/scenes/thesis_g_dependence.toml --out "$out/study" --threads 1
+fi
+[ "$stage" = all ] || [ "$stage" = variants ] || [ "$stage" = gather ] || { echo "unknown stage $stage" >&2; exit 2; }
 mkdir -p "$out/variants"
 for packing in "$out"/study/packings/*.csv; do
+  [ "$stage" = gather ] && break
   column=$(basename "$packing" .csv)                     # e.g. a14.63_p3
   for g in 0.1 10; do
     case $g in 0.1) y=4.0e5 ;; 10) y=4.0e7 ;; esac
     # The g0 run of this packing gives the dt to hold.
     g0_run=${column}_mu0.5_g1
-    dt=$(awk -F, -v run="$g0_run" 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "dt_s") c = i; next }
-                                     $1 == run { print $c }' "$out/study/summary.csv")
-    [ -n "$dt" ] || { echo "no g0 run $g0_run in $out/study/summary.csv" >&2; exit 1; }
+    g0_summary="$out/study/runs/$g0_run/summary.csv"
+    if [ ! -f "$g0_summary" ]; then
+      [ "$stage" = variants ] && continue   # not collapsed yet: a later call takes it
+      echo "no g0 run $g0_run in $out/study/runs/" >&2; exit 1
+    fi
+    dt=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "dt_s") c = i; next } { print $c }' "$g0_summary")
     for variant in stiffness_scaled dt_g0; do
       name=${column}_g${g}_${variant}
       [ -f "$out/variants/$name/summary.csv" ] && continue   # done: a rerun resumes

@@ -1,4 +1,4 @@
-// The measurements of a collapse (README "Definitions"): what one sample of a run holds, the rest
+// The measurements of a collapse (docs/model.md, "Definitions"): what one sample of a run holds, the rest
 // test the scene's [run] keys describe, and the summary of a run. They read a World, whichever code
 // moved its grains: runCollapse measures its own world every output interval, and
 // liggghts_compare measures the frames of a LIGGGHTS run with the same code (experiments/liggghts/).

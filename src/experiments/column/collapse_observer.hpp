@@ -31,7 +31,7 @@ struct CollapseContext {
   double tau() const { return world.time_s() / t_unit_s; }
 };
 
-/// One measurement of the collapse (gravity article and PRE definitions, README "Definitions").
+/// One measurement of the collapse (gravity article and PRE definitions, docs/model.md, "Definitions").
 struct CollapseSample {
   double t_s = 0, tau = 0;
   double h_m = 0;                             // top of the grains near the axis

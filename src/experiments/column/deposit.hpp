@@ -4,7 +4,7 @@
 // Without rolling resistance disks that leave the front roll on the floor for ever, alone or as
 // trains (often two layers: floor grains with grains in their hollows, counter-rotating like gears
 // and slipping, so that two-layer trains slow down and stop), and trains join and leave the main
-// contact cluster as they brush its tip, knock its grains or stop against it (issue 18). So the
+// contact cluster as they brush its tip, knock its grains or stop against it. So the
 // deposit is followed in time, sample after sample (DepositTracker):
 //   - grains closer than a gap (0.05 d) are connected; while the deposit flows it is the largest
 //     connected group of the grains that have not escaped (during the flow nothing escapes: a tall
@@ -22,7 +22,7 @@
 //     a break for the settle time (0.5 tau) once it had stopped (the grains of the flow count from
 //     the start). A train that stops against the tip or brushes it, and the tip grains that a
 //     creeping tip sets moving one sample and still the next, move the front only once they have
-//     stayed (issue 18: without it the front of a 2000-grain a = 6 column flickered by 4 d between
+//     stayed (without it the front of a 2000-grain a = 6 column flickered by 4 d between
 //     samples while its tip crept, and the run ended on a front that later lost those grains).
 // Everything that is not the deposit is reported (number, mass fraction, farthest edge), and the
 // main cluster's front (the front of earlier versions, with whatever touches it) is kept for

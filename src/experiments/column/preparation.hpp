@@ -1,7 +1,7 @@
 // Preparing a column (thesis section 4.3): N grains at random non-overlapping positions between
 // two walls, settled under gravity until their translational kinetic energy is below a threshold.
 // A criterion on the largest speed never triggers (rattlers); one on the energy does
-// (shared/design/measurements.md).
+// (both measured with LIGGGHTS 3.8 on the thesis's 2000-grain column).
 #pragma once
 
 #include "experiments/column/column_scene.hpp"

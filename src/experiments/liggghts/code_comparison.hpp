@@ -26,7 +26,7 @@ CurveGap largestCurveGap(const CodeRun& a, const CodeRun& b, double h0_m, double
 
 /// The time from which the top near the axis stays within `tolerance_m` of its last value: when
 /// the column's height has settled, whether or not trains still roll off the deposit (an end time
-/// both codes' runs give, where the rest test may not see a LIGGGHTS deposit at rest: issue 18).
+/// both codes' runs give, where the rest test may not see a LIGGGHTS deposit at rest).
 double heightSettledTime_s(const std::vector<CollapseSample>& samples, double tolerance_m);
 
 /// The last sample at or before t_s (the first sample when none is).

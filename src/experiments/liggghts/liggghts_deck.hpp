@@ -1,8 +1,8 @@
 // A LIGGGHTS 3.8 input deck for exactly one collapse of this tool: the same packing, grains,
 // materials, walls, gravity and time step, so that the two codes can be compared from the same
-// initial state (issue 15, liggghts_compare).
+// initial state (liggghts_compare).
 //
-// The quasi-2D set-up of the gravity article's LIGGGHTS runs (shared/design/liggghts-reference/):
+// The quasi-2D set-up of the gravity article's LIGGGHTS runs (the reference decks the project was given with the thesis):
 // spheres with their centres in the plane y = 0 between two frictionless, undamped (e = 1) planes
 // y = +-r_max, the column's plane (x, y) of this tool being LIGGGHTS's (x, z). Contacts between
 // centres in one plane have normals in that plane, so the grains never leave it and spin about y

@@ -1,0 +1,21 @@
+#include "output/version.hpp"
+
+#ifndef GC_VERSION
+#define GC_VERSION "unknown"
+#endif
+#ifndef GC_GIT_REVISION
+#define GC_GIT_REVISION "unknown"
+#endif
+
+namespace gc {
+
+std::string toolVersion() { return GC_VERSION; }
+
+std::string gitRevision() {
+  const std::string r = GC_GIT_REVISION;
+  return r.empty() ? "unknown" : r;
+}
+
+std::string versionText() { return "granular_collapse " + toolVersion() + " (git " + gitRevision() + ")"; }
+
+}  // namespace gc
