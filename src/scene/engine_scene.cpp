@@ -76,7 +76,7 @@ EngineScene readEngineScene(TableReader& r) {
   const std::string mass = sim.choice("mass_model", "sphere", {"sphere", "disk"});
   s.world.mass_model = mass == "disk" ? MassModel::Disk : MassModel::Sphere;
   sim.rejectUnknownKeys();
-  s.world.gravity_m_s2 = s.gravity_g0 * kG0_m_s2;
+  s.setGravity_g0(s.gravity_g0);
 
   s.world.grain = readMaterial(r.table("material"), Material{});
   s.world.wall = readMaterial(r.table("wall_material"), s.world.grain);

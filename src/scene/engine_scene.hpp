@@ -10,6 +10,7 @@
 #include "engine/grain_kind.hpp"
 #include "engine/time_step.hpp"
 #include "engine/walls.hpp"
+#include "engine/units.hpp"
 #include "engine/world.hpp"
 #include "scene/table_reader.hpp"
 
@@ -28,8 +29,13 @@ GrainKind readGrainKind(TableReader& t);
 
 struct EngineScene {
   std::string file;
-  WorldSettings world;
+  WorldSettings world;  // its gravity_m_s2 is gravity_g0 * g0: set both with setGravity_g0
   double gravity_g0 = 1.0;
+  /// Gravity as g / g0, and the world's in SI from it: the one place both are set.
+  void setGravity_g0(double g_over_g0) {
+    gravity_g0 = g_over_g0;
+    world.gravity_m_s2 = g_over_g0 * kG0_m_s2;
+  }
   double duration_s = 0;
   double output_interval_s = 0;
   double steps_per_contact = 20;

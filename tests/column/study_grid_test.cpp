@@ -1,6 +1,12 @@
 // The study grids: unique names, refused duplicates, and N_k and capsules in the same box.
 #include <gtest/gtest.h>
 
+#include "support/temp_files.hpp"
+
+#include "output/number_format.hpp"
+
+#include "experiments/column/collapse_run.hpp"
+
 #include "experiments/column/preparation.hpp"
 #include "experiments/study/study_grid.hpp"
 #include "output/output_schema.hpp"
@@ -66,6 +72,24 @@ TEST(StudyGrid, SeveralPackingsPerColumnHaveTheirOwnSeedsAndNamesTheColumnsMeanF
   ASSERT_EQ(shapes.runs.size(), 2u);
   EXPECT_EQ(shapes.runs[1].name, "N3_a2_p2");
   EXPECT_EQ(shapes.columns[1].scene.engine.seed, 8u);
+}
+
+TEST(StudyGrid, EachRunsGravityIsItsLabel) {
+  // One copy of gravity: the world's g in SI is the run's g / g0 times g0, for every cell, so that
+  // a run labelled 0.1 g0 runs at 0.1 g0 (a plan that set only the label ran at the base's g).
+  const StudyPlan plan = gravityStudyPlan(test::smallColumnScene(100, 2), {2}, {0.5}, {0.1, 1, 10}, "out");
+  ASSERT_EQ(plan.runs.size(), 3u);
+  for (const StudyRun& r : plan.runs) {
+    EXPECT_DOUBLE_EQ(r.scene.engine.world.gravity_m_s2, r.scene.engine.gravity_g0 * kG0_m_s2) << r.name;
+    EXPECT_NE(r.name.find("_g" + shortestNumber(r.scene.engine.gravity_g0)), std::string::npos) << r.name;
+  }
+  // A scene whose two copies disagree is refused by the collapse, not run at the wrong g.
+  ColumnScene wrong = plan.runs[0].scene;
+  wrong.engine.world.gravity_m_s2 = kG0_m_s2;
+  Packing p;
+  p.half_width_m = 1e-3;
+  p.grains.push_back({GrainKind::circle(), 0.9e-3, 0.0, 0.45e-3, 0.0});
+  EXPECT_THROW(runCollapse(wrong, p, test::tempDir()), std::logic_error);
 }
 
 }  // namespace

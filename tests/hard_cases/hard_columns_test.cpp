@@ -31,8 +31,7 @@ struct Case {
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 void gravity(ColumnScene& s, double g0) {
-  s.engine.gravity_g0 = g0;
-  s.engine.world.gravity_m_s2 = g0 * 9.81;
+  s.engine.setGravity_g0(g0);
 }
 
 void material(ColumnScene& s, double e, double mu) {

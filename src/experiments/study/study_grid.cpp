@@ -57,8 +57,7 @@ StudyPlan gravityStudyPlan(const ColumnScene& base, const std::vector<double>& a
           run.scene.engine.world.wall.friction = mu;
           run.scene.engine.world.contact = effectiveContactModel(base.engine.world.contact, run.scene.engine.world.grain,
                                                                  run.scene.engine.world.wall);
-          run.scene.engine.gravity_g0 = g;
-          run.scene.engine.world.gravity_m_s2 = g * kG0_m_s2;
+          run.scene.engine.setGravity_g0(g);
           run.packing_path = c.packing_path;
           plan.runs.push_back(run);
         }
