@@ -1,5 +1,5 @@
-# Four libraries, one per layer; the arrows point one way:
-#   gc_experiments -> gc_scene -> gc_engine,  gc_experiments -> gc_output,  analysis/ -> gc_output only.
+# Five libraries, one per layer; the arrows point one way:
+#   gc_experiments -> gc_column -> gc_scene -> gc_engine,  gc_column -> gc_output,  analysis/ -> gc_output only.
 
 # The DEM engine: grains, shapes, broadphase, contact laws, walls, integrator, time step, freezing,
 # guard, world. It knows nothing of columns, studies, scene files or output files.
@@ -23,9 +23,12 @@ target_include_directories(gc_output SYSTEM PUBLIC ${FCCP_INCLUDE_DIR})
 add_library(gc_scene scene/table_reader.cpp scene/engine_scene.cpp)
 target_link_libraries(gc_scene PUBLIC gc_engine toml11::toml11)
 
-# What a user runs, built on the engine and tested as a library: the column collapse, studies,
-# the accuracy probes and the shallow-water model of chapter 5.
-add_library(gc_experiments
+# What a user runs, built on the engine and tested as a library. Two layers, so that building
+# `collapse` alone (the README's main command) compiles only what a column collapse needs:
+# gc_column, the column experiment (preparation, release, measurement, observers, its output
+# folder), and gc_experiments over it: studies, the accuracy probes, the shallow-water model of
+# chapter 5 and the LIGGGHTS cross-check.
+add_library(gc_column
   experiments/run_directory.cpp experiments/command_errors.cpp
   experiments/column/column_scene.cpp experiments/column/packing.cpp experiments/column/preparation.cpp experiments/column/random_pour.cpp experiments/column/packing_structure.cpp
   experiments/column/column_world.cpp experiments/column/deposit.cpp experiments/column/surface_profile.cpp
@@ -35,6 +38,10 @@ add_library(gc_experiments
   experiments/column/observers/grain_outlines.cpp experiments/column/observers/movie_frames.cpp
   experiments/column/observers/progress_report.cpp experiments/column/observers/guard_check.cpp
   experiments/column/observers/summary_files.cpp experiments/column/scene_fingerprint.cpp experiments/column/memory_estimate.cpp
+)
+target_link_libraries(gc_column PUBLIC gc_scene gc_output Threads::Threads)
+
+add_library(gc_experiments
   experiments/study/study.cpp experiments/study/study_grid.cpp
   experiments/study/study_tasks.cpp experiments/study/file_lock.cpp
   experiments/accuracy/restitution_probe.cpp experiments/accuracy/energy_drift_probe.cpp
@@ -43,5 +50,5 @@ add_library(gc_experiments
   experiments/liggghts/liggghts_deck.cpp experiments/liggghts/liggghts_dump.cpp experiments/liggghts/liggghts_replay.cpp
   experiments/liggghts/liggghts_process.cpp experiments/liggghts/code_comparison.cpp experiments/liggghts/liggghts_probes.cpp
 )
-target_link_libraries(gc_experiments PUBLIC gc_scene gc_output Threads::Threads)
+target_link_libraries(gc_experiments PUBLIC gc_column)
 target_compile_definitions(gc_output PRIVATE GC_VERSION="${PROJECT_VERSION}" GC_GIT_REVISION="${GC_GIT_REVISION}")
