@@ -95,7 +95,11 @@ int main(int argc, char** argv) {
     std::printf("outside the deposit: %d grains (%.2f%% of the mass); x* of the main cluster %.4f, of the "
                 "farthest grain %.4f\n", s.escaped_grains, 100 * s.escaped_mass_fraction, s.x_star_cluster,
                 s.x_star_farthest);
-    std::printf("files: %s/summary.csv, timeseries.csv, packing.csv, snapshots/, height_runout.png\n",
-                out_dir.c_str());
+    // What this run wrote, as its options made it.
+    std::string files = "summary.csv, timeseries.csv, packing.csv, manifest.txt, snapshots/";
+    if (scene.run.pictures) files += ", height_runout.png";
+    if (scene.run.pictures && scene.run.movie) files += ", collapse.gif";
+    if (scene.run.paraview) files += ", paraview/collapse.pvd";
+    std::printf("files: %s/%s\n", out_dir.c_str(), files.c_str());
   });
 }

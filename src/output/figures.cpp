@@ -27,27 +27,56 @@ std::string gnuplotString(const std::string& text) {
 
 namespace {
 
-// gnuplot SCRIPT with stdout to /dev/null and stderr to LOG; its exit status (-1 if it could not start).
-int spawnGnuplot(const std::string& script, const std::string& log) {
-  // A relative path that starts with '-' would be read as an option ("--out -o"): "./" first.
-  const std::string arg = !script.empty() && script[0] == '-' ? "./" + script : script;
-  return runChildProcess({{"gnuplot", arg}, "", "", log});
+// The script's single-quoted strings made to work from `folder`: a path inside it becomes
+// relative to it, so that a copied run folder replots as it is; another relative path that exists
+// from here becomes absolute. Other strings (titles, formats) are left as they are.
+std::string relativeToFolder(const std::string& script, const std::string& folder) {
+  namespace fs = std::filesystem;
+  std::string out;
+  for (std::size_t i = 0; i < script.size();) {
+    if (script[i] != '\'') {
+      out += script[i++];
+      continue;
+    }
+    std::string value;  // gnuplot: '' inside single quotes is one quote
+    std::size_t j = i + 1;
+    for (; j < script.size(); ++j) {
+      if (script[j] == '\'' && j + 1 < script.size() && script[j + 1] == '\'') {
+        value += '\'';
+        ++j;
+      } else if (script[j] == '\'') {
+        break;
+      } else {
+        value += script[j];
+      }
+    }
+    const std::string prefix = folder + "/";
+    std::error_code ec;
+    if (value.rfind(prefix, 0) == 0 && value.size() > prefix.size())
+      value = value.substr(prefix.size());
+    else if (!value.empty() && value[0] != '/' && value.find('\n') == std::string::npos && fs::exists(value, ec))
+      value = fs::absolute(value).string();
+    out += gnuplotString(value);
+    i = j + 1;
+  }
+  return out;
 }
 
-}  // namespace
-
-namespace {
-
 // Writes the script (terminal line, output to a .part file, then `script`) beside the output,
-// runs it, and renames the output into place; the script is kept pointing at the final name.
+// runs gnuplot in the output's folder, and renames the output into place; the script is kept
+// pointing at the final name, with paths relative to its folder.
 bool runGnuplotTo(const std::string& out_path, const std::string& terminal, const std::string& script) {
+  namespace fs = std::filesystem;
   const std::string gp = out_path.substr(0, out_path.size() - 4) + ".gp";
+  const std::string folder = fs::path(out_path).parent_path().string();
+  const std::string name = fs::path(out_path).filename().string();
   std::ostringstream full;
-  full << terminal << "\nset output " << gnuplotString(out_path + ".part") << "\n" << script;
+  full << terminal << "\nset output " << gnuplotString(name + ".part") << "\n"
+       << (folder.empty() ? script : relativeToFolder(script, folder));
   writeFileAtomically(gp, full.str());
   // The picture's .part is made here, as a new file that follows no link; gnuplot writes into it.
   std::fclose(createNewFile(out_path + ".part"));
-  if (spawnGnuplot(gp, gp + ".log") != 0) {
+  if (runChildProcess({{"gnuplot", "./" + fs::path(gp).filename().string()}, folder, "", gp + ".log"}) != 0) {
     std::fprintf(stderr, "warning: gnuplot could not draw %s (see %s.log; is gnuplot-nox installed?)\n",
                  out_path.c_str(), gp.c_str());
     return false;
@@ -56,8 +85,8 @@ bool runGnuplotTo(const std::string& out_path, const std::string& terminal, cons
   std::filesystem::remove(gp + ".log", ec);
   renameIntoPlace(out_path + ".part", out_path);
   std::string text = full.str();
-  const std::string from = gnuplotString(out_path + ".part");
-  text.replace(text.find(from), from.size(), gnuplotString(out_path));
+  const std::string from = gnuplotString(name + ".part");
+  text.replace(text.find(from), from.size(), gnuplotString(name));
   writeFileAtomically(gp, text);
   return true;
 }

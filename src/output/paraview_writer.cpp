@@ -14,10 +14,16 @@ void array(std::ostringstream& s, const VtpArray& a, std::size_t count) {
   if (a.values.size() != count * a.components)
     throw std::logic_error("ParaView array " + a.name + ": " + std::to_string(a.values.size()) + " values for " +
                            std::to_string(count) + " entries");
-  s << "        <DataArray type=\"Float64\" Name=\"" << a.name << "\" NumberOfComponents=\""
-    << (a.components == 1 ? 1 : 3) << "\" format=\"ascii\">\n         ";
+  s << "        <DataArray type=\"" << (a.integer ? "Int32" : "Float64") << "\" Name=\"" << a.name
+    << "\" NumberOfComponents=\"" << (a.components == 1 ? 1 : 3) << "\" format=\"ascii\">\n         ";
   for (std::size_t i = 0; i < count; ++i) {
-    for (int c = 0; c < a.components; ++c) s << ' ' << shortestNumber(a.values[i * a.components + c]);
+    for (int c = 0; c < a.components; ++c) {
+      const double v = a.values[i * a.components + c];
+      if (a.integer)
+        s << ' ' << static_cast<long long>(v);
+      else
+        s << ' ' << shortestNumber(v);
+    }
     if (a.components == 2) s << " 0";
   }
   s << "\n        </DataArray>\n";

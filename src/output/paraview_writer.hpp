@@ -13,6 +13,7 @@ struct VtpArray {
   std::string name;
   int components = 1;          // 1 (scalar) or 3 (vector; 2D vectors get z = 0)
   std::vector<double> values;  // components values per point (or per line)
+  bool integer = false;        // ids and kinds: written as Int32, not Float64
 };
 
 /// Points in the plane (z = 0), optionally joined by lines (pairs of point indices).

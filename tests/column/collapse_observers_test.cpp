@@ -2,6 +2,10 @@
 // ParaView frames read back as a time series of the grains and contacts of the run.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "engine/units.hpp"
+
 #include <filesystem>
 #include <regex>
 #include <sstream>
@@ -103,6 +107,39 @@ TEST(CollapseObservers, ParaViewFramesReadBackAsATimeSeries) {
   double total = 0;
   for (double f : fn) total += f;
   EXPECT_GT(total, 0.0) << "a deposit at rest presses on its contacts";
+  // Ids are integers, angles wrapped, and each contact names its grains and carries its vectors.
+  auto typeOf = [](const std::string& text, const std::string& name) {
+    const std::size_t at = text.find("Name=\"" + name + "\"");
+    const std::size_t type = text.rfind("type=\"", at);
+    return text.substr(type + 6, text.find('"', type + 6) - type - 6);
+  };
+  EXPECT_EQ(typeOf(grains, "grain"), "Int32");
+  EXPECT_EQ(typeOf(grains, "kind"), "Int32");
+  EXPECT_EQ(typeOf(grains, "radius_m"), "Float64");
+  for (double a : dataArray(grains, "axis_rad")) {
+    EXPECT_LE(a, kPi);
+    EXPECT_GE(a, -kPi);
+  }
+  EXPECT_EQ(typeOf(contacts, "grain_i"), "Int32");
+  const std::vector<double> gi = dataArray(contacts, "grain_i"), gj = dataArray(contacts, "grain_j");
+  const std::vector<double> force = dataArray(contacts, "normal_force_N"), branch = dataArray(contacts, "branch_m");
+  const std::vector<double> normal = dataArray(contacts, "normal");
+  ASSERT_EQ(gi.size(), static_cast<std::size_t>(lines));
+  ASSERT_EQ(force.size(), 3u * lines);
+  int walls = 0;
+  for (int k = 0; k < lines; ++k) {
+    EXPECT_GE(gi[k], 0);
+    EXPECT_LT(gi[k], 60);
+    EXPECT_GE(gj[k], -1);
+    EXPECT_NE(gi[k], gj[k]);
+    walls += gj[k] < 0;
+    // The force vector is fn along the normal; the branch vector points along the normal too.
+    EXPECT_NEAR(force[3 * k], fn[k] * normal[3 * k], 1e-12 * std::fabs(fn[k]) + 1e-300);
+    EXPECT_NEAR(force[3 * k + 1], fn[k] * normal[3 * k + 1], 1e-12 * std::fabs(fn[k]) + 1e-300);
+    const double len = std::hypot(branch[3 * k], branch[3 * k + 1]);
+    if (len > 0) EXPECT_NEAR(branch[3 * k] / len, normal[3 * k], 1e-9);
+  }
+  EXPECT_GT(walls, 0) << "the floor carries the deposit";
 }
 
 }  // namespace

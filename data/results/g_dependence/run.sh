@@ -9,7 +9,8 @@
 # 2. the 0.1 and 10 g0 collapses of the same packings again, (a) with Y and the wall's Y scaled
 #    with g (0.4 MPa at 0.1 g0, 40 MPa at 10 g0: the stiffness number Y d / (rho g h0) of g0), and
 #    (b) with dt held at the g0 run's dt_s (20 runs, collapse --packing);
-# 3. OUT/variants_summary.csv: every summary row of step 2, with a column naming the variant.
+# 3. OUT/g_dependence.csv: h_inf/h0 of every collapse of steps 1-2 with its variant, and
+#    OUT/g_dependence_means.csv: the mean and sd over the packings of each variant and g.
 set -euo pipefail
 out=${1:?usage: run.sh OUT [study|variants|gather]}
 stage=${2:-all}
@@ -48,15 +49,32 @@ for packing in "$out"/study/packings/*.csv; do
     done
   done
 done
-first=1
-for d in "$out"/variants/*/; do
-  name=$(basename "$d")
+# Gather: one table of every collapse, the study's (variant fixed_Y: the scene's Y at every g) and the
+# variants', then the mean and sd of h_inf/h0 over the packings of each (variant, g).
+table="$out/g_dependence.csv"
+echo "variant,column,g_over_g0,h_inf_over_h0,x_star,at_rest,dt_s,youngs_modulus_scaled" > "$table"
+row() {  # variant column summary.csv
+  awk -F, -v variant="$1" -v column="$2" -v scaled="$([ "$1" = stiffness_scaled ] && echo 1 || echo 0)" '
+    NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
+    { print variant "," column "," $c["g_over_g0"] "," $c["h_inf_over_h0"] "," $c["x_star"] "," $c["at_rest"] "," $c["dt_s"] "," scaled }' "$3"
+}
+for d in "$out"/study/runs/*/; do
   [ -f "$d/summary.csv" ] || continue
-  if [ $first = 1 ]; then head -1 "$d/summary.csv" | sed 's/^/variant,column,/'; first=0; fi
+  name=$(basename "$d")                                  # a14.63_p3_mu0.5_g10
+  row fixed_Y "${name%%_mu*}" "$d/summary.csv" >> "$table"
+done
+for d in "$out"/variants/*/; do
+  [ -f "$d/summary.csv" ] || continue
+  name=$(basename "$d")
   case $name in
     *_stiffness_scaled) variant=stiffness_scaled ;;
     *_dt_g0) variant=dt_g0 ;;
   esac
-  tail -n +2 "$d/summary.csv" | sed "s/^/${variant},${name%_g*_*},/"
-done > "$out/variants_summary.csv"
-echo "variants: $out/variants_summary.csv"
+  row "$variant" "${name%_g*_*}" "$d/summary.csv" >> "$table"
+done
+awk -F, 'NR > 1 { k = $1 "," $3; n[k]++; s[k] += $4; q[k] += $4 * $4 }
+         END { print "variant,g_over_g0,packings,h_inf_over_h0_mean,h_inf_over_h0_sd"
+               for (k in n) { m = s[k] / n[k]; v = n[k] > 1 ? (q[k] - n[k] * m * m) / (n[k] - 1) : 0
+                              printf "%s,%d,%.4f,%.4f\n", k, n[k], m, sqrt(v > 0 ? v : 0) } }' "$table" |
+  (read -r header; echo "$header"; sort) > "$out/g_dependence_means.csv"
+echo "tables: $table, $out/g_dependence_means.csv"

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "engine/units.hpp"
 #include "output/new_file.hpp"
 #include "output/output_schema.hpp"
 
@@ -11,15 +12,17 @@ namespace gc {
 VtpData grainPoints(const World& world) {
   const GrainStore& g = world.grains();
   VtpData d;
-  VtpArray radius{"radius_m", 1, {}}, half{"half_length_m", 1, {}}, axis{"axis_rad", 1, {}}, grain{"grain", 1, {}},
-      kind{"kind", 1, {}}, velocity{"velocity_m_s", 2, {}}, omega{"omega_rad_s", 1, {}}, speed{"speed_m_s", 1, {}};
+  VtpArray radius{"radius_m", 1, {}}, half{"half_length_m", 1, {}}, axis{"axis_rad", 1, {}},
+      grain{"grain", 1, {}, true}, kind{"kind", 1, {}, true}, velocity{"velocity_m_s", 2, {}},
+      omega{"omega_rad_s", 1, {}}, speed{"speed_m_s", 1, {}};
   for (std::size_t s = 0; s < g.shapeCount(); ++s) {
     const int b = g.shape_body[s];
     d.x_m.push_back(g.shape_x_m[s]);
     d.y_m.push_back(g.shape_y_m[s]);
     radius.values.push_back(g.shape_radius_m[s]);
     half.values.push_back(g.shape_half_length_m[s]);
-    axis.values.push_back(g.angle_rad[b] + g.shape_axis_rad[s]);
+    // The axis direction in (-pi, pi]: a grain that has turned many times reads as its direction.
+    axis.values.push_back(std::remainder(g.angle_rad[b] + g.shape_axis_rad[s], 2 * kPi));
     grain.values.push_back(b);
     kind.values.push_back(g.isCapsule(s) ? 2 : g.shape_count[b] > 1 ? 1 : 0);
     velocity.values.push_back(g.vx_m_s[b]);
@@ -33,7 +36,11 @@ VtpData grainPoints(const World& world) {
 
 VtpData contactLines(const World& world) {
   VtpData d;
+  // Per contact: both grains' ids (grain_j -1 for a wall), the forces, the unit normal from i to j
+  // (or the wall), the normal force vector fn n and the branch vector from i's shape to j's: what a
+  // force-chain picture draws (docs/outputs.md, "ParaView").
   VtpArray fn{"fn_N", 1, {}}, ft{"ft_N", 1, {}}, overlap{"overlap_m", 1, {}}, normal{"normal", 2, {}};
+  VtpArray gi{"grain_i", 1, {}, true}, gj{"grain_j", 1, {}, true}, force{"normal_force_N", 2, {}}, branch{"branch_m", 2, {}};
   for (const ContactRecord& r : world.contacts()) {
     const int first = static_cast<int>(d.x_m.size());
     d.x_m.push_back(r.ax_m);
@@ -46,10 +53,17 @@ VtpData contactLines(const World& world) {
     ft.values.push_back(r.ft_N);
     overlap.values.push_back(r.overlap_m);
     const double len = std::hypot(r.bx_m - r.ax_m, r.by_m - r.ay_m);
-    normal.values.push_back(len > 0 ? (r.bx_m - r.ax_m) / len : 0.0);
-    normal.values.push_back(len > 0 ? (r.by_m - r.ay_m) / len : 0.0);
+    const double nx = len > 0 ? (r.bx_m - r.ax_m) / len : 0.0, ny = len > 0 ? (r.by_m - r.ay_m) / len : 0.0;
+    normal.values.push_back(nx);
+    normal.values.push_back(ny);
+    gi.values.push_back(r.grain_i);
+    gj.values.push_back(r.grain_j);
+    force.values.push_back(r.fn_N * nx);
+    force.values.push_back(r.fn_N * ny);
+    branch.values.push_back(r.bx_m - r.ax_m);
+    branch.values.push_back(r.by_m - r.ay_m);
   }
-  d.line_data = {fn, ft, overlap, normal};
+  d.line_data = {fn, ft, overlap, normal, gi, gj, force, branch};
   return d;
 }
 
