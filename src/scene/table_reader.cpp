@@ -1,5 +1,7 @@
 #include "scene/table_reader.hpp"
 
+#include <toml.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -9,6 +11,15 @@
 #include <sstream>
 
 namespace gc {
+
+// A TomlValue* is a toml::value* under a name the header can declare without toml11; it is only
+// ever turned back into the toml::value it was made from.
+namespace {
+
+const TomlValue* wrap(const toml::value& v) { return reinterpret_cast<const TomlValue*>(&v); }
+const toml::value& unwrap(const TomlValue* v) { return *reinterpret_cast<const toml::value*>(v); }
+
+}  // namespace
 
 namespace {
 
@@ -120,13 +131,13 @@ TableReader TableReader::open(const std::string& file) {
   } catch (const std::exception& e) {
     throw SceneError(file + ": cannot be read: " + e.what());
   }
-  TableReader r(*root, file, "");
+  TableReader r(wrap(*root), file, "");
   r.root_ = root;
   return r;
 }
 
-TableReader::TableReader(const toml::value& table, std::string file, std::string where)
-    : table_(&table), file_(std::move(file)), where_(std::move(where)) {}
+TableReader::TableReader(const TomlValue* table, std::string file, std::string where)
+    : table_(table), file_(std::move(file)), where_(std::move(where)) {}
 
 std::string TableReader::name(const std::string& key) const {
   return file_ + ": " + (where_.empty() ? "" : "[" + where_ + "] ") + key;
@@ -137,39 +148,41 @@ void TableReader::fail(const std::string& key, const std::string& message) const
 }
 
 bool TableReader::has(const std::string& key) const {
-  return table_->is_table() && table_->as_table().count(key) > 0;
+  return unwrap(table_).is_table() && unwrap(table_).as_table().count(key) > 0;
 }
 
-const toml::value* TableReader::get(const std::string& key) {
+const TomlValue* TableReader::get(const std::string& key) {
   known_.insert(key);
   if (!has(key)) return nullptr;
-  return &table_->as_table().at(key);
+  return wrap(unwrap(table_).as_table().at(key));
 }
 
 TableReader TableReader::table(const std::string& key) {
-  const toml::value* v = get(key);
+  const TomlValue* w = get(key);
+  const toml::value* v = w ? &unwrap(w) : nullptr;
   const std::string where = where_.empty() ? key : where_ + "." + key;
   if (!v) {
-    TableReader r(emptyTable(), file_, where);
+    TableReader r(wrap(emptyTable()), file_, where);
     r.root_ = root_;
     return r;
   }
   if (!v->is_table()) fail(key, "must be a table ([" + where + "])");
-  TableReader r(*v, file_, where);
+  TableReader r(wrap(*v), file_, where);
   r.root_ = root_;
   return r;
 }
 
 std::vector<TableReader> TableReader::tables(const std::string& key) {
   std::vector<TableReader> out;
-  const toml::value* v = get(key);
+  const TomlValue* w = get(key);
+  const toml::value* v = w ? &unwrap(w) : nullptr;
   if (!v) return out;
   if (!v->is_array()) fail(key, "must be an array of tables ([[" + key + "]])");
   const auto& array = v->as_array();
   for (std::size_t i = 0; i < array.size(); ++i) {
     const std::string where = key + " #" + std::to_string(i + 1);
     if (!array[i].is_table()) fail(key, "entry " + std::to_string(i + 1) + " must be a table");
-    TableReader r(array[i], file_, where);
+    TableReader r(wrap(array[i]), file_, where);
     r.root_ = root_;
     out.push_back(std::move(r));
   }
@@ -177,7 +190,8 @@ std::vector<TableReader> TableReader::tables(const std::string& key) {
 }
 
 double TableReader::number(const std::string& key, double fallback, Range range) {
-  const toml::value* v = get(key);
+  const TomlValue* w = get(key);
+  const toml::value* v = w ? &unwrap(w) : nullptr;
   if (!v) return fallback;
   double x = 0;
   if (v->is_floating()) {
@@ -194,7 +208,8 @@ double TableReader::number(const std::string& key, double fallback, Range range)
 
 long long TableReader::integer(const std::string& key, long long fallback, long long lo,
                                long long hi) {
-  const toml::value* v = get(key);
+  const TomlValue* w = get(key);
+  const toml::value* v = w ? &unwrap(w) : nullptr;
   if (!v) return fallback;
   if (!v->is_integer())
     fail(key, "must be a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
@@ -206,14 +221,16 @@ long long TableReader::integer(const std::string& key, long long fallback, long 
 }
 
 bool TableReader::flag(const std::string& key, bool fallback) {
-  const toml::value* v = get(key);
+  const TomlValue* w = get(key);
+  const toml::value* v = w ? &unwrap(w) : nullptr;
   if (!v) return fallback;
   if (!v->is_boolean()) fail(key, "must be true or false");
   return v->as_boolean();
 }
 
 std::string TableReader::text(const std::string& key, const std::string& fallback) {
-  const toml::value* v = get(key);
+  const TomlValue* w = get(key);
+  const toml::value* v = w ? &unwrap(w) : nullptr;
   if (!v) return fallback;
   if (!v->is_string()) fail(key, "must be a string");
   return v->as_string().str;
@@ -232,7 +249,8 @@ std::string TableReader::choice(const std::string& key, const std::string& fallb
 
 std::vector<double> TableReader::numbers(const std::string& key, const std::vector<double>& fallback,
                                          Range range) {
-  const toml::value* v = get(key);
+  const TomlValue* w = get(key);
+  const toml::value* v = w ? &unwrap(w) : nullptr;
   if (!v) return fallback;
   if (!v->is_array()) fail(key, "must be an array of numbers in " + range.text());
   std::vector<double> out;
@@ -253,8 +271,8 @@ std::vector<double> TableReader::numbers(const std::string& key, const std::vect
 }
 
 void TableReader::rejectUnknownKeys() const {
-  if (!table_->is_table()) return;
-  for (const auto& [key, value] : table_->as_table()) {
+  if (!unwrap(table_).is_table()) return;
+  for (const auto& [key, value] : unwrap(table_).as_table()) {
     if (known_.count(key)) continue;
     std::string best;
     std::size_t best_d = 1000, best_prefix = 0;

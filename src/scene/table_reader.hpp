@@ -3,14 +3,17 @@
 // asked for (a typo) is an error, not silently ignored.
 #pragma once
 
+#include <memory>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include <toml.hpp>
-
 namespace gc {
+
+/// A value of the parsed TOML file: toml11's, known only to table_reader.cpp, so that the many
+/// files that read scenes do not compile toml11 (it was most of their build time).
+struct TomlValue;
 
 /// A scene file that cannot be run as written. what() is the message for the user.
 class SceneError : public std::runtime_error {
@@ -33,8 +36,6 @@ class TableReader {
  public:
   /// Reads the whole file; throws SceneError on a syntax error (with toml11's line and column).
   static TableReader open(const std::string& file);
-
-  TableReader(const toml::value& table, std::string file, std::string where);
 
   bool has(const std::string& key) const;
   /// A sub-table; an empty one when absent.
@@ -60,11 +61,12 @@ class TableReader {
   std::string name(const std::string& key) const;
 
  private:
-  const toml::value* get(const std::string& key);
+  TableReader(const TomlValue* table, std::string file, std::string where);
+  const TomlValue* get(const std::string& key);
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
 
-  std::shared_ptr<const toml::value> root_;  // keeps the parsed file alive
-  const toml::value* table_;
+  std::shared_ptr<const void> root_;  // keeps the parsed file alive
+  const TomlValue* table_;
   std::string file_;
   std::string where_;
   std::set<std::string> known_;
