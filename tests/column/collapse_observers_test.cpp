@@ -137,7 +137,9 @@ TEST(CollapseObservers, ParaViewFramesReadBackAsATimeSeries) {
     EXPECT_NEAR(force[3 * k], fn[k] * normal[3 * k], 1e-12 * std::fabs(fn[k]) + 1e-300);
     EXPECT_NEAR(force[3 * k + 1], fn[k] * normal[3 * k + 1], 1e-12 * std::fabs(fn[k]) + 1e-300);
     const double len = std::hypot(branch[3 * k], branch[3 * k + 1]);
-    if (len > 0) EXPECT_NEAR(branch[3 * k] / len, normal[3 * k], 1e-9);
+    if (len > 0) {
+      EXPECT_NEAR(branch[3 * k] / len, normal[3 * k], 1e-9);
+    }
   }
   EXPECT_GT(walls, 0) << "the floor carries the deposit";
 }
