@@ -18,6 +18,11 @@ int openNew(const std::string& path) {
   return ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
 }
 
+[[noreturn]] void refuseForeignFile(const std::string& path) {
+  throw std::runtime_error("cannot write " + path + ": a file this tool did not write stands there (not "
+                           "overwritten): move it away or give another --out");
+}
+
 }  // namespace
 
 int createNewFileDescriptor(const std::string& path) {
@@ -31,9 +36,7 @@ int createNewFileDescriptor(const std::string& path) {
       if (S_ISREG(st.st_mode) && st.st_nlink == 1 && ledgerLists(path) && ::unlink(path.c_str()) == 0)
         fd = openNew(path);
     }
-    if (fd < 0 && errno == EEXIST)
-      throw std::runtime_error("cannot write " + path + ": a file this tool did not write stands there (not "
-                               "overwritten): move it away or give another --out");
+    if (fd < 0 && errno == EEXIST) refuseForeignFile(path);
   }
   if (fd < 0) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
   recordCreated(path);
@@ -52,9 +55,7 @@ std::FILE* createNewFile(const std::string& path) {
 
 void renameIntoPlace(const std::string& part, const std::string& path) {
   struct stat st;
-  if (::lstat(path.c_str(), &st) == 0 && !ledgerLists(path) && holdsOutputFolder(path))
-    throw std::runtime_error("cannot write " + path + ": a file this tool did not write stands there (not "
-                             "overwritten): move it away or give another --out");
+  if (::lstat(path.c_str(), &st) == 0 && !ledgerLists(path) && holdsOutputFolder(path)) refuseForeignFile(path);
   if (::rename(part.c_str(), path.c_str()) != 0)
     throw std::runtime_error("cannot rename " + part + " to " + path + ": " + std::strerror(errno));
   recordCreated(path);

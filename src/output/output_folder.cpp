@@ -98,6 +98,11 @@ std::string newRunId() {
   return s.str();
 }
 
+// The marker's first three lines: the format, the tool, the run id; the ledger follows them.
+std::string markerHeader(const std::string& tool, const std::string& id) {
+  return std::string(kFormatLine) + "\ntool " + tool + "\nid " + id + "\n";
+}
+
 bool isHex16(const std::string& s) {
   return s.size() == 16 && std::all_of(s.begin(), s.end(), [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); });
 }
@@ -253,7 +258,7 @@ OutputFolder::OutputFolder(std::string dir, std::string tool, FolderUse use, Fol
   if (text.empty()) {
     if (!locked_alone) fail("the output folder " + dir_ + " is being set up by another process: try again");
     id_ = newRunId();
-    writeAll(fd_, std::string(kFormatLine) + "\ntool " + tool_ + "\nid " + id_ + "\n", marker);
+    writeAll(fd_, markerHeader(tool_, id_), marker);
   } else {
     const Ledger ledger = parseLedger(text);
     if (!ledger.valid)
@@ -267,7 +272,7 @@ OutputFolder::OutputFolder(std::string dir, std::string tool, FolderUse use, Fol
       removed_ = removeEntries(dir_, ledger.entries);
       id_ = newRunId();
       if (::ftruncate(fd_, 0) != 0) fail("cannot rewrite " + marker + ": " + std::strerror(errno));
-      writeAll(fd_, std::string(kFormatLine) + "\ntool " + tool_ + "\nid " + id_ + "\n", marker);
+      writeAll(fd_, markerHeader(tool_, id_), marker);
     }
   }
   if (lock == FolderLock::Shared) ::flock(fd_, LOCK_SH);  // converts: other processes of the study may join
@@ -292,7 +297,7 @@ void OutputFolder::discard() {
   }
   removeEntries(dir_, parseLedger(text).entries);
   if (::ftruncate(fd_, 0) == 0)
-    writeAll(fd_, std::string(kFormatLine) + "\ntool " + tool_ + "\nid " + id_ + "\n", dir_ + "/" + kMarkerFile);
+    writeAll(fd_, markerHeader(tool_, id_), dir_ + "/" + kMarkerFile);
   if (!created_) return;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir_, ec))

@@ -16,6 +16,8 @@ std::string gitRevision() {
   return r.empty() ? "unknown" : r;
 }
 
-std::string versionText() { return "granular_collapse " + toolVersion() + " (git " + gitRevision() + ")"; }
+std::string versionWithRevision() { return toolVersion() + " (git " + gitRevision() + ")"; }
+
+std::string versionText() { return "granular_collapse " + versionWithRevision(); }
 
 }  // namespace gc

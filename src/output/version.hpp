@@ -14,6 +14,9 @@ std::string toolVersion();
 /// "v0.2.0-3-gabc1234" or "unknown".
 std::string gitRevision();
 
+/// "0.2.0 (git v0.2.0-3-gabc1234)": summary.csv's tool_version.
+std::string versionWithRevision();
+
 /// "granular_collapse 0.2.0 (git v0.2.0-3-gabc1234)": what --version prints.
 std::string versionText();
 

@@ -9,7 +9,7 @@ namespace gc {
 void writeSummaryColumns(CsvWriter& w, const CollapseSummary& s) {
   w << s.grains << s.shape << s.spheres << s.elongation << s.diameter_m << s.polydispersity << s.release << s.x0_m
     << s.h0_m << s.a << s.mu << s.e << s.g_over_g0 << s.dt_s << static_cast<long long>(s.seed)
-    << toolVersion() + " (git " + gitRevision() + ")"
+    << versionWithRevision()
     << s.solid_fraction << s.psi6
     << s.h_inf_m << s.h_inf_over_h0 << s.h_inf_over_x0 << s.x_inf_m << s.x_star << s.t_rest_s
     << s.tau_rest << (s.at_rest ? 1 : 0) << s.end_reason << s.Ep_star << s.Ek_star << s.Edis_star

@@ -1,6 +1,5 @@
 #include "experiments/study/study.hpp"
 #include "experiments/study/study_tasks.hpp"
-#include "output/output_folder.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -50,7 +49,7 @@ StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<
   StudyReport report;
   // The study folder stays open (and shared-locked) for the whole run, its ledger recording every
   // file of the study; each task opens it again for itself (runStudyTask).
-  const OutputFolder study(out_dir, "study", FolderUse::Resume, FolderLock::Shared);
+  const StudyFolder study(out_dir);
   std::mutex lock;
   writeTaskList(plan, out_dir);  // the same plan a cluster runs, task by task
   const auto start = std::chrono::steady_clock::now();

@@ -28,13 +28,6 @@ namespace fs = std::filesystem;
 
 constexpr const char* kFailedFile = "failed.txt";  // in a run folder: why its task failed
 constexpr const char* kOriginFile = "origin.txt";  // in a run folder: the inputs it was made from
-constexpr const char* kStudyTool = "study";         // the tool named in a study folder's marker
-
-// The study folder, shared by every process of the study (its tasks coordinate through FileLock).
-struct StudyFolder {
-  explicit StudyFolder(const std::string& dir) : folder(dir, kStudyTool, FolderUse::Resume, FolderLock::Shared) {}
-  OutputFolder folder;
-};
 
 // Beside every packing (<packing>.origin.txt) and in every run folder (origin.txt): the
 // fingerprint of the inputs it was made from, then their description.

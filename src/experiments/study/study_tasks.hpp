@@ -16,8 +16,19 @@
 #include <vector>
 
 #include "experiments/study/study.hpp"
+#include "output/output_folder.hpp"
 
 namespace gc {
+
+/// The study folder (output_folder.hpp), shared by every process of the study: its tasks
+/// coordinate through FileLock. runStudy, each task and collect open it for as long as they run.
+class StudyFolder {
+ public:
+  explicit StudyFolder(const std::string& dir) : folder_(dir, "study", FolderUse::Resume, FolderLock::Shared) {}
+
+ private:
+  OutputFolder folder_;
+};
 
 struct StudyTask {
   enum class Kind { Prepare, Collapse };
