@@ -1,7 +1,9 @@
 #include "engine/broadphase.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 
 namespace gc {
 
@@ -10,15 +12,15 @@ namespace {
 void* toUserData(int shape) { return reinterpret_cast<void*>(static_cast<std::intptr_t>(shape)); }
 int fromUserData(void* p) { return static_cast<int>(reinterpret_cast<std::intptr_t>(p)); }
 
-// Receives the pairs of UpdatePairs.
+// Receives the pairs of UpdatePairs (lower shape first), to be added in shape order.
 struct PairCollector {
   const GrainStore* grains;
-  PairList* pairs;
+  std::vector<std::pair<int, int>>* found;
   void AddPair(void* a, void* b) {
     const int sa = fromUserData(a), sb = fromUserData(b);
     // Circles of one rigid grain never interact.
     if (grains->shape_body[sa] == grains->shape_body[sb]) return;
-    pairs->add(sa, sb, pairKind(*grains, sa, sb));
+    found->emplace_back(std::min(sa, sb), std::max(sa, sb));
   }
 };
 
@@ -92,8 +94,16 @@ void Broadphase::update(const GrainStore& grains, PairList& pairs, const char* f
   }
   any_moved_ |= reinserted > 0;
 
-  PairCollector collector{&grains, &pairs};
+  // New pairs join the list in shape order, not in the order the tree reports them: the tree's
+  // layout depends on its history, the set of overlapping fat boxes does not. The list's order
+  // (and so the order in which pair forces are summed) is then a function of the fat boxes and
+  // the list before the step, and a world restored from a checkpoint, whose tree is built anew,
+  // sums its forces as the uninterrupted run does.
+  found_.clear();
+  PairCollector collector{&grains, &found_};
   tree_.UpdatePairs(&collector);
+  if (found_.size() > 1) std::sort(found_.begin(), found_.end());
+  for (const auto& [a, b] : found_) pairs.add(a, b, pairKind(grains, a, b));
 
   // Only a re-inserted proxy changes its fat AABB, so only its pairs can have separated.
   if (!any_moved_) return;
@@ -107,6 +117,46 @@ void Broadphase::update(const GrainStore& grains, PairList& pairs, const char* f
   }
   std::fill(moved_.begin(), moved_.end(), 0);
   any_moved_ = false;
+}
+
+void Broadphase::save(StateWriter& w) const {
+  w.tag("broadphase");
+  std::vector<b2AABB> fat(proxy_.size());
+  for (std::size_t s = 0; s < proxy_.size(); ++s) fat[s] = tree_.GetFatAABB(proxy_[s]);
+  w.putVector(fat);
+  w.putVector(last_x_);
+  w.putVector(last_y_);
+}
+
+void Broadphase::restore(const GrainStore& grains, const PairList& pairs, StateReader& r) {
+  if (!proxy_.empty()) throw std::logic_error("Broadphase::restore into a broadphase with proxies");
+  r.expectTag("broadphase");
+  const std::size_t n = grains.shapeCount();
+  const std::vector<b2AABB> fat = r.getVector<b2AABB>(n, "the fat AABBs");
+  last_x_ = r.getVector<float>(n, "the displacement hints' x");
+  last_y_ = r.getVector<float>(n, "the displacement hints' y");
+  for (std::size_t s = 0; s < n; ++s) {
+    // Box2D 2.4.1 fattens the box a proxy is created with and has no call to set a fat AABB.
+    // Created from the saved fat box, the proxy's leaf and every node above it hold that box
+    // grown by one extension; the leaf is then set to the saved box, which those nodes still
+    // contain. Every later MoveProxy reads only the leaf (Contains and the huge-box test) and
+    // InsertLeaf/RemoveLeaf refit the nodes from the leaves, so the tree answers every query as
+    // the saved run's did. The leaf is Box2D's own node, returned as a const reference to
+    // non-const storage: writing it is defined.
+    proxy_.push_back(tree_.CreateProxy(fat[s], toUserData(static_cast<int>(s))));
+    const_cast<b2AABB&>(tree_.GetFatAABB(proxy_.back())) = fat[s];
+  }
+  moved_.assign(n, 0);
+  any_moved_ = false;
+  // Every proxy is new, so UpdatePairs reports every overlapping pair once: exactly the saved list.
+  found_.clear();
+  PairCollector collector{&grains, &found_};
+  tree_.UpdatePairs(&collector);
+  std::size_t listed = 0;
+  for (const auto& [a, b] : found_) listed += pairs.contains(a, b);
+  if (listed != found_.size() || found_.size() != pairs.size())
+    r.fail("a pair list matching the fat AABBs (" + std::to_string(pairs.size()) + " pairs listed, " +
+           std::to_string(found_.size()) + " boxes overlapping, " + std::to_string(listed) + " of them listed)");
 }
 
 }  // namespace gc

@@ -9,10 +9,12 @@
 
 #include <box2d/b2_broad_phase.h>
 
+#include <utility>
 #include <vector>
 
 #include "engine/grain_store.hpp"
 #include "engine/pair_list.hpp"
+#include "engine/state_stream.hpp"
 #include "engine/units.hpp"
 
 namespace gc {
@@ -31,6 +33,14 @@ class Broadphase {
   /// (when not null) have not moved and are skipped.
   void update(const GrainStore& grains, PairList& pairs, const char* frozen = nullptr);
 
+  /// Checkpoints (world_state.cpp): every proxy's fat AABB and displacement hint, between steps.
+  void save(StateWriter& w) const;
+  /// Into a broadphase with no proxies yet: one proxy per shape of `grains` with its saved fat
+  /// AABB, so that every later step moves and re-inserts proxies as the saved run's did. `pairs`
+  /// (restored before) must be exactly the pairs the fat AABBs make; a checkpoint whose two parts
+  /// disagree is refused.
+  void restore(const GrainStore& grains, const PairList& pairs, StateReader& r);
+
  private:
   b2AABB tightAabb(const GrainStore& g, int shape) const;
 
@@ -40,6 +50,7 @@ class Broadphase {
   std::vector<char> moved_;         // re-inserted (or new) since the last prune
   bool any_moved_ = false;
   std::vector<float> last_x_, last_y_;  // Box2D units, for the displacement hint
+  std::vector<std::pair<int, int>> found_;  // scratch: the pairs UpdatePairs reports
 };
 
 }  // namespace gc

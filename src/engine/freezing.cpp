@@ -60,4 +60,21 @@ void Freezer::freeze(GrainStore& g, const PairList& p, long long step) {
   }
 }
 
+void Freezer::save(StateWriter& w) const {
+  w.tag("freezer");
+  w.putVector(frozen_);
+  w.putVector(still_);
+  w.put<int>(frozen_count_);
+}
+
+void Freezer::restore(StateReader& r, std::size_t bodies) {
+  r.expectTag("freezer");
+  // Off or not yet sized: the arrays are empty in both the saved and the restored world.
+  const std::size_t n = frozen_.size();
+  frozen_ = r.getVector<char>(n, "the frozen flags");
+  still_ = r.getVector<int>(n, "the resting steps");
+  frozen_count_ = r.get<int>();
+  if (n != 0 && n != bodies) r.fail("a freezer sized for the world's grains");
+}
+
 }  // namespace gc

@@ -12,6 +12,8 @@
 // (variant "freeze resting grains").
 #pragma once
 
+#include "engine/state_stream.hpp"
+
 #include <vector>
 
 #include "engine/grain_store.hpp"
@@ -43,6 +45,10 @@ class Freezer {
   int frozenCount() const { return frozen_count_; }
 
   static constexpr int kInterval = 10;
+
+  /// Checkpoints (world_state.cpp): which grains are frozen and how long each has rested.
+  void save(StateWriter& w) const;
+  void restore(StateReader& r, std::size_t bodies);
 
  private:
   bool resting(const GrainStore& g, std::size_t body) const;

@@ -27,4 +27,23 @@ bool MotionBound::update(const GrainStore& g) {
   return true;
 }
 
+void MotionBound::save(StateWriter& w) const {
+  w.tag("motion bound");
+  w.putVector(anchor_x_m_);
+  w.putVector(anchor_y_m_);
+  w.putVector(anchor_angle_rad_);
+  w.putVector(moved_m_);
+  w.put(limit_m_);
+}
+
+void MotionBound::restore(StateReader& r) {
+  r.expectTag("motion bound");
+  const std::size_t n = anchor_x_m_.size();
+  anchor_x_m_ = r.getVector<double>(n, "the anchors' x");
+  anchor_y_m_ = r.getVector<double>(n, "the anchors' y");
+  anchor_angle_rad_ = r.getVector<double>(n, "the anchors' angles");
+  moved_m_ = r.getVector<double>(n, "the motion bounds");
+  limit_m_ = r.get<double>();
+}
+
 }  // namespace gc

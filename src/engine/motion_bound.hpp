@@ -20,6 +20,8 @@
 // margins of a long epoch would otherwise shrink to nothing.
 #pragma once
 
+#include "engine/state_stream.hpp"
+
 #include <vector>
 
 #include "engine/grain_store.hpp"
@@ -36,6 +38,10 @@ class MotionBound {
   bool update(const GrainStore& g);
   /// The bound of every grain, m (indexed by body).
   const double* moved_m() const { return moved_m_.data(); }
+
+  /// Checkpoints (world_state.cpp): the anchors, bounds and limit.
+  void save(StateWriter& w) const;
+  void restore(StateReader& r);
 
  private:
   std::vector<double> anchor_x_m_, anchor_y_m_, anchor_angle_rad_, moved_m_;

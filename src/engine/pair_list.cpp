@@ -50,6 +50,37 @@ void PairList::removeAt(std::size_t k) {
   apart_m.pop_back();
 }
 
+void PairList::save(StateWriter& w) const {
+  w.tag("pairs");
+  w.put<int>(history_size_);
+  w.putVector(shape_a);
+  w.putVector(shape_b);
+  w.putVector(kind);
+  w.putVector(history);
+  w.putVector(overlap_m);
+  w.putVector(fn_N);
+  w.putVector(ft_N);
+  w.putVector(apart_m);
+}
+
+void PairList::restore(StateReader& r) {
+  r.expectTag("pairs");
+  if (r.get<int>() != history_size_) r.fail("the contact law's history size " + std::to_string(history_size_));
+  clear();
+  shape_a = r.getVector<int>();
+  const std::size_t n = shape_a.size();
+  shape_b = r.getVector<int>(n, "the second shapes");
+  kind = r.getVector<PairKind>(n, "the pair kinds");
+  history = r.getVector<double>(n * static_cast<std::size_t>(history_size_), "the pair histories");
+  overlap_m = r.getVector<double>(n, "the overlaps");
+  fn_N = r.getVector<double>(n, "the normal forces");
+  ft_N = r.getVector<double>(n, "the tangential forces");
+  apart_m = r.getVector<double>(n, "the separations");
+  for (std::size_t k = 0; k < n; ++k)
+    if (shape_a[k] >= shape_b[k] || !index_.emplace(key(shape_a[k], shape_b[k]), static_cast<std::uint32_t>(k)).second)
+      r.fail("pairs listed once each, lower shape first");
+}
+
 void PairList::clear() {
   shape_a.clear();
   shape_b.clear();

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/contact/narrow_phase.hpp"
+#include "engine/state_stream.hpp"
 
 namespace gc {
 
@@ -38,6 +39,13 @@ struct PairList {
   /// Removes pair k by moving the last pair into its place.
   void removeAt(std::size_t k);
   void clear();
+  /// Whether (a, b) is listed.
+  bool contains(int a, int b) const { return index_.count(a < b ? key(a, b) : key(b, a)) > 0; }
+
+  /// Checkpoints (world_state.cpp): every pair in its order, with its history and last evaluation.
+  void save(StateWriter& w) const;
+  /// Replaces the list by a saved one of the same history size.
+  void restore(StateReader& r);
   /// Every pair computed at the next step (the motion bounds were reset).
   void forgetSeparations() { std::fill(apart_m.begin(), apart_m.end(), 0.0); }
 

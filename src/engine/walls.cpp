@@ -66,4 +66,32 @@ void WallSet::forgetSeparations() {
   for (std::vector<double>& a : apart_m) std::fill(a.begin(), a.end(), 0.0);
 }
 
+void WallSet::save(StateWriter& w) const {
+  w.tag("walls");
+  w.put<std::uint64_t>(walls.size());
+  for (std::size_t i = 0; i < walls.size(); ++i) {
+    w.putString(walls[i].name);
+    w.put<char>(walls[i].active);
+    w.putVector(history[i]);
+    w.putVector(overlap_m[i]);
+    w.putVector(fn_N[i]);
+    w.putVector(ft_N[i]);
+    w.putVector(apart_m[i]);
+  }
+}
+
+void WallSet::restore(StateReader& r) {
+  r.expectTag("walls");
+  if (r.get<std::uint64_t>() != walls.size()) r.fail(std::to_string(walls.size()) + " walls");
+  for (std::size_t i = 0; i < walls.size(); ++i) {
+    if (r.getString() != walls[i].name) r.fail("the wall '" + walls[i].name + "'");
+    walls[i].active = r.get<char>() != 0;
+    history[i] = r.getVector<double>(history[i].size(), "a wall's histories");
+    overlap_m[i] = r.getVector<double>(overlap_m[i].size(), "a wall's overlaps");
+    fn_N[i] = r.getVector<double>(fn_N[i].size(), "a wall's normal forces");
+    ft_N[i] = r.getVector<double>(ft_N[i].size(), "a wall's tangential forces");
+    apart_m[i] = r.getVector<double>(apart_m[i].size(), "a wall's separations");
+  }
+}
+
 }  // namespace gc

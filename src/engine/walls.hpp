@@ -6,6 +6,8 @@
 // (narrow_phase.hpp); they are not in the broadphase, and a removed wall costs nothing.
 #pragma once
 
+#include "engine/state_stream.hpp"
+
 #include <string>
 #include <vector>
 
@@ -55,6 +57,11 @@ struct WallSet {
   /// Every shape computed against every wall at the next step (the motion bounds were reset).
   void forgetSeparations();
   int historySize() const { return history_size_; }
+
+  /// Checkpoints (world_state.cpp): which walls are active and every slot's history and last
+  /// evaluation; restore() takes a saved set of the same walls and slots.
+  void save(StateWriter& w) const;
+  void restore(StateReader& r);
 
  private:
   int history_size_ = 0;

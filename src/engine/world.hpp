@@ -21,6 +21,7 @@
 #include "engine/motion_bound.hpp"
 #include "engine/pair_list.hpp"
 #include "engine/shapes.hpp"
+#include "engine/state_stream.hpp"
 #include "engine/walls.hpp"
 
 namespace gc {
@@ -109,6 +110,15 @@ class World {
   /// Binds the contact law and computes the forces of the current state without advancing any
   /// contact history (done automatically before the first step).
   void prepare();
+
+  /// Checkpoints (world_state.cpp): everything a step reads that earlier steps wrote (the clock,
+  /// the grains' motion and forces, every contact's history and last evaluation, the broadphase's
+  /// fat AABBs, frozen grains, motion bounds), between two steps.
+  void saveState(StateWriter& w) const;
+  /// Continues a saved run in this world, which must have been built and prepared as the saved
+  /// one was (the same grains, walls and contact law; the checkpoint's counts are checked): every
+  /// later step gives bit for bit what the saved run's would have. Throws StateError otherwise.
+  void restoreState(StateReader& r);
 
  private:
   template <class Law>
