@@ -5,8 +5,8 @@
 # guard, world. It knows nothing of columns, studies, scene files or output files.
 add_library(gc_engine
   engine/material.cpp engine/shapes.cpp engine/grain_store.cpp engine/pair_list.cpp engine/broadphase.cpp
-  engine/walls.cpp engine/integrator.cpp engine/time_step.cpp engine/world.cpp engine/guard.cpp
-  engine/freezing.cpp engine/motion_bound.cpp engine/grain_kind.cpp engine/contact/contact_model.cpp engine/contact/capsule_contact.cpp
+  engine/walls.cpp engine/integrator.cpp engine/time_step.cpp engine/world.cpp engine/world_measures.cpp engine/guard.cpp
+  engine/freezing.cpp engine/motion_bound.cpp engine/world_state.cpp engine/grain_kind.cpp engine/contact/contact_model.cpp engine/contact/normal_hertz.cpp engine/contact/capsule_contact.cpp
 )
 target_include_directories(gc_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gc_engine PUBLIC box2d::box2d OpenMP::OpenMP_CXX)

@@ -4,18 +4,11 @@
 #include <string>
 
 #include "engine/contact/contact_model.hpp"
+#include "engine/contact/normal_hertz.hpp"  // hertzContactTime_s, which the time step is chosen from
 #include "engine/material.hpp"
 #include "engine/shapes.hpp"
 
 namespace gc {
-
-/// Hertz contact duration of an undamped impact at relative speed v:
-/// t_c = 2 (delta_max / v) * integral_0^1 dx / sqrt(1 - x^(5/2)) = 2.868 (m*^2 / (R* Y*^2 v))^(1/5),
-/// the "2.87" of the literature.
-double hertzContactTime_s(double mstar_kg, double Rstar_m, double Ystar_Pa, double v_m_s);
-
-/// Largest overlap of that impact: (15 m* v^2 / (16 Y* sqrt(R*)))^(2/5).
-double hertzMaxOverlap_m(double mstar_kg, double Rstar_m, double Ystar_Pa, double v_m_s);
 
 /// Rayleigh time pi R sqrt(rho / G) / (0.1631 nu + 0.8766), G = Y / (2 (1 + nu)): the criterion
 /// LIGGGHTS' fix check/timestep/gran reports, printed for comparison.

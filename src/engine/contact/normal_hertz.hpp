@@ -20,6 +20,14 @@
 
 namespace gc {
 
+/// Hertz contact duration of an undamped impact at relative speed v:
+/// t_c = 2 (delta_max / v) * integral_0^1 dx / sqrt(1 - x^(5/2)) = 2.868 (m*^2 / (R* Y*^2 v))^(1/5),
+/// the "2.87" of the literature (normal_hertz.cpp).
+double hertzContactTime_s(double mstar_kg, double Rstar_m, double Ystar_Pa, double v_m_s);
+
+/// Largest overlap of that impact: (15 m* v^2 / (16 Y* sqrt(R*)))^(2/5).
+double hertzMaxOverlap_m(double mstar_kg, double Rstar_m, double Ystar_Pa, double v_m_s);
+
 struct NormalHertz {
   static constexpr const char* kName = "hertz";
 
@@ -50,7 +58,7 @@ struct NormalHertz {
     return (8.0 / 15.0) * p.Ystar_Pa * std::sqrt(Rstar_m) * std::pow(overlap_m, 2.5);
   }
 
-  /// Duration of an undamped impact at relative speed v (time_step.hpp: hertzContactTime_s).
+  /// Duration of an undamped impact at relative speed v (hertzContactTime_s above).
   static double contactTime_s(const PairMaterial& m, const ContactModel& model, double mstar_kg,
                               double Rstar_m, double v_m_s);
 };

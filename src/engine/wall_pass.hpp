@@ -1,0 +1,117 @@
+// The wall pass of a step: every end of every shape (a circle's centre, a capsule's two core ends)
+// against every active wall, each end with its own contact slot (walls.hpp), a polygon through the
+// area law against the half-plane. Walls are not in the broadphase: a shape is tested against a
+// wall analytically, and an inactive wall costs nothing. Included by world.cpp only.
+#pragma once
+
+#include <algorithm>
+
+#include "engine/contact/contact_assembler.hpp"
+#include "engine/contact/contact_law.hpp"
+#include "engine/contact/narrow_phase.hpp"
+#include "engine/contact/polygon_contact.hpp"
+#include "engine/grain_store.hpp"
+#include "engine/walls.hpp"
+
+namespace gc::pass {
+
+// A polygon against a wall: the area law against the half-plane behind it, one slot per polygon.
+// A polygon whose bounding circle does not reach the wall cannot touch it. Out of line, so that
+// the wall loop of other shapes stays small.
+template <class Law, bool kRotation>
+[[gnu::noinline]] void polygonWallContact(GrainStore& g, const NormalHooke::Params& area, const typename Law::Params& wp,
+                                          double dt_s, std::size_t s, const Wall& wall, double* history,
+                                          double* overlap_out, double* fn_out, double* ft_out) {
+  constexpr int H = Law::kHistory;
+  const std::size_t slot = g.wallSlot(s, 0);
+  PolygonContactResult r;
+  if (planeOverlap(wall, g.shape_x_m[s], g.shape_y_m[s], g.shape_radius_m[s]) > 0) {
+    const int body = g.shape_body[s];
+    r = polygonContact<typename Law::Tangential, typename Law::Rolling, kRotation>(
+        g, area, wp.friction, wp.rolling_friction, dt_s, s, s, &wall, H ? history + slot * H : nullptr,
+        AddToBodies<kRotation, true>{g, body, -1});
+  }
+  if (r.depth_m <= 0) {
+    if (overlap_out[slot] != 0) {
+      overlap_out[slot] = 0;
+      for (int h = 0; h < H; ++h) history[slot * H + h] = 0;
+    }
+    return;
+  }
+  overlap_out[slot] = r.depth_m;
+  fn_out[slot] = r.fn_N;
+  ft_out[slot] = r.ft_N;
+}
+
+template <class Law, bool kRotation>
+void wallPass(const ContactAssembler<Law, kRotation>& assemble, const typename Law::Params& wp,
+              const NormalHooke::Params& area_wall, double dt_s, GrainStore& g, WallSet& walls, const char* frozen,
+              const double* motion_m) {
+  constexpr int H = Law::kHistory;
+  const std::size_t shapes = g.shapeCount();
+  for (std::size_t w = 0; w < walls.walls.size(); ++w) {
+    const Wall& wall = walls.walls[w];
+    if (!wall.active) continue;
+    double* history = walls.history[w].data();
+    double* overlap_out = walls.overlap_m[w].data();
+    double* fn_out = walls.fn_N[w].data();
+    double* ft_out = walls.ft_N[w].data();
+    double* apart_out = walls.apart_m[w].data();
+    // One end per shape and slot = shape for circles; two ends (slots 2s, 2s + 1) for capsules.
+    // Always inlined: g++ compiled it out of line, and its call for every shape end and wall was
+    // 11% of a settled N3 column's instructions (callgrind).
+    auto touch = [&](std::size_t s, std::size_t slot, bool hit, const SingleContact& cp) __attribute__((always_inline)) {
+      if (!hit) {
+        if (overlap_out[slot] != 0) {
+          overlap_out[slot] = 0;
+          for (int h = 0; h < H; ++h) history[slot * H + h] = 0;
+        }
+        return;
+      }
+      const int body = g.shape_body[s];
+      const ContactForce f = assemble.template apply<true>(wp, body, -1, g.shape_radius_m[s], 0.0, cp,
+                                                           H ? history + slot * H : nullptr,
+                                                           AddToBodies<kRotation, true>{g, body, -1});
+      overlap_out[slot] = cp.point[0].overlap_m;
+      fn_out[slot] = f.fn_N;
+      ft_out[slot] = f.ft_N;
+    };
+    if (!g.has_capsules && !g.has_polygons) {
+      for (std::size_t s = 0; s < shapes; ++s) {
+        if (frozen && frozen[g.shape_body[s]]) continue;
+        SingleContact cp;
+        touch(s, s, planeCircle(wall, g, s, &cp), cp);
+      }
+      continue;
+    }
+    for (std::size_t s = 0; s < shapes; ++s) {
+      if (frozen && frozen[g.shape_body[s]]) continue;
+      if (g.has_polygons && g.isPolygon(s)) {
+        polygonWallContact<Law, kRotation>(g, area_wall, wp, dt_s, s, wall, history, overlap_out, fn_out, ft_out);
+        continue;
+      }
+      if (g.isCapsule(s)) {
+        // A capsule whose grain has moved less than its ends' gap to the wall when last found
+        // apart is still apart (motion_bound.hpp): both slots hold overlap 0 and no history.
+        const double moved_m = motion_m[g.shape_body[s]];
+        if (moved_m < apart_out[s]) continue;
+        // Both core ends (slots 2s, 2s + 1: grain_store.hpp's endX/endY and wallSlot), written
+        // out: the loop over endCount(s) ends cost a settled capsule column 13% of its step
+        // (callgrind, shape_cost_bench's column).
+        const double x = g.shape_x_m[s], y = g.shape_y_m[s], hx = g.shape_hx_m[s], hy = g.shape_hy_m[s];
+        const double r = g.shape_radius_m[s];
+        const double o0 = planeOverlap(wall, x - hx, y - hy, r), o1 = planeOverlap(wall, x + hx, y + hy, r);
+        SingleContact cp;
+        touch(s, 2 * s, planeAt(wall, x - hx, y - hy, r, &cp), cp);
+        touch(s, 2 * s + 1, planeAt(wall, x + hx, y + hy, r, &cp), cp);
+        // The gap of the nearer end (-overlap), with the pairs' margin for rounding.
+        apart_out[s] = o0 <= 0 && o1 <= 0 ? -std::max(o0, o1) - moved_m - 1e-9 * r : 0.0;
+      } else {
+        SingleContact cp;
+        touch(s, g.wallSlot(s, 0), planeCircle(wall, g, s, &cp), cp);
+      }
+    }
+  }
+}
+
+}  // namespace gc::pass
