@@ -16,6 +16,9 @@
 #include <string>
 #include <thread>
 
+#include "experiments/column/collapse_checkpoint.hpp"
+#include "experiments/column/stop_request.hpp"
+#include "experiments/command_errors.hpp"
 #include "experiments/study/study.hpp"
 #include "experiments/study/study_tasks.hpp"
 
@@ -64,6 +67,9 @@ struct StudyCommandLine {
   /// Runs what the command line asks of `study` and returns the exit code: 0; 1 when a task or run
   /// failed, or --collect found runs missing; exceptions (bad input: 2) are the caller's.
   int run(const StudyPlan& study) const {
+    // SIGTERM (a scheduler's time limit, scenarios/slurm/) and Ctrl-C from now on: the runs in
+    // progress write checkpoints, and the same command goes on from them.
+    installStopHandler();
     if (plan) {
       const TasksToDo todo = writeTaskList(study, out_dir);
       std::printf("%s/tasks.csv: %zu preparations (tasks 0-%zu) and %zu collapses; to do: %d preparations [%s], "
@@ -78,6 +84,9 @@ struct StudyCommandLine {
         const TaskResult r = runStudyTask(study, out_dir, task, taskThreads());
         std::printf("task %d: %s\n", task, r.line.c_str());
         return 0;
+      } catch (const RunStopped& e) {
+        std::fprintf(stderr, "task %d: %s; the same command goes on from it\n", task, e.what());
+        return kExitStopped;
       } catch (const std::out_of_range& e) {
         throw std::invalid_argument(e.what());
       } catch (const std::runtime_error& e) {

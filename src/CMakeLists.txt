@@ -37,7 +37,7 @@ add_library(gc_column
   experiments/column/observers/snapshot_files.cpp experiments/column/observers/paraview_frames.cpp
   experiments/column/observers/grain_outlines.cpp experiments/column/observers/movie_frames.cpp
   experiments/column/observers/progress_report.cpp experiments/column/observers/guard_check.cpp
-  experiments/column/observers/summary_files.cpp experiments/column/scene_fingerprint.cpp experiments/column/memory_estimate.cpp
+  experiments/column/observers/summary_files.cpp experiments/column/scene_fingerprint.cpp experiments/column/collapse_checkpoint.cpp experiments/column/stop_request.cpp experiments/column/memory_estimate.cpp
 )
 target_link_libraries(gc_column PUBLIC gc_scene gc_output Threads::Threads)
 

@@ -9,8 +9,15 @@
 namespace gc {
 
 int runReportingErrors(const std::string& out_dir, const std::function<void()>& body) {
+  return runReportingExitCode(out_dir, std::function<int()>([&] {
+                              body();
+                              return static_cast<int>(kExitOk);
+                            }));
+}
+
+int runReportingExitCode(const std::string& out_dir, const std::function<int()>& body) {
   try {
-    body();
+    return body();
   } catch (const InstabilityError& e) {
     std::fprintf(stderr, "error: %s\nThe outputs in %s are left as .part files: incomplete.\n", e.what(),
                  out_dir.c_str());
@@ -23,7 +30,6 @@ int runReportingErrors(const std::string& out_dir, const std::function<void()>& 
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitBadInput;
   }
-  return kExitOk;
 }
 
 }  // namespace gc

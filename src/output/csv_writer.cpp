@@ -17,6 +17,17 @@ CsvWriter::CsvWriter(std::string path, const std::vector<std::string>& columns)
   endRow();
 }
 
+CsvWriter::CsvWriter(std::string path, const std::vector<std::string>& columns, long long bytes)
+    : path_(std::move(path)), columns_(columns.size()) {
+  file_ = reopenOwnFile(path_ + ".part", bytes);
+}
+
+long long CsvWriter::bytesWritten() {
+  if (field_ != 0) throw std::logic_error(path_ + ": bytesWritten inside a row");
+  if (std::fflush(file_) != 0) throw std::runtime_error("writing " + path_ + ".part failed: " + std::strerror(errno));
+  return std::ftell(file_);
+}
+
 CsvWriter::~CsvWriter() {
   if (file_) std::fclose(file_);  // left as .part: incomplete
 }

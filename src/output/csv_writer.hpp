@@ -16,6 +16,9 @@ class CsvWriter {
  public:
   /// Opens <path>.part and writes the header; throws std::runtime_error if it cannot.
   CsvWriter(std::string path, const std::vector<std::string>& columns);
+  /// Goes on writing the <path>.part of a stopped run after its first `bytes` bytes (a checkpoint's
+  /// bytesWritten()); no header.
+  CsvWriter(std::string path, const std::vector<std::string>& columns, long long bytes);
   ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
@@ -35,6 +38,8 @@ class CsvWriter {
   void commit();
 
   const std::string& path() const { return path_; }
+  /// Flushes and returns the bytes in <path>.part so far (at a row's end).
+  long long bytesWritten();
 
  private:
   void separator();

@@ -53,6 +53,25 @@ std::FILE* createNewFile(const std::string& path) {
   return f;
 }
 
+std::FILE* reopenOwnFile(const std::string& path, long long keep_bytes) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) throw std::runtime_error("cannot go on writing " + path + ": " + std::strerror(errno));
+  struct stat st;
+  std::string why;
+  if (::fstat(fd, &st) != 0) why = std::strerror(errno);
+  else if (!S_ISREG(st.st_mode) || st.st_nlink != 1 || !ledgerLists(path)) why = "this tool did not write it there";
+  else if (st.st_size < keep_bytes) why = "it is shorter than the checkpoint saw it (" + std::to_string(st.st_size) +
+                                          " bytes, not " + std::to_string(keep_bytes) + ")";
+  else if (::ftruncate(fd, keep_bytes) != 0 || ::lseek(fd, 0, SEEK_END) < 0) why = std::strerror(errno);
+  std::FILE* f = why.empty() ? ::fdopen(fd, "a") : nullptr;
+  if (!f) {
+    if (why.empty()) why = std::strerror(errno);
+    ::close(fd);
+    throw std::runtime_error("cannot go on writing " + path + ": " + why);
+  }
+  return f;
+}
+
 void renameIntoPlace(const std::string& part, const std::string& path) {
   struct stat st;
   if (::lstat(path.c_str(), &st) == 0 && !ledgerLists(path) && holdsOutputFolder(path)) refuseForeignFile(path);

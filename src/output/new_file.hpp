@@ -17,6 +17,12 @@ int createNewFileDescriptor(const std::string& path);
 /// The same as a stdio stream opened for writing.
 std::FILE* createNewFile(const std::string& path);
 
+/// Reopens `path`, a file of a stopped run that the ledger of its output folder lists, to go on
+/// writing it after its first `keep_bytes` bytes (what a checkpoint saw written; later bytes are
+/// cut). Follows no link; refuses a file the ledger does not list, a hard-linked one, or one shorter
+/// than keep_bytes.
+std::FILE* reopenOwnFile(const std::string& path, long long keep_bytes);
+
 /// Renames the finished `part` to `path` (rename(2) replaces a link standing at `path`, never
 /// follows it). Refuses when `path` holds a file that the ledger of its output folder does not list.
 void renameIntoPlace(const std::string& part, const std::string& path);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <iterator>
 #include <memory>
 #include <sstream>
@@ -104,7 +105,9 @@ int tomlNesting(const std::string& text) {
 
 }  // namespace
 
-TableReader TableReader::open(const std::string& file) {
+TableReader TableReader::open(const std::string& file) { return parse(sceneFileText(file), file); }
+
+std::string sceneFileText(const std::string& file) {
   std::error_code ec;
   const auto status = std::filesystem::status(file, ec);
   if (ec || !std::filesystem::is_regular_file(status))
@@ -118,6 +121,13 @@ TableReader TableReader::open(const std::string& file) {
     std::ifstream in(file, std::ios::binary);
     text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
+  return text;
+}
+
+TableReader TableReader::parse(const std::string& text, const std::string& file) {
+  if (text.size() > kMaxSceneBytes)
+    throw SceneError(file + ": is " + std::to_string(text.size()) + " bytes, more than a scene file holds (at most " +
+                     std::to_string(kMaxSceneBytes) + ")");
   const int nesting = tomlNesting(text);
   if (nesting > kMaxSceneNesting)
     throw SceneError(file + ": arrays or tables nested " + std::to_string(nesting) + " deep (at most " +
@@ -151,8 +161,28 @@ bool TableReader::has(const std::string& key) const {
   return unwrap(table_).is_table() && unwrap(table_).as_table().count(key) > 0;
 }
 
+namespace {
+
+std::mutex asked_mutex;
+std::set<std::pair<std::string, std::string>>& askedKeys() {
+  static std::set<std::pair<std::string, std::string>> asked;
+  return asked;
+}
+
+}  // namespace
+
+std::set<std::pair<std::string, std::string>> keysAskedFor() {
+  std::lock_guard<std::mutex> lock(asked_mutex);
+  return askedKeys();
+}
+
 const TomlValue* TableReader::get(const std::string& key) {
   known_.insert(key);
+  {
+    // "grain #2" is the table [[grain]]
+    std::lock_guard<std::mutex> lock(asked_mutex);
+    askedKeys().emplace(where_.substr(0, where_.find(" #")), key);
+  }
   if (!has(key)) return nullptr;
   return wrap(unwrap(table_).as_table().at(key));
 }

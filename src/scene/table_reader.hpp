@@ -7,6 +7,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gc {
@@ -32,10 +33,20 @@ struct Range {
   std::string text() const;
 };
 
+/// Every (table, key) a reader has asked for since the program started, the table as a scene
+/// writes it ("column", "grain" for every [[grain]] entry; "" for top-level keys): what the
+/// documentation of the scene keys must cover (tests/unit/scene_keys_doc_test.cpp).
+std::set<std::pair<std::string, std::string>> keysAskedFor();
+
+/// The text of a scene file, bounded in size as every scene reader bounds it; throws SceneError.
+std::string sceneFileText(const std::string& file);
+
 class TableReader {
  public:
   /// Reads the whole file; throws SceneError on a syntax error (with toml11's line and column).
   static TableReader open(const std::string& file);
+  /// The same for a scene's text kept elsewhere (a checkpoint's copy); `file` names it in messages.
+  static TableReader parse(const std::string& text, const std::string& file);
 
   bool has(const std::string& key) const;
   /// A sub-table; an empty one when absent.

@@ -31,9 +31,9 @@ constexpr const char* kScene =
 TEST(StudyTasks, TasksInAnyOrderKilledOrRepeatedGiveTheLocalStudysRows) {
   const std::string dir = test::tempDir();
   const std::string scene = test::writeFile(dir + "/study.toml", kScene);
-  auto study = [&](const std::string& out, std::vector<std::string> args, double seconds = 120) {
+  auto study = [&](const std::string& out, std::vector<std::string> args, double seconds = 120, int stop = SIGKILL) {
     args.insert(args.begin(), {scene, "--out", out});
-    return test::runProgram("scenarios/gravity_study", args, seconds, dir + "/log.txt");
+    return test::runProgram("scenarios/gravity_study", args, seconds, dir + "/log.txt", stop);
   };
 
   const auto local = study(dir + "/local", {"--threads", "2"});
@@ -54,9 +54,12 @@ TEST(StudyTasks, TasksInAnyOrderKilledOrRepeatedGiveTheLocalStudysRows) {
   // Kill task 4 (a = 2 at 0.1 g0, the longest) a quarter second in: it must leave no result.
   std::mt19937 shuffle(20261215);
   std::shuffle(ids.begin(), ids.end(), shuffle);
-  const int killed = 4;
+  // Task 5 (a = 2 at g0) is sent SIGTERM, as a scheduler's time limit does, after the others: it
+  // must checkpoint and exit 4, and its next run go on from the checkpoint.
+  const int killed = 4, stopped = 5;
   const std::string killed_dir = tasks + "/runs/a2_mu0.5_g0.1";
   for (int id : ids) {
+    if (id == stopped) continue;
     if (id == killed) {
       const auto k = study(tasks, {"--task", std::to_string(id)}, 0.25);
       ASSERT_TRUE(k.timed_out) << "task " << id << " finished within 0.25 s: make its run longer\n" << k.output;
@@ -66,6 +69,17 @@ TEST(StudyTasks, TasksInAnyOrderKilledOrRepeatedGiveTheLocalStudysRows) {
     }
   }
   EXPECT_FALSE(fs::exists(killed_dir + "/summary.csv")) << "a killed task left a finished-looking run";
+  const std::string stopped_dir = tasks + "/runs/a2_mu0.5_g1";
+  const auto term = study(tasks, {"--task", std::to_string(stopped)}, 0.3, SIGTERM);
+  ASSERT_TRUE(term.timed_out) << "task " << stopped << " finished within 0.3 s: make its run longer\n" << term.output;
+  ASSERT_EQ(term.exit_code, 4) << term.output;
+  test::expectMentions(term.output, {"stopped by SIGTERM", "checkpoint"});
+  EXPECT_TRUE(fs::exists(stopped_dir + "/checkpoint.bin"));
+  EXPECT_FALSE(fs::exists(stopped_dir + "/summary.csv"));
+  const auto resumed = study(tasks, {"--task", std::to_string(stopped)});
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  test::expectMentions(resumed.output, {"resumed from its checkpoint"});
+  EXPECT_FALSE(fs::exists(stopped_dir + "/checkpoint.bin")) << "a completed run keeps no checkpoint";
   const auto again = study(tasks, {"--task", "3"});
   ASSERT_EQ(again.exit_code, 0) << again.output;
   test::expectMentions(again.output, {"already done"});

@@ -7,6 +7,7 @@
 // real run of 1000 grains, stopped at the 3 s bound: it counts as running only when its output
 // shows the physics had started (input accepted), never when it is silent.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <chrono>
 #include <filesystem>
@@ -120,6 +121,70 @@ TEST(Fuzz, MutatedScenesRunOrFailCleanly) {
   std::printf("%d mutants: %d ran, %d long runs stopped at the bound, %d refused, %d stopped as unstable; slowest "
               "%.1f s\n", kMutants, ran, long_runs, refused, unstable, slowest);
   EXPECT_GT(refused, kMutants / 4) << "the mutations must mostly be caught";
+}
+
+// The hostile classes beyond a scene's text, drawn at random: a scene path that is a special file
+// (a FIFO, a directory, /dev/zero through a link), TOML nested far beyond a scene's 2 levels, an
+// output name planted as a symbolic link to a user's file, and dem scenes of two random shape
+// families placed touching or apart. Every run exits 0, 2 or 3 on no signal, the user's file is
+// never written, and a refused scene file is named.
+TEST(Fuzz, HostileFilesAndMixedShapesRunOrFailCleanly) {
+  const std::string dir = test::tempDir();
+  const std::string victim = test::writeFile(dir + "/victim.txt", "the user's file\n");
+  const std::string column = test::writeFile(dir + "/column.toml", test::kTinyColumnScene);
+  const std::vector<std::string> shapes = {"shape = \"circle\"", "shape = \"glued\"\nspheres = 3",
+                                           "shape = \"capsule\"\nelongation = 3", "shape = \"polygon\"\nsides = 5",
+                                           "shape = \"rectangle\"\nelongation = 2"};
+  std::mt19937_64 rng(34);
+  auto pick = [&](std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng); };
+  int counts[4] = {0, 0, 0, 0};
+  const int kCases = 40;
+  for (int m = 0; m < kCases; ++m) {
+    const int kind = static_cast<int>(pick(4));
+    ++counts[kind];
+    const std::string out = dir + "/out" + std::to_string(m);
+    std::string program = "scenarios/collapse", scene;
+    if (kind == 0) {  // a special file as the scene
+      scene = dir + "/special" + std::to_string(m) + ".toml";
+      const int which = static_cast<int>(pick(3));
+      if (which == 0) ASSERT_EQ(mkfifo(scene.c_str(), 0644), 0);
+      if (which == 1) fs::create_directory(scene);
+      if (which == 2) fs::create_symlink("/dev/zero", scene);
+    } else if (kind == 1) {  // nested far too deep, in a value or as tables
+      const std::size_t depth = 40 + pick(20000);
+      const std::string value = pick(2) ? std::string(depth, '[') + std::string(depth, ']')
+                                        : std::string(depth, '{') + std::string(depth, '}');
+      scene = test::writeFile(dir + "/nested" + std::to_string(m) + ".toml",
+                              std::string(test::kTinyColumnScene) + "[extra]\na = " + value + "\n");
+    } else if (kind == 2) {  // an output name planted as a link to the user's file, in a run folder of ours
+      scene = column;
+      ASSERT_EQ(test::runProgram(program, {scene, "--out", out, "--no-pictures"}, 60, dir + "/log.txt").exit_code, 0);
+      fs::remove_all(out + "/snapshots");
+      const char* names[] = {"summary.csv.part", "timeseries.csv.part", "packing.csv.part", "manifest.txt.part",
+                             "checkpoint.bin.part", "snapshots"};
+      fs::create_symlink(victim, out + "/" + names[pick(6)]);
+    } else {  // dem: two grains of random shape families, touching or apart
+      program = "scenarios/dem";
+      const double gap_m = pick(2) ? -1e-5 : 1e-3;  // overlapping a little, or apart
+      std::ostringstream t;
+      t << "[simulation]\nduration_s = 0.02\noutput_interval_s = 0.01\n[[wall]]\nkind = \"floor\"\n"
+        << "[[grain]]\n" << shapes[pick(shapes.size())] << "\ny_m = 0.003\nx_m = 0.0\n"
+        << "[[grain]]\n" << shapes[pick(shapes.size())] << "\ny_m = 0.003\nx_m = " << 0.0009 * 3 + gap_m << "\n"
+        << "angle_rad = " << 0.3 * static_cast<double>(pick(10)) << "\n";
+      scene = test::writeFile(dir + "/dem" + std::to_string(m) + ".toml", t.str());
+    }
+    const test::ProgramResult r = test::runProgram(program, {scene, "--out", out}, 60, dir + "/log.txt");
+    const std::string what = "case " + std::to_string(m) + " (class " + std::to_string(kind) + "): " + program + " " +
+                             scene + "\n" + r.output;
+    ASSERT_FALSE(r.timed_out) << what;
+    ASSERT_EQ(r.signal, 0) << what;
+    ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 2 || r.exit_code == 3) << "exit " << r.exit_code << " " << what;
+    if (kind == 0 || kind == 1) EXPECT_EQ(r.exit_code, 2) << what;
+    if (kind == 0 || kind == 1) EXPECT_NE(r.output.find(scene), std::string::npos) << "names the file: " << what;
+    ASSERT_EQ(test::readFile(victim), "the user's file\n") << "the user's file was written: " << what;
+  }
+  std::printf("%d cases: %d special files, %d nested, %d planted links, %d dem shape pairs\n", kCases, counts[0],
+              counts[1], counts[2], counts[3]);
 }
 
 }  // namespace

@@ -8,9 +8,11 @@
 # starts munged, slurmctld and slurmd on their own socket, ports and pid files there, submits
 # scenarios/scenes/gravity_study_quick.toml with scenarios/slurm/submit_study.sh (preparations and
 # collapses as job arrays, then collect), waits, and compares summary.csv with a local run of the
-# same study row by row, every column but wall_s and us_per_grain_step. One collapse is cancelled
-# by the scheduler while it runs (scancel, as a time limit or preemption would): collect must name
-# it, and submitting again must submit it alone. It stops the daemons it
+# same study row by row, every column but wall_s and us_per_grain_step. One collapse is sent
+# SIGTERM by the scheduler while it runs (scancel --signal=TERM --batch: what study_task.sbatch's
+# --signal=B:TERM@120 sends before a time limit): it must write a checkpoint and exit, collect must
+# name it, and submitting again must submit it alone and go on from the checkpoint to the local
+# run's row. It stops the daemons it
 # started, by their pid files, however it ends. Not part of ctest (it needs root and installs
 # packages); exit 0 when the two summaries agree.
 set -euo pipefail
@@ -92,16 +94,16 @@ start=$(date +%s)
 "$study" "$scene" --out "$work/local" --threads 2 | tail -2
 echo "local: $(($(date +%s) - start)) s"
 
-echo "--- Slurm run, collapse task 5 cancelled by the scheduler while it runs"
-# The watcher scancels array element 5 of the collapses as soon as it is running, as a time limit
-# or a preemption would stop it: the collect step must then fail naming it, and a second
-# submission must submit that task alone.
+echo "--- Slurm run, collapse task 5 sent the time limit's SIGTERM while it runs"
+# The watcher signals array element 5 of the collapses as soon as its collapse has begun, as the
+# time limit would: it must checkpoint, the collect step must then fail naming it, and a second
+# submission must submit that task alone and resume it.
 (
   for _ in $(seq 600); do
     id=$(squeue -h -n gc_collapse -t R -o %i 2> /dev/null | grep '_5$' || true)
     run=$(awk -F, '$1 == 5 { print $11 }' "$work/slurm_study/tasks.csv" 2> /dev/null || true)
     if [ -n "$id" ] && [ -n "$run" ] && [ -e "$work/slurm_study/$run/origin.txt" ]; then  # its collapse has begun
-      scancel "$id" && echo "watcher: cancelled $id while it ran"
+      scancel --signal=TERM --batch "$id" && echo "watcher: sent SIGTERM to $id while it ran"
       exit 0
     fi
     sleep 0.2
@@ -120,7 +122,11 @@ cat "$work"/slurm_study/slurm/collect_*.log
 killed_run=$(awk -F, '$1 == 5 { print $11 }' "$work/slurm_study/tasks.csv")
 echo "left by the cancelled task in $killed_run: $(ls "$work/slurm_study/$killed_run" 2>&1 | tr '\n' ' ')"
 if [ "$first" -eq 0 ] || [ -e "$work/slurm_study/$killed_run/summary.csv" ]; then
-  echo "FAIL: the cancelled task left a result, or collect did not notice it"
+  echo "FAIL: the signalled task left a result, or collect did not notice it"
+  exit 1
+fi
+if [ ! -e "$work/slurm_study/$killed_run/checkpoint.bin" ]; then
+  echo "FAIL: the signalled task left no checkpoint"
   exit 1
 fi
 

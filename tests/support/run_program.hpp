@@ -27,9 +27,10 @@ struct ProgramResult {
   std::string output;  // stdout and stderr
 };
 
-/// build/<relative> (e.g. "scenarios/collapse") with `args`, at most `seconds`.
+/// build/<relative> (e.g. "scenarios/collapse") with `args`, at most `seconds`; then sent
+/// `stop_signal` (SIGKILL, or SIGTERM to see how it stops: it gets 60 s more before SIGKILL).
 inline ProgramResult runProgram(const std::string& relative, const std::vector<std::string>& args, double seconds,
-                                const std::string& log_path) {
+                                const std::string& log_path, int stop_signal = SIGKILL) {
   std::vector<std::string> words = {std::string(GC_BINARY_DIR) + "/" + relative};
   words.insert(words.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -52,9 +53,18 @@ inline ProgramResult runProgram(const std::string& relative, const std::vector<s
   int status = 0;
   while (waitpid(pid, &status, WNOHANG) == 0) {
     if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > seconds) {
-      kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
+      kill(pid, stop_signal);
+      const auto sent = std::chrono::steady_clock::now();
+      while (stop_signal != SIGKILL && waitpid(pid, &status, WNOHANG) == 0) {
+        if (std::chrono::steady_clock::now() - sent > std::chrono::seconds(60)) {
+          kill(pid, SIGKILL);
+          break;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
+      if (stop_signal == SIGKILL || !(WIFEXITED(status) || WIFSIGNALED(status))) waitpid(pid, &status, 0);
       r.timed_out = true;
+      if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
       break;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));

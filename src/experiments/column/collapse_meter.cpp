@@ -127,4 +127,18 @@ CollapseSummary summariseCollapse(const ColumnScene& scene, const Packing& packi
   return s;
 }
 
+void RestWatch::save(StateWriter& w) const {
+  w.tag("rest watch");
+  rest_.save(w);
+  w.put<char>(at_rest_);
+  w.put(since_s_);
+}
+
+void RestWatch::restore(StateReader& r) {
+  r.expectTag("rest watch");
+  rest_.restore(r);
+  at_rest_ = r.get<char>() != 0;
+  since_s_ = r.get<double>();
+}
+
 }  // namespace gc

@@ -26,6 +26,9 @@ class CollapseMeter {
   /// One sample of `w` (the grains in the packing's order, samples in time order); `state`
   /// receives what the rest test reads of it.
   CollapseSample measure(const World& w, DepositState* state);
+  /// Checkpoints (collapse_checkpoint.hpp): the deposit tracker's memory of earlier samples.
+  void save(StateWriter& w) const { tracker_.save(w); }
+  void restore(StateReader& r) { tracker_.restore(r); }
 
  private:
   double t_unit_;  // sqrt(2 h0 / g)
@@ -51,6 +54,9 @@ class RestWatch {
   /// at_rest, end_reason ("deposit", or `otherwise` for a run that did not come to rest),
   /// t_rest_s (when the deposit took its final shape, or the end t_end_s) and tau_rest.
   void finish(CollapseSummary* s, const std::string& otherwise, double t_end_s) const;
+  /// Checkpoints (collapse_checkpoint.hpp).
+  void save(StateWriter& w) const;
+  void restore(StateReader& r);
 
  private:
   DepositRestTest rest_;

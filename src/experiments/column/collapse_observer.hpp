@@ -10,6 +10,7 @@
 
 #include <optional>
 #include <string>
+#include <type_traits>
 
 #include "engine/world.hpp"
 #include "experiments/column/collapse_summary.hpp"
@@ -30,6 +31,9 @@ struct CollapseContext {
   double max_time_s;   // max_tau * t_unit
   double tau() const { return world.time_s() / t_unit_s; }
 };
+
+/// The bytes of a sample in a checkpoint (a plain struct: its fields as they are in memory).
+static_assert(std::is_trivially_copyable_v<std::optional<double>>);
 
 /// One measurement of the collapse (gravity article and PRE definitions, docs/model.md, "Definitions").
 struct CollapseSample {
@@ -64,6 +68,14 @@ class CollapseObserver {
   virtual void check(const CollapseContext&) {}
   /// The run is complete: commit the files.
   virtual void finish(const CollapseContext&, const CollapseSummary&) {}
+
+  /// Checkpoints (collapse_checkpoint.hpp): what the observer must remember to go on after a
+  /// resume as if the run had not stopped (its files flushed, what it collected so far).
+  virtual void save(StateWriter&) {}
+  /// In a resumed run, instead of start(): takes back what save() wrote. Called with the world as
+  /// released, as start() is (the world's saved state is restored after). An observer with state
+  /// of its own overrides both; one without is started afresh.
+  virtual void resume(const CollapseContext& c, StateReader&) { start(c); }
 };
 
 }  // namespace gc

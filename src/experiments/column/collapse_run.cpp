@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -14,6 +15,7 @@
 #include "experiments/column/memory_estimate.hpp"
 #include "experiments/column/observers/guard_check.hpp"
 #include "experiments/column/packing_structure.hpp"
+#include "experiments/column/stop_request.hpp"
 #include "experiments/column/observers/movie_frames.hpp"
 #include "experiments/column/observers/paraview_frames.hpp"
 #include "experiments/column/observers/progress_report.hpp"
@@ -24,7 +26,8 @@
 namespace gc {
 
 CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, const std::string& dir,
-                            const std::string& label, const std::vector<CollapseObserver*>& extra) {
+                            const std::string& label, const std::vector<CollapseObserver*>& extra,
+                            const CheckpointPolicy& checkpoint) {
   const ColumnSpec& c = scene.column;
   const RunSpec& run = scene.run;
   refuseColumnsBeyondMemory(c, scene.engine.file);
@@ -80,13 +83,67 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
     for (CollapseObserver* o : observers) o->sample(context, s);
   };
 
+  // Checkpoints: the header says what the run is made from (the world as released), the rest where
+  // it stands; a resumed run reads them back in the same order (collapse_checkpoint.hpp).
+  const double interval_s = checkpoint.interval_s < 0 ? run.checkpoint_interval_s : checkpoint.interval_s;
+  StateWriter header;
+  writeCheckpointHeader(header, scene, world, checkpoint.note);
+  CollapseSample last;
+  double wall_before_s = 0;  // of the run's earlier parts, before its last checkpoint
+  auto saveCheckpoint = [&](double wall_s) {
+    StateWriter w = header;
+    w.tag("loop");
+    w.put(world.steps());
+    w.put(wall_s);
+    w.put(last);
+    w.put<std::uint64_t>(next_snapshot);
+    meter.save(w);
+    rest.save(w);
+    w.put<std::uint64_t>(observers.size());
+    for (CollapseObserver* o : observers) o->save(w);
+    world.saveState(w);
+    writeCheckpoint(dir, w);
+  };
+
   const auto start = std::chrono::steady_clock::now();
-  for (CollapseObserver* o : observers) o->start(context);
+  auto elapsed_s = [&] { return wall_before_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   DepositState state;
-  CollapseSample last = meter.measure(world, &state);
-  emit(last);
-  frames(0.0);
+  if (checkpoint.resume) {
+    StateReader r = readCheckpoint(dir);
+    checkCheckpointHeader(r, scene, world);
+    r.expectTag("loop");
+    const long long steps = r.get<long long>();
+    wall_before_s = r.get<double>();
+    last = r.get<CollapseSample>();
+    next_snapshot = static_cast<std::size_t>(r.get<std::uint64_t>());
+    meter.restore(r);
+    rest.restore(r);
+    if (r.get<std::uint64_t>() != observers.size()) r.fail(std::to_string(observers.size()) + " observers");
+    for (CollapseObserver* o : observers) o->resume(context, r);
+    world.restoreState(r);
+    if (world.steps() != steps || !r.atEnd()) r.fail("a world at step " + std::to_string(steps) + " and nothing after");
+  } else {
+    for (CollapseObserver* o : observers) o->start(context);
+    last = meter.measure(world, &state);
+    emit(last);
+    frames(0.0);
+  }
+  double next_checkpoint_s = interval_s > 0 ? elapsed_s() + interval_s : 1e300;
   while (world.steps() < max_steps) {
+    // Between two steps: a checkpoint when one is due, and the end of the run when it was asked to stop.
+    const int signal = stopRequested();
+    const bool stop = signal != 0 || world.steps() == checkpoint.stop_before_step;
+    if (stop || (interval_s > 0 && world.steps() % 64 == 0 && elapsed_s() >= next_checkpoint_s)) {
+      saveCheckpoint(elapsed_s());
+      next_checkpoint_s = elapsed_s() + interval_s;
+      if (stop) {
+        char what[256];
+        std::snprintf(what, sizeof what, "%s at step %lld (t = %.6g s, tau = %.3f): checkpoint written",
+                      signal == SIGTERM ? "stopped by SIGTERM" : signal == SIGINT ? "stopped by SIGINT" : "stopped",
+                      world.steps(), world.time_s(), context.tau());
+        throw RunStopped(std::string(what) + " to " + dir + "/" + kCheckpointFile, world.steps());
+      }
+    }
     world.step();
     for (CollapseObserver* o : observers)
       if (o->checkInterval() > 0 && world.steps() % o->checkInterval() == 0) o->check(context);
@@ -101,7 +158,7 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
     last = meter.measure(world, &state);
     emit(last);
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall = elapsed_s();
 
   CollapseSummary s = summariseCollapse(scene, packing, dt, last, world.time_s(), world.steps());
   s.psi6 = psi6;
@@ -109,6 +166,7 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
   s.wall_s = wall;
   s.us_per_grain_step = 1e6 * wall / (static_cast<double>(world.steps()) * s.grains);
   for (CollapseObserver* o : observers) o->finish(context, s);
+  removeCheckpoint(dir);  // the run's files are complete: nothing to go on from
   return s;
 }
 

@@ -20,6 +20,13 @@ ColumnScene loadColumnScene(const std::string& file) {
   return s;
 }
 
+ColumnScene parseColumnScene(const std::string& text, const std::string& file) {
+  TableReader r = TableReader::parse(text, file);
+  ColumnScene s = readColumnScene(r);
+  r.rejectUnknownKeys();
+  return s;
+}
+
 ColumnScene readColumnScene(TableReader& r) {
   const std::string& file = r.file();
   ColumnScene s;
@@ -74,6 +81,7 @@ ColumnScene readColumnScene(TableReader& r) {
   u.rest_front_tolerance_d = run.number("rest_front_tolerance_d", u.rest_front_tolerance_d, Range::positive());
   u.stop_at_rest = run.flag("stop_at_rest", u.stop_at_rest);
   u.snapshot_tau = run.numbers("snapshot_tau", u.snapshot_tau, Range::nonNegative());
+  u.checkpoint_interval_s = run.number("checkpoint_interval_s", u.checkpoint_interval_s, Range::closed(0, 1e9));
   run.rejectUnknownKeys();
   // Rows of timeseries.csv, bounded before anything runs.
   if (u.max_tau / u.output_interval_tau > kMaxOutputRows)

@@ -53,6 +53,9 @@ struct RunSpec {
   double rest_front_tolerance_d = 0.5;   // and its front by at most this
   bool stop_at_rest = true;              // false: go on to max_tau (the summary still says when it came to rest)
   std::vector<double> snapshot_tau = {0, 0.3, 0.6, 1.5, 3};
+  // Wall time between two checkpoints of the run (collapse_checkpoint.hpp); 0: only when the run
+  // is asked to stop (SIGTERM, SIGINT). It changes no result, so no fingerprint holds it.
+  double checkpoint_interval_s = 600;
   bool pictures = true;
   bool movie = false;               // collapse.gif (observers/movie_frames.hpp)
   double movie_interval_tau = 0.1;  // ... one frame this often
@@ -72,5 +75,7 @@ ColumnScene readColumnScene(TableReader& r);
 
 /// Reads and validates a whole collapse scene file (no other tables allowed).
 ColumnScene loadColumnScene(const std::string& file);
+/// The same for a scene's text kept elsewhere (a checkpoint's copy); `file` names it in messages.
+ColumnScene parseColumnScene(const std::string& text, const std::string& file);
 
 }  // namespace gc

@@ -189,4 +189,22 @@ Deposit DepositTracker::update(const World& w) {
   return d;
 }
 
+void DepositTracker::save(StateWriter& w) const {
+  w.tag("deposit tracker");
+  w.putVector(outside_since_s_);
+  w.putVector(escaped_);
+  w.putVector(in_since_s_);
+  w.put<char>(first_sample_);
+  w.put<char>(stopped_);
+}
+
+void DepositTracker::restore(StateReader& r) {
+  r.expectTag("deposit tracker");
+  outside_since_s_ = r.getVector<double>();
+  escaped_ = r.getVector<char>(outside_since_s_.size(), "the escaped flags");
+  in_since_s_ = r.getVector<double>(outside_since_s_.size(), "the times in the deposit");
+  first_sample_ = r.get<char>() != 0;
+  stopped_ = r.get<char>() != 0;
+}
+
 }  // namespace gc

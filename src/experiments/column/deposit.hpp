@@ -78,6 +78,9 @@ class DepositTracker {
  public:
   explicit DepositTracker(const DepositRule& rule) : rule_(rule) {}
   Deposit update(const World& world);
+  /// Checkpoints (collapse_checkpoint.hpp): what the tracker remembers of the earlier samples.
+  void save(StateWriter& w) const;
+  void restore(StateReader& r);
 
  private:
   DepositRule rule_;

@@ -20,4 +20,35 @@ bool DepositRestTest::update(DepositState now) {
          largestDifference_m(last.profile, first.profile) <= rule_.profile_tolerance_m;
 }
 
+void DepositRestTest::save(StateWriter& w) const {
+  w.tag("rest test");
+  w.put<std::uint64_t>(window_.size());
+  for (const DepositState& d : window_) {
+    w.put(d.t_s);
+    w.put(d.top_m);
+    w.put(d.front_m);
+    w.put(d.moving_fraction);
+    w.put(d.profile.bin_m);
+    w.put(d.profile.first_bin);
+    w.putVector(d.profile.top_m);
+  }
+}
+
+void DepositRestTest::restore(StateReader& r) {
+  r.expectTag("rest test");
+  window_.clear();
+  const std::uint64_t n = r.get<std::uint64_t>();
+  for (std::uint64_t i = 0; i < n; ++i) {
+    DepositState d;
+    d.t_s = r.get<double>();
+    d.top_m = r.get<double>();
+    d.front_m = r.get<double>();
+    d.moving_fraction = r.get<double>();
+    d.profile.bin_m = r.get<double>();
+    d.profile.first_bin = r.get<int>();
+    d.profile.top_m = r.getVector<double>();
+    window_.push_back(std::move(d));
+  }
+}
+
 }  // namespace gc

@@ -12,6 +12,7 @@
 
 #include <deque>
 
+#include "engine/state_stream.hpp"
 #include "experiments/column/surface_profile.hpp"
 
 namespace gc {
@@ -37,6 +38,9 @@ class DepositRestTest {
   bool update(DepositState now);
   /// The start of the window that ended the run: when the deposit took its final shape.
   double since_s() const { return window_.empty() ? -1 : window_.front().t_s; }
+  /// Checkpoints (collapse_checkpoint.hpp): the samples of the window.
+  void save(StateWriter& w) const;
+  void restore(StateReader& r);
 
  private:
   RestRule rule_;

@@ -1,5 +1,7 @@
 #include "experiments/study/study.hpp"
 #include "experiments/study/study_tasks.hpp"
+#include "experiments/column/stop_request.hpp"
+#include "experiments/command_errors.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -15,11 +17,12 @@ namespace gc {
 namespace {
 
 // Runs task(i) for i in [0, n) on `threads` threads; each task's exception is caught and reported.
+// Once the study is asked to stop (stop_request.hpp) no task starts; the running ones checkpoint.
 void parallelFor(int n, int threads, const std::function<void(int)>& task,
                  const std::function<void(int, const std::string&)>& failed) {
   std::atomic<int> next{0};
   auto worker = [&]() {
-    for (int i = next++; i < n; i = next++) {
+    for (int i = next++; i < n && !stopRequested(); i = next++) {
       try {
         task(i);
       } catch (const std::exception& e) {
@@ -40,6 +43,11 @@ int printStudyReport(const StudyReport& rep) {
               rep.prepared, rep.columns_reused, rep.ran, rep.skipped, rep.failed);
   for (const auto& f : rep.failures) std::fprintf(stderr, "failed: %s\n", f.c_str());
   if (!rep.summary_csv.empty()) std::printf("summary: %s\n", rep.summary_csv.c_str());
+  if (rep.stopped) {
+    std::fprintf(stderr, "stopped by a signal: the runs in progress wrote checkpoints; the same command goes on "
+                         "from them\n");
+    return kExitStopped;
+  }
   return rep.failed > 0 ? 1 : 0;
 }
 
@@ -118,6 +126,7 @@ StudyReport runStudy(const std::vector<StudyColumn>& columns, const std::vector<
   report.failures = column_failures;
   report.failures.insert(report.failures.end(), collected.failures.begin(), collected.failures.end());
   report.failed = static_cast<int>(report.failures.size());
+  report.stopped = stopRequested() != 0;
   return report;
 }
 

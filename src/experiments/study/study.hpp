@@ -37,10 +37,12 @@ struct StudyReport {
   int collected = 0;  // rows in summary.csv
   std::vector<std::string> failures;
   std::string summary_csv;
+  bool stopped = false;  // asked to stop (SIGTERM, SIGINT): the runs in progress checkpointed
 };
 
 /// Prints what a study did (columns prepared and reused, runs done, skipped and failed, each
-/// failure) and returns the exit code of a study executable: 0, or 1 if a run failed.
+/// failure) and returns the exit code of a study executable: 0, 1 if a run failed, 4
+/// (kExitStopped) if it was asked to stop.
 int printStudyReport(const StudyReport& report);
 
 /// Prepares the columns, then runs every run not yet done, `threads` at a time, and writes

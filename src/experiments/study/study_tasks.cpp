@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -120,10 +121,14 @@ TaskResult collapseRun(const StudyPlan& plan, const std::string& out_dir, const 
     case RunState::Missing:
       break;
   }
-  // A run that failed or was stopped before its summary starts again from nothing: what the
-  // stopped attempt wrote (its folder's ledger lists it) goes, so that no snapshot of it stands
+  // A run stopped with a checkpoint of this run's inputs goes on from it (collapse_checkpoint.hpp).
+  // Any other run that failed or was stopped before its summary starts again from nothing: what
+  // the stopped attempt wrote (its folder's ledger lists it) goes, so that no snapshot of it stands
   // beside the new run's; nothing else in the folder is touched.
-  OutputFolder folder(dir, "collapse", FolderUse::Fresh);
+  const bool resume = !fs::exists(dir + "/" + kFailedFile) && hasCheckpoint(dir) &&
+                      originMismatch(dir + "/" + kOriginFile, r.scene, FingerprintScope::Collapse).empty();
+  std::optional<OutputFolder> folder;
+  folder.emplace(dir, "collapse", resume ? FolderUse::Resume : FolderUse::Fresh);
   try {
     const int column = columnOf(plan, r);
     if (column >= 0) preparePacking(plan.columns[column], threads);
@@ -131,12 +136,32 @@ TaskResult collapseRun(const StudyPlan& plan, const std::string& out_dir, const 
     scene.run.progress = false;
     scene.engine.world.threads = threads;
     const Packing packing = loadPacking(r.packing_path, scene.column, scene.engine.allow_initial_overlap);
-    writeFileAtomically(dir + "/" + kOriginFile, originText(r.scene, FingerprintScope::Collapse));
-    const CollapseSummary s = runCollapse(scene, packing, dir, r.name);
+    CheckpointPolicy checkpoint;
+    CollapseSummary s;
+    if (resume) {
+      checkpoint.resume = true;
+      try {
+        s = runCollapse(scene, packing, dir, r.name, {}, checkpoint);
+      } catch (const StateError& e) {
+        // A checkpoint this build cannot read (another version's, or cut short): the run starts
+        // again from its packing, as without one.
+        std::fprintf(stderr, "run %s: %s; starting it again from its packing\n", r.name.c_str(), e.what());
+        folder.reset();
+        folder.emplace(dir, "collapse", FolderUse::Fresh);
+        checkpoint.resume = false;
+        s = runCollapse(scene, packing, dir, r.name, {}, checkpoint);
+      }
+    } else {
+      writeFileAtomically(dir + "/" + kOriginFile, originText(r.scene, FingerprintScope::Collapse));
+      s = runCollapse(scene, packing, dir, r.name, {}, checkpoint);
+    }
     char line[256];
-    std::snprintf(line, sizeof line, "%s: h_inf/h0 = %.4f, x* = %.3f, %s, %.1f s", r.name.c_str(), s.h_inf_over_h0,
-                  s.x_star, s.at_rest ? "at rest" : "max_tau", s.wall_s);
+    std::snprintf(line, sizeof line, "%s: h_inf/h0 = %.4f, x* = %.3f, %s, %.1f s%s", r.name.c_str(), s.h_inf_over_h0,
+                  s.x_star, s.at_rest ? "at rest" : "max_tau", s.wall_s,
+                  checkpoint.resume ? " (resumed from its checkpoint)" : "");
     return {TaskOutcome::Ran, line};
+  } catch (const RunStopped&) {
+    throw;  // not a failure: its checkpoint is the next attempt's start
   } catch (const std::exception& e) {
     std::string what = e.what();
     for (char& ch : what)
@@ -237,6 +262,8 @@ TaskResult runStudyTask(const StudyPlan& plan, const std::string& out_dir, int i
     const StudyFolder study(out_dir);
     if (id < columns) return preparePacking(plan.columns[id], threads);
     return collapseRun(plan, out_dir, plan.runs[id - columns], threads);
+  } catch (const RunStopped&) {
+    throw;
   } catch (const std::exception& e) {
     const std::string name = id < columns ? "column " + plan.columns[id].name : "run " + plan.runs[id - columns].name;
     throw std::runtime_error("task " + std::to_string(id) + " (" + name + "): " + e.what());

@@ -36,4 +36,30 @@ GrainOutlines grainOutlines(const World& world) {
   return out;
 }
 
+void saveOutlines(StateWriter& w, const GrainOutlines& o) {
+  w.putVector(o.circles);
+  w.put<std::uint64_t>(o.polygons.size());
+  for (const PolygonSample& p : o.polygons) {
+    w.putVector(p.x_m);
+    w.putVector(p.y_m);
+    w.put(p.speed_m_s);
+    w.put(p.grain);
+  }
+}
+
+GrainOutlines restoreOutlines(StateReader& r) {
+  GrainOutlines o;
+  o.circles = r.getVector<CircleSample>();
+  const std::uint64_t polygons = r.get<std::uint64_t>();
+  for (std::uint64_t k = 0; k < polygons; ++k) {
+    PolygonSample p;
+    p.x_m = r.getVector<double>();
+    p.y_m = r.getVector<double>(p.x_m.size(), "a polygon's vertices");
+    p.speed_m_s = r.get<double>();
+    p.grain = r.get<int>();
+    o.polygons.push_back(std::move(p));
+  }
+  return o;
+}
+
 }  // namespace gc

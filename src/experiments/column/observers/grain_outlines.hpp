@@ -10,4 +10,8 @@ namespace gc {
 
 GrainOutlines grainOutlines(const World& world);
 
+/// Checkpoints (collapse_checkpoint.hpp): outlines kept for pictures drawn at the end of a run.
+void saveOutlines(StateWriter& w, const GrainOutlines& o);
+GrainOutlines restoreOutlines(StateReader& r);
+
 }  // namespace gc

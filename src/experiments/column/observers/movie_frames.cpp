@@ -52,4 +52,30 @@ void MovieFrames::finish(const CollapseContext& c, const CollapseSummary&) {
     std::fprintf(stderr, "movie: %s/collapse.gif\n", c.dir.c_str());
 }
 
+// The frames collected so far go into the checkpoint (the GIF is drawn from them at the end).
+void MovieFrames::save(StateWriter& w) {
+  w.tag("movie");
+  w.put(next_tau_);
+  w.put(box_);
+  w.put<std::uint64_t>(frames_.size());
+  for (const Frame& f : frames_) {
+    w.put(f.tau);
+    saveOutlines(w, f.grains);
+  }
+}
+
+void MovieFrames::resume(const CollapseContext&, StateReader& r) {
+  r.expectTag("movie");
+  next_tau_ = r.get<double>();
+  box_ = r.get<FrameBox>();
+  const std::uint64_t n = r.get<std::uint64_t>();
+  frames_.clear();
+  for (std::uint64_t i = 0; i < n; ++i) {
+    Frame f;
+    f.tau = r.get<double>();
+    f.grains = restoreOutlines(r);
+    frames_.push_back(std::move(f));
+  }
+}
+
 }  // namespace gc

@@ -18,6 +18,8 @@ class MovieFrames : public CollapseObserver {
   explicit MovieFrames(double interval_tau) : interval_tau_(interval_tau) {}
   void sample(const CollapseContext& c, const CollapseSample& s) override;
   void finish(const CollapseContext& c, const CollapseSummary& s) override;
+  void save(StateWriter& w) override;
+  void resume(const CollapseContext& c, StateReader& r) override;
 
  private:
   struct Frame {

@@ -83,4 +83,28 @@ void ParaViewFrames::finish(const CollapseContext& c, const CollapseSummary&) {
   writePvd(c.dir + "/" + schema::kParaViewFolder + "/" + schema::kParaViewCollection, entries_);
 }
 
+void ParaViewFrames::save(StateWriter& w) {
+  w.tag("paraview");
+  w.put<std::uint64_t>(entries_.size());
+  for (const PvdEntry& e : entries_) {
+    w.put(e.time_s);
+    w.put(e.part);
+    w.putString(e.file);
+  }
+}
+
+void ParaViewFrames::resume(const CollapseContext& c, StateReader& r) {
+  start(c);
+  r.expectTag("paraview");
+  const std::uint64_t n = r.get<std::uint64_t>();
+  entries_.clear();
+  for (std::uint64_t i = 0; i < n; ++i) {
+    PvdEntry e;
+    e.time_s = r.get<double>();
+    e.part = r.get<int>();
+    e.file = r.getString();
+    entries_.push_back(e);
+  }
+}
+
 }  // namespace gc

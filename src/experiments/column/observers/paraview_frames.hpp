@@ -18,6 +18,8 @@ class ParaViewFrames : public CollapseObserver {
   void start(const CollapseContext& c) override;
   void frame(const CollapseContext& c, const std::string& name) override;
   void finish(const CollapseContext& c, const CollapseSummary& s) override;
+  void save(StateWriter& w) override;
+  void resume(const CollapseContext& c, StateReader& r) override;
 
  private:
   std::vector<PvdEntry> entries_;

@@ -1,5 +1,6 @@
 #include "experiments/column/observers/snapshot_files.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include "output/csv_writer.hpp"
 #include "output/new_file.hpp"
 #include "output/figures.hpp"
+#include "output/number_format.hpp"
 #include "output/output_schema.hpp"
 
 namespace gc {
@@ -29,16 +31,66 @@ void SnapshotFiles::frame(const CollapseContext& c, const std::string& name) {
     w.endRow();
   }
   w.commit();
-  if (!pictures_) return;
-  char title[160];
-  std::snprintf(title, sizeof title, "%s  tau = %.2f  (t = %.4f s)", c.label.c_str(), c.tau(), t);
-  GrainPicture p;
-  p.grains = grainOutlines(c.world);
-  p.frame = depositFrame(last_);
-  p.margin_m = frameMargin_m(c);
-  p.title = title;
-  p.max_speed_m_s = speedScale_m_s(c);
-  plotGrains(base + ".png", p);
+  if (pictures_)
+    pending_.push_back({name, c.tau(), t, last_.moving_fraction, depositFrame(last_), grainOutlines(c.world)});
+}
+
+void SnapshotFiles::finish(const CollapseContext& c, const CollapseSummary& s) {
+  if (pending_.empty()) return;
+  FrameBox box = pending_.front().deposit;
+  for (const Pending& p : pending_)
+    box = {std::min(box.x_lo_m, p.deposit.x_lo_m), std::max(box.x_hi_m, p.deposit.x_hi_m), 0.0,
+           std::max(box.y_hi_m, p.deposit.y_hi_m)};
+  char column[200];
+  std::snprintf(column, sizeof column, "%s: a = %.2f, N = %d %s, mu = %.2f, g = %.3g g0", c.label.c_str(), s.a, s.grains,
+                c.scene.column.grain.name().c_str(), s.mu, s.g_over_g0);
+  for (const Pending& p : pending_) {
+    char state[96];
+    if (p.name == "final")
+      std::snprintf(state, sizeof state, "%s", s.at_rest ? "at rest" : "not at rest (max_tau)");
+    else
+      std::snprintf(state, sizeof state, "%.0f%% of the deposit moving", 100 * p.moving_fraction);
+    GrainPicture pic;
+    pic.grains = p.grains;
+    pic.frame = box;
+    pic.margin_m = frameMargin_m(c);
+    pic.title = std::string(column) + "  |  tau = " + shortestNumber(std::round(100 * p.tau) / 100) + " (t = " +
+                shortestNumber(std::round(1e4 * p.t_s) / 1e4) + " s), " + state;
+    pic.max_speed_m_s = speedScale_m_s(c);
+    plotGrains(c.dir + "/" + schema::kSnapshotsFolder + "/grains_" + p.name + ".png", pic);
+  }
+}
+
+void SnapshotFiles::save(StateWriter& w) {
+  w.tag("snapshots");
+  w.put(last_);
+  w.put<std::uint64_t>(pending_.size());
+  for (const Pending& p : pending_) {
+    w.putString(p.name);
+    w.put(p.tau);
+    w.put(p.t_s);
+    w.put(p.moving_fraction);
+    w.put(p.deposit);
+    saveOutlines(w, p.grains);
+  }
+}
+
+void SnapshotFiles::resume(const CollapseContext& c, StateReader& r) {
+  start(c);
+  r.expectTag("snapshots");
+  last_ = r.get<CollapseSample>();
+  const std::uint64_t n = r.get<std::uint64_t>();
+  pending_.clear();
+  for (std::uint64_t i = 0; i < n; ++i) {
+    Pending p;
+    p.name = r.getString();
+    p.tau = r.get<double>();
+    p.t_s = r.get<double>();
+    p.moving_fraction = r.get<double>();
+    p.deposit = r.get<FrameBox>();
+    p.grains = restoreOutlines(r);
+    pending_.push_back(std::move(p));
+  }
 }
 
 }  // namespace gc

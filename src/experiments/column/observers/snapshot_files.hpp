@@ -1,9 +1,17 @@
-// snapshots/grains_<frame>.csv (columns: schema::snapshotColumns()) and, with [output] pictures,
-// snapshots/grains_<frame>.png: the grains coloured by speed (the thesis's Fig. 4.3), framed on the
-// deposit of the latest sample (deposit_frame.hpp), the grains beyond it counted at the edge.
+// snapshots/grains_<frame>.csv (columns: schema::snapshotColumns()), written at each snapshot time,
+// and, with [output] pictures, snapshots/grains_<frame>.png: the grains coloured by speed (the
+// thesis's Fig. 4.3). The pictures are drawn when the run ends, all on one frame (the union of the
+// column and of every snapshot's deposit, deposit_frame.hpp) at one scale and one colour scale, so
+// that a run's snapshots tile; the title gives the column (a, N, shape, mu, g) and its state (the
+// fraction of the deposit still moving, or at rest); grains beyond the frame are counted at the edge.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "experiments/column/collapse_observer.hpp"
+#include "output/figures.hpp"
+#include "output/grain_frame.hpp"
 
 namespace gc {
 
@@ -13,10 +21,21 @@ class SnapshotFiles : public CollapseObserver {
   void start(const CollapseContext& c) override;
   void sample(const CollapseContext&, const CollapseSample& s) override { last_ = s; }
   void frame(const CollapseContext& c, const std::string& name) override;
+  void finish(const CollapseContext& c, const CollapseSummary& s) override;
+  void save(StateWriter& w) override;
+  void resume(const CollapseContext& c, StateReader& r) override;
 
  private:
+  struct Pending {  // a picture to draw at the end
+    std::string name;
+    double tau = 0, t_s = 0;
+    double moving_fraction = 0;  // of the deposit, at that time
+    FrameBox deposit;
+    GrainOutlines grains;
+  };
   bool pictures_;
   CollapseSample last_;
+  std::vector<Pending> pending_;
 };
 
 }  // namespace gc

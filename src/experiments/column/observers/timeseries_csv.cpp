@@ -29,4 +29,17 @@ void TimeSeriesCsv::sample(const CollapseContext& c, const CollapseSample& s) {
 
 void TimeSeriesCsv::finish(const CollapseContext&, const CollapseSummary&) { csv_->commit(); }
 
+// The rows written so far stay in timeseries.csv.part; a resumed run cuts what came after the
+// checkpoint (rows of steps it will compute again) and appends from there.
+void TimeSeriesCsv::save(StateWriter& w) {
+  w.tag("timeseries.csv");
+  w.put<long long>(csv_->bytesWritten());
+}
+
+void TimeSeriesCsv::resume(const CollapseContext& c, StateReader& r) {
+  r.expectTag("timeseries.csv");
+  const long long bytes = r.get<long long>();
+  csv_ = std::make_unique<CsvWriter>(c.dir + "/" + schema::kTimeSeriesFile, schema::timeSeriesColumns(), bytes);
+}
+
 }  // namespace gc

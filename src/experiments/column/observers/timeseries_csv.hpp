@@ -17,6 +17,8 @@ class TimeSeriesCsv : public CollapseObserver {
   void start(const CollapseContext& c) override;
   void sample(const CollapseContext& c, const CollapseSample& s) override;
   void finish(const CollapseContext& c, const CollapseSummary& s) override;
+  void save(StateWriter& w) override;
+  void resume(const CollapseContext& c, StateReader& r) override;
 
  private:
   std::unique_ptr<CsvWriter> csv_;

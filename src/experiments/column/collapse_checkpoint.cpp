@@ -1,0 +1,161 @@
+#include "experiments/column/collapse_checkpoint.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+
+#include "experiments/column/scene_fingerprint.hpp"
+#include "output/new_file.hpp"
+#include "output/output_folder.hpp"
+#include "output/version.hpp"
+#include "scene/table_reader.hpp"
+
+namespace gc {
+
+namespace {
+
+constexpr const char* kFormat = "granular_collapse checkpoint 1";
+// A checkpoint holds a world's arrays and, with a movie, its frames: far below this. A larger file
+// is not one of ours.
+constexpr long long kMaxCheckpointBytes = 64LL << 30;
+
+std::string build() { return toolVersion() + " (" + gitRevision() + ")"; }
+
+// FNV-1a 64 of the released grains' poses and masses: the same packing gives the same hash.
+std::uint64_t packingHash(const World& w) {
+  std::uint64_t h = 1469598103934665603ULL;
+  const GrainStore& g = w.grains();
+  for (const std::vector<double>* v : {&g.x_m, &g.y_m, &g.angle_rad, &g.mass_kg})
+    for (double x : *v) {
+      unsigned char bytes[sizeof x];
+      std::memcpy(bytes, &x, sizeof x);
+      for (unsigned char b : bytes) {
+        h ^= b;
+        h *= 1099511628211ULL;
+      }
+    }
+  return h;
+}
+
+std::string path(const std::string& dir) { return dir + "/" + kCheckpointFile; }
+
+StateReader readHeaderOnly(const std::string& dir, std::string* note) {
+  StateReader r = readCheckpoint(dir);
+  r.expectTag(kFormat);
+  const std::string made_by = r.getString();
+  if (made_by != build())
+    throw StateError(path(dir) + ": written by granular_collapse " + made_by + "; this is " + build() +
+                     ", whose steps may differ: resume it with the build that wrote it, or run it again");
+  r.getString();  // the inputs, checked by checkCheckpointHeader
+  r.get<std::uint64_t>();
+  *note = r.getString();
+  return r;
+}
+
+}  // namespace
+
+bool hasCheckpoint(const std::string& dir) {
+  struct stat st;
+  return ::lstat(path(dir).c_str(), &st) == 0;
+}
+
+void writeCheckpointHeader(StateWriter& w, const ColumnScene& scene, const World& released, const std::string& note) {
+  w.tag(kFormat);
+  w.putString(build());
+  w.putString(sceneDescription(scene, FingerprintScope::Collapse));
+  w.put<std::uint64_t>(packingHash(released));
+  w.putString(note);
+}
+
+void checkCheckpointHeader(StateReader& r, const ColumnScene& scene, const World& released) {
+  r.expectTag(kFormat);
+  const std::string made_by = r.getString();
+  if (made_by != build())
+    throw StateError("the checkpoint was written by granular_collapse " + made_by + "; this is " + build() +
+                     ", whose steps may differ: resume it with the build that wrote it, or run it again");
+  const std::string inputs = r.getString();
+  const std::string now = sceneDescription(scene, FingerprintScope::Collapse);
+  if (inputs != now) {
+    // The first input that differs, for the message.
+    std::size_t at = 0;
+    while (at < inputs.size() && at < now.size() && inputs[at] == now[at]) ++at;
+    const std::size_t line = inputs.rfind('\n', at == 0 ? 0 : at - 1);
+    const std::size_t from = line == std::string::npos ? 0 : line + 1;
+    throw SceneError("the checkpoint was made from other inputs (first difference: '" +
+                     inputs.substr(from, inputs.find('\n', from) - from) + "' then, '" +
+                     now.substr(from, now.find('\n', from) - from) + "' now): run it again from the start");
+  }
+  if (r.get<std::uint64_t>() != packingHash(released))
+    throw SceneError("the checkpoint was made from another packing: run it again from the start");
+  r.getString();  // the command's note
+}
+
+void writeCheckpoint(const std::string& dir, const StateWriter& w) {
+  const std::string part = path(dir) + ".part";
+  const int fd = createNewFileDescriptor(part);  // a stopped write's leftover of ours may go
+  const std::string& bytes = w.bytes();
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int error = errno;
+      ::close(fd);
+      throw std::runtime_error("writing " + part + " failed: " + std::strerror(error ? error : EIO));
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  // On disk before it replaces the previous checkpoint: a crash now leaves one of the two whole.
+  if (::fsync(fd) != 0 || ::close(fd) != 0)
+    throw std::runtime_error("writing " + part + " failed: " + std::strerror(errno));
+  renameIntoPlace(part, path(dir));
+}
+
+StateReader readCheckpoint(const std::string& dir) {
+  const std::string p = path(dir);
+  const int fd = ::open(p.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) throw SceneError("cannot read the checkpoint " + p + ": " + std::strerror(errno));
+  struct stat st;
+  std::string why;
+  if (::fstat(fd, &st) != 0) why = std::strerror(errno);
+  else if (!S_ISREG(st.st_mode)) why = "not a regular file";
+  else if (st.st_size > kMaxCheckpointBytes) why = "larger than any checkpoint (" + std::to_string(st.st_size) + " bytes)";
+  std::string bytes;
+  if (why.empty()) {
+    bytes.resize(static_cast<std::size_t>(st.st_size));
+    std::size_t done = 0;
+    while (done < bytes.size()) {
+      const ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        why = n < 0 ? std::strerror(errno) : "shorter than its size";
+        break;
+      }
+      done += static_cast<std::size_t>(n);
+    }
+  }
+  ::close(fd);
+  if (!why.empty()) throw SceneError("cannot read the checkpoint " + p + ": " + why);
+  return StateReader(std::move(bytes), p);
+}
+
+std::string checkpointNote(const std::string& dir) {
+  std::string note;
+  readHeaderOnly(dir, &note);
+  return note;
+}
+
+void removeCheckpoint(const std::string& dir) {
+  const std::string p = path(dir);
+  struct stat st;
+  if (::lstat(p.c_str(), &st) != 0) return;
+  if (!S_ISREG(st.st_mode) || !ledgerLists(p)) return;  // not provably ours: left alone
+  ::unlink(p.c_str());
+}
+
+}  // namespace gc

@@ -1,0 +1,244 @@
+// Checkpoints: a collapse stopped at a step and resumed from its checkpoint ends with the files
+// of the uninterrupted run, byte for byte (summary.csv's two timing fields aside), for every shape
+// family, with freezing, on two threads, and through the command line with a real SIGTERM. A
+// checkpoint made from other inputs, cut short or planted as a link is refused.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <thread>
+
+#include "experiments/column/collapse_checkpoint.hpp"
+#include "experiments/column/collapse_run.hpp"
+#include "experiments/column/preparation.hpp"
+#include "output/output_folder.hpp"
+#include "output/output_schema.hpp"
+#include "scene/table_reader.hpp"
+#include "support/run_program.hpp"
+#include "support/summary_rows.hpp"
+#include "support/temp_files.hpp"
+#include "support/test_column.hpp"
+
+namespace gc {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Every file of a run folder but the marker, the manifest and the summary (compared apart), by
+// its path inside the folder.
+std::vector<std::string> resultFiles(const std::string& dir) {
+  std::vector<std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    const std::string rel = fs::relative(e.path(), dir).string();
+    if (rel == kMarkerFile || rel == "manifest.txt" || rel == schema::kSummaryFile || rel == "program.log") continue;
+    files.push_back(rel);
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+void expectSameResults(const std::string& a, const std::string& b) {
+  const std::vector<std::string> files = resultFiles(a);
+  EXPECT_EQ(files, resultFiles(b));
+  for (const std::string& f : files)
+    EXPECT_TRUE(test::readFile(a + "/" + f) == test::readFile(b + "/" + f)) << f << " differs";
+  EXPECT_EQ(test::withoutTimings(test::readFile(a + "/" + schema::kSummaryFile)),
+            test::withoutTimings(test::readFile(b + "/" + schema::kSummaryFile)));
+  EXPECT_FALSE(fs::exists(b + "/" + kCheckpointFile)) << "a completed run keeps no checkpoint";
+}
+
+struct Case {
+  const char* name;
+  GrainKind kind;
+  bool freeze = false;
+  int threads = 1;
+  bool paraview = true;
+};
+
+ColumnScene caseScene(const Case& c) {
+  ColumnScene s = test::smallColumnScene(50, 1.5);
+  s.column.grain = c.kind;
+  s.engine.world.freeze.enabled = c.freeze;
+  if (c.freeze) s.engine.world.freeze.after_steps = 200;  // grains freeze within the short run
+  s.engine.world.threads = c.threads;
+  s.run.paraview = c.paraview;
+  s.run.snapshot_tau = {0.0, 0.6, 1.5};
+  s.run.max_tau = 6;
+  s.run.checkpoint_interval_s = 0;
+  return s;
+}
+
+// Runs the collapse into `dir` (a fresh run folder) and stops it before `step`: the step it
+// stopped at, or -1 when it ran to the end.
+long long stopRunAt(const ColumnScene& scene, const Packing& packing, const std::string& dir, long long step) {
+  OutputFolder folder(dir, "collapse", FolderUse::Fresh);
+  CheckpointPolicy stop;
+  stop.stop_before_step = step;
+  try {
+    runCollapse(scene, packing, dir, "collapse", {}, stop);
+  } catch (const RunStopped& e) {
+    return e.step();
+  }
+  return -1;
+}
+
+// Goes on with the stopped run in `dir` from its checkpoint.
+CollapseSummary resumeRun(const ColumnScene& scene, const Packing& packing, const std::string& dir) {
+  OutputFolder folder(dir, "collapse", FolderUse::Resume);
+  CheckpointPolicy resume;
+  resume.resume = true;
+  return runCollapse(scene, packing, dir, "collapse", {}, resume);
+}
+
+class StopAndResume : public ::testing::TestWithParam<Case> {};
+
+// Stops the run at a step drawn from a seeded generator (printed on failure), resumes it, and
+// compares every file with the uninterrupted run's.
+TEST_P(StopAndResume, EndsWithTheUninterruptedRunsFiles) {
+  const Case c = GetParam();
+  const ColumnScene scene = caseScene(c);
+  const Packing packing = prepareColumn(scene);
+  const std::string root = test::tempDir();
+  const std::string whole = root + "/whole", stopped = root + "/stopped";
+  CollapseSummary reference;
+  {
+    OutputFolder folder(whole, "collapse", FolderUse::Fresh);
+    reference = runCollapse(scene, packing, whole);
+  }
+  std::mt19937_64 rng(std::hash<std::string>{}(c.name));
+  const long long stop_step = std::uniform_int_distribution<long long>(1, reference.steps - 1)(rng);
+  SCOPED_TRACE("stopped before step " + std::to_string(stop_step) + " of " + std::to_string(reference.steps));
+  ASSERT_EQ(stopRunAt(scene, packing, stopped, stop_step), stop_step);
+  ASSERT_TRUE(hasCheckpoint(stopped));
+  EXPECT_FALSE(fs::exists(stopped + "/" + schema::kSummaryFile));
+  EXPECT_TRUE(fs::exists(stopped + "/" + schema::kTimeSeriesFile + std::string(".part")));
+  EXPECT_EQ(resumeRun(scene, packing, stopped).steps, reference.steps);
+  expectSameResults(whole, stopped);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, StopAndResume,
+                         ::testing::Values(Case{"circles", GrainKind::circle()},
+                                           Case{"glued_N3", GrainKind::glued(3)},
+                                           Case{"capsules", GrainKind::capsule(3)},
+                                           Case{"squares", GrainKind::polygon(4)},
+                                           Case{"circles_frozen", GrainKind::circle(), true},
+                                           Case{"capsules_two_threads", GrainKind::capsule(3), false, 2}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+// The checkpoint of one run stopped early, for the refusals below.
+std::string stoppedRun(const ColumnScene& scene, const Packing& packing) {
+  const std::string dir = test::tempDir() + "/run";
+  EXPECT_EQ(stopRunAt(scene, packing, dir, 500), 500);
+  return dir;
+}
+
+TEST(Checkpoint, MadeFromOtherInputsIsRefused) {
+  const ColumnScene scene = caseScene({"circles", GrainKind::circle()});
+  const Packing packing = prepareColumn(scene);
+  const std::string dir = stoppedRun(scene, packing);
+  ColumnScene other = scene;
+  other.engine.world.grain.restitution = 0.6;  // one input changed
+  try {
+    resumeRun(other, packing, dir);
+    FAIL() << "resumed with another restitution";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("other inputs"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("restitution"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Checkpoint, CutShortOrPlantedAsALinkIsRefused) {
+  const ColumnScene scene = caseScene({"circles", GrainKind::circle()});
+  const Packing packing = prepareColumn(scene);
+  const std::string dir = stoppedRun(scene, packing);
+  const std::string path = dir + "/" + kCheckpointFile;
+  {
+    // Cut in the middle: a message that says where it ends, no crash, no result.
+    fs::resize_file(path, fs::file_size(path) / 2);
+    try {
+      resumeRun(scene, packing, dir);
+      FAIL() << "resumed from half a checkpoint";
+    } catch (const StateError& e) {
+      EXPECT_NE(std::string(e.what()).find("not a checkpoint this build can resume"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(dir + "/" + schema::kSummaryFile));
+  }
+  {
+    // A link planted in its place is not followed.
+    fs::remove(path);
+    const std::string victim = test::writeFile(fs::path(dir).parent_path().string() + "/victim", "not a checkpoint");
+    fs::create_symlink(victim, path);
+    EXPECT_THROW(resumeRun(scene, packing, dir), SceneError);
+    EXPECT_EQ(test::readFile(victim), "not a checkpoint");
+  }
+}
+
+// The command line as a scheduler meets it: SIGTERM in the middle of a run, exit 4 with a
+// checkpoint and the command to go on, then `collapse --resume DIR` to the uninterrupted files.
+TEST(Checkpoint, SigtermThenResumeOnTheCommandLine) {
+  const std::string dir = test::tempDir();
+  const std::string scene = test::writeFile(dir + "/column.toml", R"(
+[simulation]
+seed = 2
+[column]
+grains = 120
+aspect_ratio = 2.0
+[run]
+max_tau = 10
+stop_at_rest = false
+snapshot_tau = [0.0, 0.6]
+[output]
+pictures = false
+progress = false
+paraview = true
+)");
+  const auto whole = test::runIn(dir, "scenarios/collapse", {scene, "--out", dir + "/whole"}, 300);
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+
+  // The same run, sent SIGTERM after a random part of its length once the collapse has begun.
+  const std::string stopped = dir + "/stopped";
+  const std::string log = dir + "/stopped.log";
+  std::vector<std::string> words = {std::string(GC_BINARY_DIR) + "/scenarios/collapse", scene, "--out", stopped};
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::freopen(log.c_str(), "w", stdout);
+    dup2(fileno(stdout), 2);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  while (test::readFile(log).find("column:") == std::string::npos &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  std::mt19937 rng(7);
+  std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(50, 400)(rng)));
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const std::string out = test::readFile(log);
+  ASSERT_TRUE(WIFEXITED(status)) << out;
+  ASSERT_EQ(WEXITSTATUS(status), 4) << out;
+  EXPECT_NE(out.find("stopped by SIGTERM at step"), std::string::npos) << out;
+  EXPECT_NE(out.find("resume with: collapse --resume " + stopped), std::string::npos) << out;
+  EXPECT_NE(test::readFile(stopped + "/manifest.txt").find("status = stopped at step"), std::string::npos);
+
+  const auto resumed = test::runIn(dir, "scenarios/collapse", {"--resume", stopped}, 300);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  expectSameResults(dir + "/whole", stopped);
+  // Nothing left to resume: a second --resume says so.
+  const auto again = test::runIn(dir, "scenarios/collapse", {"--resume", stopped}, 60);
+  EXPECT_EQ(again.exit_code, 2) << again.output;
+  EXPECT_NE(again.output.find("cannot read the checkpoint"), std::string::npos) << again.output;
+}
+
+}  // namespace
+}  // namespace gc
