@@ -148,20 +148,26 @@ double niceStep(double span, double count) {
 
 }  // namespace
 
+// Grain pictures are drawn in mm (a column is centimetres across: "12.5" reads better than
+// "0.0125"); the data stay in metres and are scaled in the plot clauses.
+constexpr double kMm = 1e3;
+
 std::string grainPlotSetup(const FrameLayout& l, double max_speed) {
   std::ostringstream s;
   // Tick labels at least about 70 px apart, so that they never run into each other on a narrow plot.
-  s << "set xtics " << niceStep(l.box.width_m(), l.plot_width_px / 70.0) << "\nset ytics "
-    << niceStep(l.box.height_m(), l.plot_height_px / 60.0) << "\n";
+  s << "set xtics " << niceStep(kMm * l.box.width_m(), l.plot_width_px / 70.0) << "\nset ytics "
+    << niceStep(kMm * l.box.height_m(), l.plot_height_px / 60.0) << "\n";
   const double W = l.canvas_width_px, H = l.canvas_height_px;
   // The plot area in screen fractions: exactly plot_width_px x plot_height_px, so that both axes
   // have the same scale.
   s << "set lmargin at screen " << FrameLayout::kLeft_px / W << "\nset rmargin at screen "
     << (FrameLayout::kLeft_px + l.plot_width_px) / W << "\nset bmargin at screen " << FrameLayout::kBottom_px / H
     << "\nset tmargin at screen " << (FrameLayout::kBottom_px + l.plot_height_px) / H << "\n"
-    << "set xrange [" << l.box.x_lo_m << ":" << l.box.x_hi_m << "]\nset yrange [" << l.box.y_lo_m << ":"
-    << l.box.y_hi_m << "]\nset xlabel 'x (m)'\nset ylabel 'y (m)'\nset xtics out nomirror\nset ytics out nomirror\n"
-    << "set palette defined (0 '#2040ff', 0.35 '#20c0ff', 0.6 '#40e040', 0.8 '#ffd020', 1 '#ff2010')\n"
+    << "set xrange [" << kMm * l.box.x_lo_m << ":" << kMm * l.box.x_hi_m << "]\nset yrange [" << kMm * l.box.y_lo_m
+    << ":" << kMm * l.box.y_hi_m
+    << "]\nset xlabel 'x (mm)'\nset ylabel 'y (mm)'\nset xtics out nomirror\nset ytics out nomirror\n"
+    // viridis (perceptually uniform, readable in grey and by colour-blind readers), at its quartiles
+    << "set palette defined (0 '#440154', 0.25 '#3b528b', 0.5 '#21918c', 0.75 '#5ec962', 1 '#fde725')\n"
     << "set cbrange [0:" << (max_speed > 0 ? max_speed : 1e-3) << "]\nset cblabel 'speed (m/s)'\n"
     << "set colorbox user origin screen " << (FrameLayout::kLeft_px + l.plot_width_px + 25) / W << ", screen "
     << FrameLayout::kBottom_px / H << " size screen " << 18 / W << ", screen " << l.plot_height_px / H << "\n"
@@ -190,12 +196,12 @@ std::string polygonData(const std::vector<PolygonSample>& polygons, const FrameB
 }
 
 std::string grainPlotClauses(const std::string& circles, const std::string& polygons) {
-  std::string s = circles + " using 1:2:3:4 with circles lc palette lw 0.5 notitle";
+  std::string s = circles + " using (1e3*$1):(1e3*$2):(1e3*$3):4 with circles lc palette lw 0.5 notitle";
   // gnuplot's filled curves coloured from the palette take no border: the outline is drawn over
   // the fill, as thin as the circles'.
   if (!polygons.empty())
-    s += ", " + polygons + " using 1:2:3 with filledcurves closed fc palette notitle, " + polygons +
-         " using 1:2 with lines lc rgb '#202020' lw 0.5 notitle";
+    s += ", " + polygons + " using (1e3*$1):(1e3*$2):3 with filledcurves closed fc palette notitle, " + polygons +
+         " using (1e3*$1):(1e3*$2) with lines lc rgb '#202020' lw 0.5 notitle";
   return s;
 }
 
@@ -206,8 +212,8 @@ bool plotGrains(const std::string& png_path, const GrainPicture& p) {
   const Beyond beyond = grainsBeyond(p.grains, l.box);
   if (beyond.grains > 0) {
     char note[128];
-    std::snprintf(note, sizeof note, "%d grain%s beyond the frame, farthest at |x| = %.3g m", beyond.grains,
-                  beyond.grains == 1 ? "" : "s", beyond.farthest_m);
+    std::snprintf(note, sizeof note, "%d grain%s beyond the frame, farthest at |x| = %.3g mm", beyond.grains,
+                  beyond.grains == 1 ? "" : "s", kMm * beyond.farthest_m);
     s << "set label 1 " << gnuplotString(note) << " at graph 0.99, graph 0.96 right front\n";
   }
   const std::string polygons = polygonData(p.grains.polygons, l.box);
@@ -221,7 +227,7 @@ bool plotGrains(const std::string& png_path, const GrainPicture& p) {
   for (const CircleSample& c : p.grains.circles) mark(c.x_m, c.y_m);
   for (const PolygonSample& q : p.grains.polygons) mark(q.centreX_m(), q.centreY_m());
   s << "EOD\nplot " << grainPlotClauses("$grains", polygons.empty() ? "" : "$polygons");
-  if (beyond.grains > 0) s << ", $beyond using 1:2 with points pt 9 ps 0.8 lc rgb '#c00000' notitle";
+  if (beyond.grains > 0) s << ", $beyond using (1e3*$1):(1e3*$2) with points pt 9 ps 0.8 lc rgb '#c00000' notitle";
   s << "\n";
   return runGnuplot(png_path, s.str(), l.canvas_width_px, l.canvas_height_px);
 }

@@ -12,6 +12,14 @@ double Progress::elapsed_s() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
+void Progress::report(const std::string& text) {
+  if (!enabled_) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (std::chrono::duration<double>(now - last_).count() < interval_s_) return;
+  last_ = now;
+  std::fprintf(stderr, "%s: %s\n", label_.c_str(), text.c_str());
+}
+
 void Progress::update(double done_s, double total_s, const std::string& extra) {
   if (!enabled_) return;
   const auto now = std::chrono::steady_clock::now();

@@ -12,6 +12,8 @@ class Progress {
   explicit Progress(std::string label, double interval_s = 5.0, bool enabled = true);
   /// Reports that `done_s` of `total_s` simulated seconds are done.
   void update(double done_s, double total_s, const std::string& extra = "");
+  /// Prints `text` after the label, at most every interval_s (a run that estimates its own end).
+  void report(const std::string& text);
   double elapsed_s() const;
 
  private:
