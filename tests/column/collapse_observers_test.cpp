@@ -67,7 +67,17 @@ TEST(CollapseObservers, TheRecordInMemoryIsWhatTheCsvHolds) {
   }
   EXPECT_EQ(i, record.samples.size());
   EXPECT_EQ(record.frames, (std::vector<std::string>{"tau_0.00", "tau_1.00", "final"}));
-  EXPECT_EQ(record.summary.steps, sum.steps);
+  // The summary the observers were handed is the one summary.csv holds, and it ends where the
+  // last sample is: at steps * dt.
+  io::CSVReader<3> row(dir + "/summary.csv");
+  row.read_header(io::ignore_extra_column, "steps", "t_end_s", "h_inf_over_h0");
+  long long steps = 0;
+  double t_end = 0, h_inf_over_h0 = 0;
+  ASSERT_TRUE(row.read_row(steps, t_end, h_inf_over_h0));
+  EXPECT_EQ(record.summary.steps, steps);
+  EXPECT_DOUBLE_EQ(record.summary.h_inf_over_h0, h_inf_over_h0);
+  EXPECT_NEAR(record.samples.back().t_s, static_cast<double>(steps) * sum.dt_s, 1e-9 * t_end);
+  EXPECT_NEAR(t_end, record.samples.back().t_s, 1e-12 * t_end);
 }
 
 TEST(CollapseObservers, ParaViewFramesReadBackAsATimeSeries) {

@@ -68,9 +68,26 @@ TEST_P(ContactKernel, AnObliqueCollisionConservesMomentumAndDissipates) {
   EXPECT_NEAR(py1 / p_scale, 0.0, 1e-12);
   EXPECT_NEAR((angularMomentum(w) - l0) / l_scale, 0.0, 1e-12);
   const double e1 = w.translationalKineticEnergy_J() + w.rotationalKineticEnergy_J();
-  // e = 0.5 takes 3/4 of the normal part of the relative kinetic energy; friction takes more.
-  EXPECT_LT(e1, 0.9 * e0);
-  EXPECT_GT(e1, 0.2 * e0);
+  // Circles meet with their centres 0.3 d apart across the line of approach, so the normal at
+  // impact makes sin = 0.3 with it: the normal relative speed is v cos, and e = 0.5 takes
+  // 1 - e^2 = 3/4 of the normal part of the relative kinetic energy, (1/2)(m/2)(v cos)^2. Without
+  // friction that is all that is lost, within 3%: the normal turns a little while the circles
+  // slide past each other, and the contact is integrated at dt = t_c / 20 (measured: Hertz 1.0%,
+  // Hooke 2.4% above). Friction takes measurably more; rolling resistance alone at least as much
+  // (it brakes the spins). Glued grains turn as they meet: they only dissipate.
+  EXPECT_LT(e1, e0) << "dissipates";
+  if (!k.glued) {
+    const double cos2 = 1 - 0.3 * 0.3;
+    const double normal_loss_J = 0.75 * 0.5 * (0.5 * g.mass_kg[0]) * v * v * cos2;
+    const double ratio = (e0 - e1) / normal_loss_J;
+    if (k.tangential) {
+      EXPECT_GT(ratio, 1.03) << "friction takes more than the normal loss";
+    } else if (k.rolling) {
+      EXPECT_GT(ratio, 0.97) << "at least the normal loss";
+    } else {
+      EXPECT_NEAR(ratio, 1.0, 0.03) << "the normal part alone, (1 - e^2) of it";
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -120,7 +120,7 @@ TEST(Guard, AStepFarAboveTheBoundStopsTheRunNamingStepGrainAndCause) {
     EXPECT_NE(what.find("at step"), std::string::npos) << what;
     EXPECT_NE(what.find("grain"), std::string::npos) << what;
     EXPECT_NE(what.find("bound of the stiffest contact"), std::string::npos) << what;
-    EXPECT_GE(e.grain(), 0);
+    EXPECT_TRUE(e.grain() == 0 || e.grain() == 1) << "names one of the two grains, not " << e.grain();
     EXPECT_GT(e.step(), 0);
   }
 }
