@@ -232,6 +232,41 @@ bool plotGrains(const std::string& png_path, const GrainPicture& p) {
   return runGnuplot(png_path, s.str(), l.canvas_width_px, l.canvas_height_px);
 }
 
+bool plotForceChains(const std::string& png_path, const GrainPicture& p, const std::vector<ContactSegment>& contacts) {
+  const FrameLayout l = frameLayout(p.frame, p.margin_m);
+  double mean_N = 0;
+  int n = 0;
+  for (const ContactSegment& c : contacts)
+    if (c.fn_N > 0) mean_N += c.fn_N, ++n;
+  mean_N = n > 0 ? mean_N / n : 1;
+  std::ostringstream s;
+  s << "set title " << gnuplotString(p.title + "  |  " + std::to_string(n) + " contacts, line width by fn / <fn>") << "\n"
+    << grainPlotSetup(l, p.max_speed_m_s) << "unset colorbox\n";
+  s << "$grains << EOD\n" << grainData(p.grains.circles, l.box) << "EOD\n";
+  const std::string polygons = polygonData(p.grains.polygons, l.box);
+  if (!polygons.empty()) s << "$polygons << EOD\n" << polygons << "EOD\n";
+  // Five classes of fn / <fn>, each its own data block and line width.
+  const double edges[] = {0, 0.5, 1, 2, 4, 1e300};
+  const double widths[] = {0.4, 0.9, 1.8, 3.2, 5.0};
+  for (int k = 0; k < 5; ++k) {
+    s << "$chains" << k << " << EOD\n";
+    for (const ContactSegment& c : contacts) {
+      const double r = c.fn_N / mean_N;
+      if (c.fn_N > 0 && r >= edges[k] && r < edges[k + 1] && l.box.containsX(c.ax_m))
+        s << kMm * c.ax_m << ' ' << kMm * c.ay_m << ' ' << kMm * (c.bx_m - c.ax_m) << ' ' << kMm * (c.by_m - c.ay_m) << '\n';
+    }
+    s << "EOD\n";
+  }
+  s << "plot $grains using (1e3*$1):(1e3*$2):(1e3*$3) with circles lc rgb '#c8c8c8' fs solid 0.5 noborder notitle";
+  if (!polygons.empty()) s << ", $polygons using (1e3*$1):(1e3*$2) with filledcurves closed fc rgb '#c8c8c8' notitle";
+  const char* names[] = {"< 0.5", "0.5-1", "1-2", "2-4", "> 4"};
+  for (int k = 0; k < 5; ++k)
+    s << ", $chains" << k << " using 1:2:3:4 with vectors nohead lw " << widths[k] << " lc rgb '#101010' title "
+      << gnuplotString(std::string("fn / <fn> ") + names[k]);
+  s << "\n";
+  return runGnuplot(png_path, s.str(), l.canvas_width_px, l.canvas_height_px);
+}
+
 bool plotHeightAndRunout(const std::string& png_path, const std::string& csv, const std::string& title) {
   std::ostringstream s;
   s << "set datafile separator ','\nset datafile columnheaders\n"

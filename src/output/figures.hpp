@@ -43,6 +43,18 @@ struct GrainPicture {
 /// Returns false (after a warning) on failure.
 bool plotGrains(const std::string& png_path, const GrainPicture& picture);
 
+/// One contact as a force-chain picture draws it: the segment from one grain's shape to the other's
+/// (or to the wall) and its normal force.
+struct ContactSegment {
+  double ax_m, ay_m, bx_m, by_m, fn_N;
+};
+
+/// The force chains of a picture's grains (drawn pale, without colour): each contact a line whose
+/// width grows with its normal force over the mean, in five classes (below 0.5, 0.5-1, 1-2, 2-4
+/// and above 4 times the mean), the strong chains standing out as in photoelastic experiments.
+bool plotForceChains(const std::string& png_path, const GrainPicture& picture,
+                     const std::vector<ContactSegment>& contacts);
+
 /// The grains with a circle (or a polygon's centre) beyond the frame's x range: how many, and the
 /// farthest |x| of those circles and centres (0 when none).
 struct Beyond {

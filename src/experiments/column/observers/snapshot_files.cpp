@@ -31,8 +31,11 @@ void SnapshotFiles::frame(const CollapseContext& c, const std::string& name) {
     w.endRow();
   }
   w.commit();
-  if (pictures_)
-    pending_.push_back({name, c.tau(), t, last_.moving_fraction, depositFrame(last_), grainOutlines(c.world)});
+  if (!pictures_) return;
+  pending_.push_back({name, c.tau(), t, last_.moving_fraction, depositFrame(last_), grainOutlines(c.world), {}});
+  if (name == "final" || c.world.steps() == 0)
+    for (const ContactRecord& r : c.world.contacts())
+      pending_.back().contacts.push_back({r.ax_m, r.ay_m, r.bx_m, r.by_m, r.fn_N});
 }
 
 void SnapshotFiles::finish(const CollapseContext& c, const CollapseSummary& s) {
@@ -57,7 +60,9 @@ void SnapshotFiles::finish(const CollapseContext& c, const CollapseSummary& s) {
     pic.title = std::string(column) + "  |  tau = " + shortestNumber(std::round(100 * p.tau) / 100) + " (t = " +
                 shortestNumber(std::round(1e4 * p.t_s) / 1e4) + " s), " + state;
     pic.max_speed_m_s = speedScale_m_s(c);
-    plotGrains(c.dir + "/" + schema::kSnapshotsFolder + "/grains_" + p.name + ".png", pic);
+    const std::string folder = c.dir + "/" + schema::kSnapshotsFolder + "/";
+    plotGrains(folder + "grains_" + p.name + ".png", pic);
+    if (!p.contacts.empty()) plotForceChains(folder + "force_chains_" + p.name + ".png", pic, p.contacts);
   }
 }
 
@@ -72,6 +77,7 @@ void SnapshotFiles::save(StateWriter& w) {
     w.put(p.moving_fraction);
     w.put(p.deposit);
     saveOutlines(w, p.grains);
+    w.putVector(p.contacts);
   }
 }
 
@@ -89,6 +95,7 @@ void SnapshotFiles::resume(const CollapseContext& c, StateReader& r) {
     p.moving_fraction = r.get<double>();
     p.deposit = r.get<FrameBox>();
     p.grains = restoreOutlines(r);
+    p.contacts = r.getVector<ContactSegment>();
     pending_.push_back(std::move(p));
   }
 }

@@ -4,6 +4,8 @@
 // column and of every snapshot's deposit, deposit_frame.hpp) at one scale and one colour scale, so
 // that a run's snapshots tile; the title gives the column (a, N, shape, mu, g) and its state (the
 // fraction of the deposit still moving, or at rest); grains beyond the frame are counted at the edge.
+// The released column and the deposit at rest also get a force-chain picture on the same frame,
+// snapshots/force_chains_<frame>.png (figures.hpp: plotForceChains).
 #pragma once
 
 #include <string>
@@ -32,6 +34,7 @@ class SnapshotFiles : public CollapseObserver {
     double moving_fraction = 0;  // of the deposit, at that time
     FrameBox deposit;
     GrainOutlines grains;
+    std::vector<ContactSegment> contacts;  // for the force chains (released column and final only)
   };
   bool pictures_;
   CollapseSample last_;
