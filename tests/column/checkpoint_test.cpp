@@ -67,6 +67,7 @@ ColumnScene caseScene(const Case& c) {
   if (c.freeze) s.engine.world.freeze.after_steps = 200;  // grains freeze within the short run
   s.engine.world.threads = c.threads;
   s.run.paraview = c.paraview;
+  s.run.paraview_interval_tau = 0.5;  // frames between the snapshots too: their schedule is restored
   s.run.snapshot_tau = {0.0, 0.6, 1.5};
   s.run.max_tau = 6;
   s.run.checkpoint_interval_s = 0;

@@ -80,6 +80,31 @@ TEST(CollapseObservers, TheRecordInMemoryIsWhatTheCsvHolds) {
   EXPECT_NEAR(t_end, record.samples.back().t_s, 1e-12 * t_end);
 }
 
+// With paraview_interval_tau the time series gains a frame at the first sample past each multiple
+// of it, besides the snapshot times: in time order, one per interval.
+TEST(CollapseObservers, ParaViewFramesAtAnIntervalMakeAnEvenTimeSeries) {
+  const std::string dir = test::tempDir();
+  ColumnScene s = smallRun();
+  s.run.paraview_interval_tau = 0.5;
+  const CollapseSummary sum = runCollapse(s, prepareColumn(s), dir, "test");
+  const std::string pvd = test::readFile(dir + "/paraview/collapse.pvd");
+  const auto files = attributes(pvd, "DataSet", "file");
+  const auto times = attributes(pvd, "DataSet", "timestep");
+  const double t_unit_s = std::sqrt(2 * sum.h0_m / (sum.g_over_g0 * kG0_m_s2));  // tau = t / t_unit
+  std::vector<double> interval_tau;
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    EXPECT_TRUE(std::filesystem::exists(dir + "/paraview/" + files[k])) << files[k];
+    if (files[k].rfind("grains_step_", 0) == 0) interval_tau.push_back(std::stod(times[k]) / t_unit_s);
+  }
+  // tau = 0, 0.5, ..., up to the end of the run (stop at rest or max_tau 3).
+  const double end_tau = sum.t_end_s / t_unit_s;
+  ASSERT_EQ(interval_tau.size(), static_cast<std::size_t>(std::floor(end_tau / 0.5 + 1e-9)) + 1) << pvd;
+  for (std::size_t i = 0; i < interval_tau.size(); ++i) {
+    EXPECT_GE(interval_tau[i], 0.5 * i - 1e-9);
+    EXPECT_LT(interval_tau[i], 0.5 * i + 0.05) << "the first sample past " << 0.5 * i;
+  }
+}
+
 TEST(CollapseObservers, ParaViewFramesReadBackAsATimeSeries) {
   const std::string dir = test::tempDir();
   const ColumnScene s = smallRun();

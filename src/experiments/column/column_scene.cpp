@@ -103,7 +103,12 @@ ColumnScene readColumnScene(TableReader& r) {
   u.paraview = out.flag("paraview", u.paraview);
   u.movie = out.flag("movie", u.movie);
   u.movie_interval_tau = out.number("movie_interval_tau", u.movie_interval_tau, Range::positive());
+  u.paraview_interval_tau = out.number("paraview_interval_tau", u.paraview_interval_tau, Range::nonNegative());
   out.rejectUnknownKeys();
+  if (u.paraview && u.paraview_interval_tau > 0 && u.max_tau / u.paraview_interval_tau > kMaxMovieFrames)
+    throw SceneError(out.name("paraview_interval_tau") + " = " + shortestNumber(u.paraview_interval_tau) +
+                     " would write " + shortestNumber(u.max_tau / u.paraview_interval_tau) +
+                     " ParaView frames up to max_tau (at most " + shortestNumber(kMaxMovieFrames) + ")");
   if (u.movie && u.max_tau / u.movie_interval_tau > kMaxMovieFrames)
     throw SceneError(out.name("movie_interval_tau") + " = " + shortestNumber(u.movie_interval_tau) + " would make " +
                      shortestNumber(u.max_tau / u.movie_interval_tau) + " frames up to max_tau (at most " +

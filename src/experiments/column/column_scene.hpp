@@ -60,6 +60,7 @@ struct RunSpec {
   bool movie = false;               // collapse.gif (observers/movie_frames.hpp)
   double movie_interval_tau = 0.1;  // ... one frame this often
   bool paraview = false;  // ParaView frames at the snapshot times (observers/paraview_frames.hpp)
+  double paraview_interval_tau = 0;  // ... and one this often besides (0: only those)
   bool progress = true;
 };
 

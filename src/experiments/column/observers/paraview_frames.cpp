@@ -71,7 +71,15 @@ void ParaViewFrames::start(const CollapseContext& c) {
   makeFolder(c.dir + "/" + schema::kParaViewFolder);  // refuses a planted link
 }
 
-void ParaViewFrames::frame(const CollapseContext& c, const std::string& name) {
+void ParaViewFrames::sample(const CollapseContext& c, const CollapseSample& s) {
+  if (interval_tau_ <= 0 || s.tau + 1e-9 < next_tau_) return;
+  write(c, "step_" + std::to_string(c.world.steps()));
+  while (next_tau_ <= s.tau + 1e-9) next_tau_ += interval_tau_;  // frames on a fixed grid of tau
+}
+
+void ParaViewFrames::frame(const CollapseContext& c, const std::string& name) { write(c, name); }
+
+void ParaViewFrames::write(const CollapseContext& c, const std::string& name) {
   const std::string dir = c.dir + "/" + schema::kParaViewFolder + "/";
   writeVtp(dir + "grains_" + name + ".vtp", grainPoints(c.world));
   writeVtp(dir + "contacts_" + name + ".vtp", contactLines(c.world));
@@ -85,6 +93,7 @@ void ParaViewFrames::finish(const CollapseContext& c, const CollapseSummary&) {
 
 void ParaViewFrames::save(StateWriter& w) {
   w.tag("paraview");
+  w.put(next_tau_);
   w.put<std::uint64_t>(entries_.size());
   for (const PvdEntry& e : entries_) {
     w.put(e.time_s);
@@ -96,6 +105,7 @@ void ParaViewFrames::save(StateWriter& w) {
 void ParaViewFrames::resume(const CollapseContext& c, StateReader& r) {
   start(c);
   r.expectTag("paraview");
+  next_tau_ = r.get<double>();
   const std::uint64_t n = r.get<std::uint64_t>();
   entries_.clear();
   for (std::uint64_t i = 0; i < n; ++i) {
