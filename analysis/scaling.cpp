@@ -451,7 +451,7 @@ int main(int argc, char** argv) {
     writeFlankAngles(runs, out_dir);
 
     if (pictures) {
-      const StudyAxes axes = studyAxes(runs);
+      const StudyAxes axes = studyAxesAgainstA(runs);
       for (const Quantity& q : kQuantities) {
         const auto it = fitted.find({q.name, "all"});
         if (it == fitted.end()) continue;  // nothing to draw

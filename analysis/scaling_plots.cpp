@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
+#include <utility>
 
 #include "output/figures.hpp"
 
@@ -23,6 +24,19 @@ std::string fixedTitle(const StudyAxes& axes, const std::string& what) {
   return gnuplotString(axes.fixed.empty() ? what : what + "   (" + axes.fixed + ")");
 }
 
+// A quantity's symbol for a key, not its CSV column's name.
+std::string symbol(const std::string& column) {
+  static const std::pair<const char*, const char*> kSymbols[] = {
+      {"Ep_star", "E_p*"}, {"Ek_star", "E_k*"}, {"Eel_star", "E_el*"}, {"Edis_star", "E_dis*"},
+      {"h_star", "h*"},    {"dh_star", "Δh*"},  {"x_star", "x*"},      {"I", "I"}};
+  for (const auto& [c, sym] : kSymbols)
+    if (column == c) return sym;
+  return column;
+}
+
+// Keys beside the data, not over it.
+constexpr const char* kKeyOutside = "set key outside right top box\n";
+
 }  // namespace
 
 void plotScaling(const std::string& png, const std::string& points_csv, const std::string& quantity,
@@ -30,7 +44,7 @@ void plotScaling(const std::string& png, const std::string& points_csv, const st
   std::ostringstream s;
   s << "set datafile separator ','\nset datafile columnheaders\nset logscale xy\nset grid\n"
     << "set title " << fixedTitle(axes, ylabel + " against a") << "\n" << colourScale(axes)
-    << "set xlabel 'a = h0 / x0'\nset ylabel '" << ylabel << "'\nset key left top box opaque\n"
+    << "set xlabel 'a = h0 / x0'\nset ylabel '" << ylabel << "'\n" << kKeyOutside
     << "plot " << gnuplotString(points_csv) << " using (column('a')):(column('" << quantity << "')):(column('"
     << axes.colour_column << "')) with points pt 7 ps 1.3 lc palette title 'runs (colour: " << axes.colour_label
     << ")'";
@@ -67,7 +81,7 @@ std::string timeSeriesScript(const std::vector<RunResult>& runs, const std::vect
   };
   const bool by_shape = !axes.shapes.empty();
   std::ostringstream s;
-  s << "set datafile separator ','\nset datafile columnheaders\nset grid\nset key left top box opaque\n"
+  s << "set datafile separator ','\nset datafile columnheaders\nset grid\n" << kKeyOutside
     << "set title " << fixedTitle(axes, ylabel + ", " + std::to_string(with.size()) + " runs") << "\n"
     << (by_shape ? "unset colorbox\n" : colourScale(axes)) << "set xlabel 'τ = t / √(2 h0 / g)'\nset ylabel '" << ylabel
     << "'\n";
@@ -93,7 +107,8 @@ std::string timeSeriesScript(const std::vector<RunResult>& runs, const std::vect
   // One key entry per quantity (its dash), and per shape when they differ; none per run.
   if (columns.size() > 1) {
     int dash = 1;
-    for (const std::string& c : columns) s << ", NaN with lines lw 2 dt " << dash++ << " lc rgb 'black' title '" << c << "'";
+    for (const std::string& c : columns)
+      s << ", NaN with lines lw 2 dt " << dash++ << " lc rgb 'black' title " << gnuplotString(symbol(c));
   }
   for (const std::string& shape : axes.shapes)
     s << ", NaN with lines lw 3 lc rgb '" << shapeColour(shape) << "' title " << gnuplotString(shape);
@@ -112,7 +127,8 @@ void plotTimeSeries(const std::string& png, const std::vector<RunResult>& runs,
 void plotHeightAgainstGravity(const std::string& png, const std::string& points_csv) {
   std::ostringstream s;
   s << "set datafile separator ','\nset datafile columnheaders\nset logscale x\nset grid\n"
-    << "set xlabel 'g / g0'\nset ylabel 'h∞ / h0'\n"
+    << "set title 'h∞ / h0 against g (the gravity article, Fig. 6)'\n"
+    << "set xlabel 'g / g0'\nset ylabel 'h∞ / h0'\nset cblabel 'a = h0 / x0'\n" << kKeyOutside
     << "plot " << gnuplotString(points_csv) << " using (column('g_over_g0')):(column('h_inf_over_h0')):(column('a')) "
     << "with points pt 7 ps 1.2 lc palette title 'runs (colour: a)'\n";
   runGnuplot(png, s.str());
@@ -123,8 +139,8 @@ void plotBetaOfMu(const std::string& png, const std::string& laws_at_mu_csv, boo
   StudyAxes axes;
   axes.colour_label = "g / g0";
   std::ostringstream s;
-  s << "set datafile separator ','\nset datafile columnheaders\nset grid\nset key left top box opaque\n"
-    << (cells ? colourScale(axes) : "") << "set xlabel 'μ'\nset ylabel 'β of h∞ / h0 = λ a^β'\n"
+  s << "set datafile separator ','\nset datafile columnheaders\nset grid\n" << kKeyOutside
+    << (cells ? colourScale(axes) : "") << "set xlabel 'μ'\nset ylabel 'β of h∞ / h0 = λ a^β (bars: ± 1 standard error)'\n"
     << "set title " << gnuplotString(cells ? "β(μ): each (μ, g) cell, and each μ over every g" : "β(μ)") << "\n"
     << "set offsets 0.03, 0.03, 0, 0\nplot ";
   // Column 2 is a cell's g, or "all" for a mu's power law over every g; the cells are drawn a

@@ -32,6 +32,18 @@ StudyAxes studyAxes(const std::vector<RunResult>& runs) {
   return x;
 }
 
+StudyAxes studyAxesAgainstA(const std::vector<RunResult>& runs) {
+  StudyAxes x = studyAxes(runs);
+  std::set<double> mu, g;
+  for (const RunResult& r : runs) mu.insert(r.mu), g.insert(r.g_over_g0);
+  if (mu.size() > 1) {
+    x.colour_column = "mu", x.colour_label = "μ", x.log_colour = false;
+  } else if (g.size() > 1) {
+    x.colour_column = "g_over_g0", x.colour_label = "g / g0", x.log_colour = true;
+  }
+  return x;
+}
+
 double colourValue(const StudyAxes& axes, const RunResult& r) {
   if (axes.colour_column == "mu") return r.mu;
   if (axes.colour_column == "g_over_g0") return r.g_over_g0;

@@ -25,6 +25,10 @@ struct StudyAxes {
 /// has one value across the runs, and the shapes when there are several.
 StudyAxes studyAxes(const std::vector<RunResult>& runs);
 
+/// For plots against a (the scaling laws): a is the x axis, so the colour says what else varies,
+/// mu first, then g; by a only when nothing else varies.
+StudyAxes studyAxesAgainstA(const std::vector<RunResult>& runs);
+
 /// The value of `axes.colour_column` for a run.
 double colourValue(const StudyAxes& axes, const RunResult& r);
 

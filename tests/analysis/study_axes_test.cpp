@@ -69,5 +69,16 @@ TEST(TimeSeriesPlot, ColoursByShapeWithAKeyEntryPerShapeWhenTheyDiffer) {
   EXPECT_TRUE(timeSeriesScript({run(2, 0.5, 1)}, {"I"}, "I", true, false).empty()) << "no time series, no plot";
 }
 
+// Against a, a is the x axis: the colour is what else varies (mu first, then g), by a only when
+// nothing else does (the friction study at g0 was coloured by a, its x axis).
+TEST(StudyAxes, AgainstAColoursByWhatElseVaries) {
+  EXPECT_EQ(studyAxesAgainstA({run(1.5, 0.5, 1), run(3, 0.95, 1), run(6, 0.7, 1)}).colour_column, "mu");
+  const StudyAxes g = studyAxesAgainstA({run(1.5, 0.5, 0.1), run(3, 0.5, 10)});
+  EXPECT_EQ(g.colour_column, "g_over_g0");
+  EXPECT_TRUE(g.log_colour);
+  EXPECT_EQ(studyAxesAgainstA({run(1.5, 0.5, 0.1), run(3, 0.7, 10)}).colour_column, "mu") << "mu before g";
+  EXPECT_EQ(studyAxesAgainstA({run(1.5, 0.5, 1), run(3, 0.5, 1)}).colour_column, "a") << "nothing else varies";
+}
+
 }  // namespace
 }  // namespace gc::analysis
