@@ -209,5 +209,32 @@ TEST(CollapseObservers, TheMovieHasAFrameEveryInterval) {
   }
 }
 
+// Every snapshot picture of a run is drawn on one frame: the same ranges in every script, so the
+// same canvas, and the title says the column and its state; the force chains share that frame.
+TEST(CollapseObservers, ARunsSnapshotPicturesShareOneFrame) {
+  const std::string dir = test::tempDir();
+  ColumnScene s = test::smallColumnScene(60, 1.5);
+  s.run.max_tau = 4;
+  s.run.snapshot_tau = {0.0, 0.6, 1.5};
+  s.run.pictures = true;
+  runCollapse(s, prepareColumn(s), dir, "frame");
+  const std::regex ranges("set xrange \\[[^\\]]*\\]\nset yrange \\[[^\\]]*\\]");
+  std::string first;
+  for (const char* name : {"grains_tau_0.00", "grains_tau_0.60", "grains_tau_1.50", "grains_final",
+                           "force_chains_tau_0.00", "force_chains_final"}) {
+    const std::string gp = test::readFile(dir + "/snapshots/" + name + ".gp");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(gp, m, ranges)) << name << ":\n" << gp;
+    if (first.empty()) first = m.str();
+    EXPECT_EQ(m.str(), first) << name << " is framed apart from the run's other pictures";
+    EXPECT_NE(gp.find("a = "), std::string::npos) << name;
+    EXPECT_NE(gp.find("mu = 0.50"), std::string::npos) << name;
+  }
+  EXPECT_NE(test::readFile(dir + "/snapshots/grains_tau_0.60.gp").find("of the deposit moving"), std::string::npos);
+  const std::string final_gp = test::readFile(dir + "/snapshots/grains_final.gp");
+  EXPECT_TRUE(final_gp.find("at rest") != std::string::npos || final_gp.find("not at rest") != std::string::npos);
+  EXPECT_NE(final_gp.find("x (mm)"), std::string::npos) << "drawn in mm";
+}
+
 }  // namespace
 }  // namespace gc
