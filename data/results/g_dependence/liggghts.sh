@@ -8,8 +8,8 @@ set -euo pipefail
 out=${1:?usage: liggghts.sh OUT}
 bin=${GC_BIN:-./build/scenarios}   # the executables (a copy keeps a long run apart from rebuilds)
 mkdir -p "$out/liggghts"
-for p in 1 2 3; do
-  for g in 0.1 10; do
+for g in 10 0.1; do     # 10 g0 first: its runs are the shorter (about a tenth of the steps)
+  for p in 1 2 3; do
     name=a14.63_p${p}_g${g}
     [ -f "$out/liggghts/$name/comparison_summary.csv" ] && continue   # done: a rerun resumes
     scene="$out/liggghts/$name.toml"
