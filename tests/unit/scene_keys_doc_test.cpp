@@ -1,7 +1,7 @@
 // The scene keys' documentation cannot drift from the readers: every key a reader asks for, found
 // by reading every shipped scene with its reader, is named (in backquotes) in the section of
 // scenarios/scenes/README.md for its table. A key added to a reader and not to the README fails
-// here. ([study] is read by the study executables, not by a library reader: its keys are checked
+// here, and so does a shipped scene the README's list leaves out. ([study] is read by the study executables, not by a library reader: its keys are checked
 // by name below.)
 #include <gtest/gtest.h>
 
@@ -59,6 +59,11 @@ TEST(SceneKeys, EveryKeyAReaderAsksForIsInTheScenesReadme) {
     }
   }
   ASSERT_GT(read, 20);
+  for (const auto& e : fs::directory_iterator(root + "/scenarios/scenes"))
+    if (e.path().extension() == ".toml")
+      EXPECT_NE(test::readFile(root + "/scenarios/scenes/README.md").find("`" + e.path().filename().string() + "`"),
+                std::string::npos)
+          << e.path().filename() << " is shipped but not listed in scenarios/scenes/README.md";
   const std::string readme = test::readFile(root + "/scenarios/scenes/README.md");
   const auto asked = keysAskedFor();
   ASSERT_GT(asked.size(), 50u);
