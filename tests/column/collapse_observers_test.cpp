@@ -234,6 +234,16 @@ TEST(CollapseObservers, ARunsSnapshotPicturesShareOneFrame) {
   const std::string final_gp = test::readFile(dir + "/snapshots/grains_final.gp");
   EXPECT_TRUE(final_gp.find("at rest") != std::string::npos || final_gp.find("not at rest") != std::string::npos);
   EXPECT_NE(final_gp.find("x (mm)"), std::string::npos) << "drawn in mm";
+  // picture_frame = "deposit": the final picture is framed on the deposit alone, lower than the column.
+  s.run.picture_frame = "deposit";
+  const std::string own = test::tempDir() + "_deposit";
+  std::filesystem::create_directories(own);
+  runCollapse(s, prepareColumn(s), own, "frame");
+  std::smatch whole, deposit;
+  const std::string final_own = test::readFile(own + "/snapshots/grains_final.gp");
+  ASSERT_TRUE(std::regex_search(final_gp, whole, ranges));
+  ASSERT_TRUE(std::regex_search(final_own, deposit, ranges));
+  EXPECT_NE(whole.str(), deposit.str()) << "framed on its own deposit";
 }
 
 }  // namespace

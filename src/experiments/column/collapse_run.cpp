@@ -53,7 +53,7 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
   std::vector<std::unique_ptr<CollapseObserver>> own;
   own.push_back(std::make_unique<GuardCheck>(dt.bound_s));
   own.push_back(std::make_unique<TimeSeriesCsv>());
-  own.push_back(std::make_unique<SnapshotFiles>(run.pictures));
+  own.push_back(std::make_unique<SnapshotFiles>(run.pictures, run.picture_frame == "run"));
   if (run.paraview) own.push_back(std::make_unique<ParaViewFrames>(run.paraview_interval_tau));
   if (run.movie && run.pictures) own.push_back(std::make_unique<MovieFrames>(run.movie_interval_tau));
   if (run.progress) own.push_back(std::make_unique<ProgressReport>(label));

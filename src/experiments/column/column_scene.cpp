@@ -99,6 +99,7 @@ ColumnScene readColumnScene(TableReader& r) {
 
   TableReader out = r.table("output");
   u.pictures = out.flag("pictures", u.pictures);
+  u.picture_frame = out.choice("picture_frame", u.picture_frame, {"run", "deposit"});
   u.progress = out.flag("progress", u.progress);
   u.paraview = out.flag("paraview", u.paraview);
   u.movie = out.flag("movie", u.movie);

@@ -57,6 +57,10 @@ struct RunSpec {
   // is asked to stop (SIGTERM, SIGINT). It changes no result, so no fingerprint holds it.
   double checkpoint_interval_s = 600;
   bool pictures = true;
+  // "run": every snapshot picture of a run on one frame (the union of the column and every
+  // snapshot's deposit), so that they tile; "deposit": each framed on its own deposit (a tall
+  // column's flat deposit then fills its picture).
+  std::string picture_frame = "run";
   bool movie = false;               // collapse.gif (observers/movie_frames.hpp)
   double movie_interval_tau = 0.1;  // ... one frame this often
   bool paraview = false;  // ParaView frames at the snapshot times (observers/paraview_frames.hpp)

@@ -55,7 +55,7 @@ void SnapshotFiles::finish(const CollapseContext& c, const CollapseSummary& s) {
       std::snprintf(state, sizeof state, "%.0f%% of the deposit moving", 100 * p.moving_fraction);
     GrainPicture pic;
     pic.grains = p.grains;
-    pic.frame = box;
+    pic.frame = one_frame_ ? box : p.deposit;
     pic.margin_m = frameMargin_m(c);
     pic.title = std::string(column) + "  |  tau = " + shortestNumber(std::round(100 * p.tau) / 100) + " (t = " +
                 shortestNumber(std::round(1e4 * p.t_s) / 1e4) + " s), " + state;

@@ -19,7 +19,8 @@ namespace gc {
 
 class SnapshotFiles : public CollapseObserver {
  public:
-  explicit SnapshotFiles(bool pictures) : pictures_(pictures) {}
+  /// one_frame: every picture on the run's frame; else each on its own deposit.
+  SnapshotFiles(bool pictures, bool one_frame) : pictures_(pictures), one_frame_(one_frame) {}
   void start(const CollapseContext& c) override;
   void sample(const CollapseContext&, const CollapseSample& s) override { last_ = s; }
   void frame(const CollapseContext& c, const std::string& name) override;
@@ -36,7 +37,7 @@ class SnapshotFiles : public CollapseObserver {
     GrainOutlines grains;
     std::vector<ContactSegment> contacts;  // for the force chains (released column and final only)
   };
-  bool pictures_;
+  bool pictures_, one_frame_;
   CollapseSample last_;
   std::vector<Pending> pending_;
 };
