@@ -43,11 +43,29 @@ void plotScaling(const std::string& png, const std::string& points_csv, const st
                  const std::string& ylabel, const StudyAxes& axes, const ScalingLines& lines) {
   std::ostringstream s;
   s << "set datafile separator ','\nset datafile columnheaders\nset logscale xy\nset grid\n"
-    << "set title " << fixedTitle(axes, ylabel + " against a") << "\n" << colourScale(axes)
-    << "set xlabel 'a = h0 / x0'\nset ylabel '" << ylabel << "'\n" << kKeyOutside
-    << "plot " << gnuplotString(points_csv) << " using (column('a')):(column('" << quantity << "')):(column('"
-    << axes.colour_column << "')) with points pt 7 ps 1.3 lc palette title 'runs (colour: " << axes.colour_label
-    << ")'";
+    << "set title " << fixedTitle(axes, ylabel + " against a") << "\n"
+    << "set xlabel 'a = h0 / x0'\nset ylabel '" << ylabel << "'\n" << kKeyOutside;
+  if (axes.colour_values.empty()) {
+    s << colourScale(axes) << "plot " << gnuplotString(points_csv) << " using (column('a')):(column('" << quantity
+      << "')):(column('" << axes.colour_column << "')) with points pt 7 ps 1.3 lc palette title 'runs (colour: "
+      << axes.colour_label << ")'";
+  } else {
+    // A few values: one colour and one key entry each (viridis samples), no colour bar.
+    static const char* kViridis[] = {"#440154", "#482878", "#3e4989", "#31688e", "#26828e",
+                                     "#1f9e89", "#35b779", "#6ece58", "#b5de2b", "#fde725"};
+    const std::size_t n = axes.colour_values.size();
+    s << "unset colorbox\nplot ";
+    for (std::size_t i = 0; i < n; ++i) {
+      const double v = axes.colour_values[i];
+      const std::size_t c = n == 1 ? 0 : i * 9 / (n - 1);
+      char clause[320];
+      std::snprintf(clause, sizeof clause,
+                    " using (column('a')):(abs(column('%s') - %.10g) <= 1e-9 * abs(%.10g) ? column('%s') : NaN) "
+                    "with points pt 7 ps 1.3 lc rgb '%s' title '%s = %g'",
+                    axes.colour_column.c_str(), v, v, quantity.c_str(), kViridis[c], axes.colour_label.c_str(), v);
+      s << (i ? ", " : "") << gnuplotString(points_csv) << clause;
+    }
+  }
   char line[200];
   if (lines.lambda > 0) {
     std::snprintf(line, sizeof line, ", %.6g * x**%.6g with lines lw 2 lc rgb 'black' title 'fit: %.3g a^%+.3f'",

@@ -38,8 +38,10 @@ StudyAxes studyAxesAgainstA(const std::vector<RunResult>& runs) {
   for (const RunResult& r : runs) mu.insert(r.mu), g.insert(r.g_over_g0);
   if (mu.size() > 1) {
     x.colour_column = "mu", x.colour_label = "μ", x.log_colour = false;
+    if (mu.size() <= StudyAxes::kDiscreteColours) x.colour_values.assign(mu.begin(), mu.end());
   } else if (g.size() > 1) {
     x.colour_column = "g_over_g0", x.colour_label = "g / g0", x.log_colour = true;
+    if (g.size() <= StudyAxes::kDiscreteColours) x.colour_values.assign(g.begin(), g.end());
   }
   return x;
 }

@@ -19,6 +19,10 @@ struct StudyAxes {
   // plots then colour each run by its shape (a circle, an N3 and a capsule column of one target a
   // stand at different a, so a colour by a would not tell them apart).
   std::vector<std::string> shapes;
+  // The values the colour takes, when they are few (at most kDiscreteColours): the plots then give
+  // each its own colour and key entry instead of a continuous colour bar.
+  std::vector<double> colour_values;
+  static constexpr std::size_t kDiscreteColours = 10;
 };
 
 /// Colours by mu when mu varies and a does not, by g when only g varies, else by a; lists what

@@ -78,6 +78,11 @@ TEST(StudyAxes, AgainstAColoursByWhatElseVaries) {
   EXPECT_TRUE(g.log_colour);
   EXPECT_EQ(studyAxesAgainstA({run(1.5, 0.5, 0.1), run(3, 0.7, 10)}).colour_column, "mu") << "mu before g";
   EXPECT_EQ(studyAxesAgainstA({run(1.5, 0.5, 1), run(3, 0.5, 1)}).colour_column, "a") << "nothing else varies";
+  // A few values: a discrete key (each value its colour), not a colour bar; many: the bar.
+  EXPECT_EQ(g.colour_values, (std::vector<double>{0.1, 10}));
+  std::vector<RunResult> many;
+  for (int i = 0; i < 12; ++i) many.push_back(run(2, 0.5 + 0.04 * i, 1));
+  EXPECT_TRUE(studyAxesAgainstA(many).colour_values.empty());
 }
 
 }  // namespace
