@@ -97,6 +97,8 @@ class StateReader {
     }
   }
   bool atEnd() const { return at_ == bytes_.size(); }
+  /// The file the bytes came from, for messages.
+  const std::string& source() const { return source_; }
   [[noreturn]] void fail(const std::string& expected) const {
     throw StateError(source_ + ": not a checkpoint this build can resume: expected " + expected + " at byte " +
                      std::to_string(at_) + " of " + std::to_string(bytes_.size()));

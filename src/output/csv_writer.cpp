@@ -3,6 +3,8 @@
 #include "output/new_file.hpp"
 #include "output/number_format.hpp"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -88,10 +90,11 @@ void CsvWriter::commit() {
   renameIntoPlace(path_ + ".part", path_);
 }
 
-void writeFileAtomically(const std::string& path, const std::string& text) {
+void writeFileAtomically(const std::string& path, const std::string& text, FileSync sync) {
   const std::string part = path + ".part";
   std::FILE* f = createNewFile(part);
-  bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0;
+  bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0 &&
+            (sync == FileSync::None || ::fsync(fileno(f)) == 0);
   int error = ok ? 0 : errno;
   if (std::fclose(f) != 0 && ok) ok = false, error = errno;
   if (!ok) throw std::runtime_error("writing " + part + " failed: " + std::strerror(error ? error : EIO));

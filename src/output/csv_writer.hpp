@@ -49,7 +49,11 @@ class CsvWriter {
   std::size_t field_ = 0;
 };
 
+/// Whether a file is on disk (fsync) before it is renamed into place: for a file whose loss in a
+/// crash would cost more than the time fsync takes (a checkpoint).
+enum class FileSync { None, ToDisk };
+
 /// Writes `text` to <path>.part and renames it to <path>.
-void writeFileAtomically(const std::string& path, const std::string& text);
+void writeFileAtomically(const std::string& path, const std::string& text, FileSync sync = FileSync::None);
 
 }  // namespace gc

@@ -147,7 +147,9 @@ TEST(Fuzz, HostileFilesAndMixedShapesRunOrFailCleanly) {
     if (kind == 0) {  // a special file as the scene
       scene = dir + "/special" + std::to_string(m) + ".toml";
       const int which = static_cast<int>(pick(3));
-      if (which == 0) ASSERT_EQ(mkfifo(scene.c_str(), 0644), 0);
+      if (which == 0) {
+        ASSERT_EQ(mkfifo(scene.c_str(), 0644), 0);
+      }
       if (which == 1) fs::create_directory(scene);
       if (which == 2) fs::create_symlink("/dev/zero", scene);
     } else if (kind == 1) {  // nested far too deep, in a value or as tables
@@ -179,8 +181,10 @@ TEST(Fuzz, HostileFilesAndMixedShapesRunOrFailCleanly) {
     ASSERT_FALSE(r.timed_out) << what;
     ASSERT_EQ(r.signal, 0) << what;
     ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 2 || r.exit_code == 3) << "exit " << r.exit_code << " " << what;
-    if (kind == 0 || kind == 1) EXPECT_EQ(r.exit_code, 2) << what;
-    if (kind == 0 || kind == 1) EXPECT_NE(r.output.find(scene), std::string::npos) << "names the file: " << what;
+    if (kind == 0 || kind == 1) {
+      EXPECT_EQ(r.exit_code, 2) << what;
+      EXPECT_NE(r.output.find(scene), std::string::npos) << "names the file: " << what;
+    }
     ASSERT_EQ(test::readFile(victim), "the user's file\n") << "the user's file was written: " << what;
   }
   std::printf("%d cases: %d special files, %d nested, %d planted links, %d dem shape pairs\n", kCases, counts[0],

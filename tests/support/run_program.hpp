@@ -54,15 +54,17 @@ inline ProgramResult runProgram(const std::string& relative, const std::vector<s
   while (waitpid(pid, &status, WNOHANG) == 0) {
     if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > seconds) {
       kill(pid, stop_signal);
+      // A stop other than SIGKILL gets 60 s to end the process; then, or for SIGKILL, it is reaped.
+      bool reaped = false;
       const auto sent = std::chrono::steady_clock::now();
-      while (stop_signal != SIGKILL && waitpid(pid, &status, WNOHANG) == 0) {
+      while (stop_signal != SIGKILL && !(reaped = waitpid(pid, &status, WNOHANG) == pid)) {
         if (std::chrono::steady_clock::now() - sent > std::chrono::seconds(60)) {
           kill(pid, SIGKILL);
           break;
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
       }
-      if (stop_signal == SIGKILL || !(WIFEXITED(status) || WIFSIGNALED(status))) waitpid(pid, &status, 0);
+      if (!reaped) waitpid(pid, &status, 0);
       r.timed_out = true;
       if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
       break;

@@ -60,10 +60,11 @@ TEST(SceneKeys, EveryKeyAReaderAsksForIsInTheScenesReadme) {
   }
   ASSERT_GT(read, 20);
   for (const auto& e : fs::directory_iterator(root + "/scenarios/scenes"))
-    if (e.path().extension() == ".toml")
+    if (e.path().extension() == ".toml") {
       EXPECT_NE(test::readFile(root + "/scenarios/scenes/README.md").find("`" + e.path().filename().string() + "`"),
                 std::string::npos)
           << e.path().filename() << " is shipped but not listed in scenarios/scenes/README.md";
+    }
   const std::string readme = test::readFile(root + "/scenarios/scenes/README.md");
   const auto asked = keysAskedFor();
   ASSERT_GT(asked.size(), 50u);

@@ -6,11 +6,10 @@
 
 #include <cerrno>
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
 
 #include "experiments/column/scene_fingerprint.hpp"
-#include "output/new_file.hpp"
+#include "output/csv_writer.hpp"
 #include "output/output_folder.hpp"
 #include "output/version.hpp"
 #include "scene/table_reader.hpp"
@@ -44,17 +43,13 @@ std::uint64_t packingHash(const World& w) {
 
 std::string path(const std::string& dir) { return dir + "/" + kCheckpointFile; }
 
-StateReader readHeaderOnly(const std::string& dir, std::string* note) {
-  StateReader r = readCheckpoint(dir);
+// The format line and the build that wrote it: another build's steps may differ.
+void checkFormatAndBuild(StateReader& r) {
   r.expectTag(kFormat);
   const std::string made_by = r.getString();
   if (made_by != build())
-    throw StateError(path(dir) + ": written by granular_collapse " + made_by + "; this is " + build() +
+    throw StateError(r.source() + ": written by granular_collapse " + made_by + "; this is " + build() +
                      ", whose steps may differ: resume it with the build that wrote it, or run it again");
-  r.getString();  // the inputs, checked by checkCheckpointHeader
-  r.get<std::uint64_t>();
-  *note = r.getString();
-  return r;
 }
 
 }  // namespace
@@ -73,11 +68,7 @@ void writeCheckpointHeader(StateWriter& w, const ColumnScene& scene, const World
 }
 
 void checkCheckpointHeader(StateReader& r, const ColumnScene& scene, const World& released) {
-  r.expectTag(kFormat);
-  const std::string made_by = r.getString();
-  if (made_by != build())
-    throw StateError("the checkpoint was written by granular_collapse " + made_by + "; this is " + build() +
-                     ", whose steps may differ: resume it with the build that wrote it, or run it again");
+  checkFormatAndBuild(r);
   const std::string inputs = r.getString();
   const std::string now = sceneDescription(scene, FingerprintScope::Collapse);
   if (inputs != now) {
@@ -96,24 +87,8 @@ void checkCheckpointHeader(StateReader& r, const ColumnScene& scene, const World
 }
 
 void writeCheckpoint(const std::string& dir, const StateWriter& w) {
-  const std::string part = path(dir) + ".part";
-  const int fd = createNewFileDescriptor(part);  // a stopped write's leftover of ours may go
-  const std::string& bytes = w.bytes();
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int error = errno;
-      ::close(fd);
-      throw std::runtime_error("writing " + part + " failed: " + std::strerror(error ? error : EIO));
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  // On disk before it replaces the previous checkpoint: a crash now leaves one of the two whole.
-  if (::fsync(fd) != 0 || ::close(fd) != 0)
-    throw std::runtime_error("writing " + part + " failed: " + std::strerror(errno));
-  renameIntoPlace(part, path(dir));
+  // On disk before it replaces the previous checkpoint: a crash then leaves one of the two whole.
+  writeFileAtomically(path(dir), w.bytes(), FileSync::ToDisk);
 }
 
 StateReader readCheckpoint(const std::string& dir) {
@@ -145,9 +120,11 @@ StateReader readCheckpoint(const std::string& dir) {
 }
 
 std::string checkpointNote(const std::string& dir) {
-  std::string note;
-  readHeaderOnly(dir, &note);
-  return note;
+  StateReader r = readCheckpoint(dir);
+  checkFormatAndBuild(r);
+  r.getString();  // the inputs, checked by checkCheckpointHeader
+  r.get<std::uint64_t>();
+  return r.getString();
 }
 
 void removeCheckpoint(const std::string& dir) {
