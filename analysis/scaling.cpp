@@ -257,7 +257,7 @@ int main(int argc, char** argv) {
           fits << q.name << group << f.n << f.a_min << f.a_max << f.beta << f.beta_se << f.beta_lo << f.beta_hi
                << f.lambda << f.lambda_se << f.lambda_lo << f.lambda_hi << errors;
           fits.endRow();
-          std::printf("  %-14s %-14s n=%3d  beta = %+.3f +- %.3f [%+.3f, %+.3f]  lambda = %.3f [%.3f, %.3f]\n",
+          std::printf("  %-23s %-14s n=%3d  beta = %+.3f +- %.3f [%+.3f, %+.3f]  lambda = %.3f [%.3f, %.3f]\n",
                       q.name.c_str(), group.c_str(), f.n, f.beta, f.beta_se, f.beta_lo, f.beta_hi, f.lambda,
                       f.lambda_lo, f.lambda_hi);
         } catch (const FitError& e) {
@@ -283,11 +283,11 @@ int main(int argc, char** argv) {
                 << (f.break_supported ? "yes" : "no");
         regimes.endRow();
         if (f.break_supported)
-          std::printf("  %-14s break at a = %.2f +- %.2f (%d below, %d above); above: beta = %+.3f +- %.3f "
+          std::printf("  %-23s break at a = %.2f +- %.2f (%d below, %d above); above: beta = %+.3f +- %.3f "
                       "(AICc %.1f below one power law)\n",
                       name.c_str(), f.break_a, f.break_a_se, f.n_lower, f.n_upper, f.beta, f.beta_se, f.delta_aicc);
         else
-          std::printf("  %-14s no break: one power law (exponent %+.3f +- %.3f) does as well (AICc of two regimes "
+          std::printf("  %-23s no break: one power law (exponent %+.3f +- %.3f) does as well (AICc of two regimes "
                       "lower by %.1f, not more than %.0f)\n",
                       name.c_str(), f.single_beta, f.single_beta_se, f.delta_aicc, gc::analysis::kBreakDeltaAicc);
       } catch (const FitError& e) {
@@ -380,7 +380,7 @@ int main(int argc, char** argv) {
       cmp << p.quantity << p.group << p.source << p.beta << p.beta_se << f.beta << f.beta_se << diff
           << (sigma > 0 ? diff / sigma : 0.0) << (p.subset + "; " + p.note);
       cmp.endRow();
-      std::printf("  %-14s %-13s ours %+.3f +- %.3f   %-40s %+.3f%s   diff %+.3f = %+.1f sigma\n",
+      std::printf("  %-23s %-13s ours %+.3f +- %.3f   %-40s %+.3f%s   diff %+.3f = %+.1f sigma\n",
                   p.quantity.c_str(), p.group.c_str(), f.beta, f.beta_se, p.source.c_str(), p.beta,
                   p.beta_se > 0 ? (" +- " + std::to_string(p.beta_se).substr(0, 4)).c_str() : "        ", diff,
                   sigma > 0 ? diff / sigma : 0.0);

@@ -1,11 +1,13 @@
 #include "scaling_plots.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <utility>
 
 #include "output/figures.hpp"
+#include "time_series.hpp"
 
 namespace gc::analysis {
 
@@ -13,7 +15,7 @@ namespace {
 
 std::string colourScale(const StudyAxes& axes) {
   std::ostringstream s;
-  s << "set palette defined (0 '#3050c0', 0.5 '#40b060', 1 '#e05020')\nset cblabel '" << axes.colour_label << "'\n";
+  s << viridisPalette() << "set cblabel '" << axes.colour_label << "'\n";
   if (axes.log_colour)
     s << "set logscale cb\nset cbtics ('0.1' 0.1, '0.2' 0.2, '0.5' 0.5, '1' 1, '2' 2, '5' 5, '10' 10, '20' 20, "
          "'50' 50)\n";
@@ -51,18 +53,15 @@ void plotScaling(const std::string& png, const std::string& points_csv, const st
       << axes.colour_label << ")'";
   } else {
     // A few values: one colour and one key entry each (viridis samples), no colour bar.
-    static const char* kViridis[] = {"#440154", "#482878", "#3e4989", "#31688e", "#26828e",
-                                     "#1f9e89", "#35b779", "#6ece58", "#b5de2b", "#fde725"};
     const std::size_t n = axes.colour_values.size();
     s << "unset colorbox\nplot ";
     for (std::size_t i = 0; i < n; ++i) {
       const double v = axes.colour_values[i];
-      const std::size_t c = n == 1 ? 0 : i * 9 / (n - 1);
       char clause[320];
       std::snprintf(clause, sizeof clause,
                     " using (column('a')):(abs(column('%s') - %.10g) <= 1e-9 * abs(%.10g) ? column('%s') : NaN) "
                     "with points pt 7 ps 1.3 lc rgb '%s' title '%s = %g'",
-                    axes.colour_column.c_str(), v, v, quantity.c_str(), kViridis[c], axes.colour_label.c_str(), v);
+                    axes.colour_column.c_str(), v, v, quantity.c_str(), viridisColour(i, n).c_str(), axes.colour_label.c_str(), v);
       s << (i ? ", " : "") << gnuplotString(points_csv) << clause;
     }
   }
@@ -85,17 +84,16 @@ void plotScaling(const std::string& png, const std::string& points_csv, const st
 }
 
 std::string timeSeriesScript(const std::vector<RunResult>& runs, const std::vector<std::string>& columns,
-                             const std::string& ylabel, bool log_y, bool free_fall) {
+                             const std::string& ylabel, bool log_y, bool free_fall, double end_tau) {
   std::vector<const RunResult*> with;
   for (const RunResult& r : runs)
     if (!r.timeseries.empty()) with.push_back(&r);
   if (with.empty()) return "";
   const StudyAxes axes = studyAxes(runs);
   // Several shapes: one colour per shape (named in the key), else the palette of what varies.
-  static const char* kShapeColours[] = {"#3050c0", "#e05020", "#40b060", "#9040c0", "#c0a000", "#00a0c0", "#a06040", "#606060"};
   auto shapeColour = [&](const std::string& shape) {
     const auto it = std::find(axes.shapes.begin(), axes.shapes.end(), shape);
-    return std::string(kShapeColours[(it - axes.shapes.begin()) % 8]);
+    return viridisColour(static_cast<std::size_t>(it - axes.shapes.begin()), axes.shapes.size());
   };
   const bool by_shape = !axes.shapes.empty();
   std::ostringstream s;
@@ -105,6 +103,13 @@ std::string timeSeriesScript(const std::vector<RunResult>& runs, const std::vect
     << "'\n";
   if (log_y) s << "set logscale xy\nset format x '%g'\nset format y '%g'\n";
   if (free_fall) s << "set yrange [*:2]\n";  // dh* ends below 1; the free fall tau^2 goes on
+  if (std::isfinite(end_tau)) {
+    char note[200];
+    std::snprintf(note, sizeof note, "time axis cut at τ = %.3g, where E_k* of the slowest run has fallen to 1%% of its peak",
+                  end_tau);
+    s << "set xrange [" << (log_y ? "*" : "0") << ":" << end_tau << "]\nset label 1 " << gnuplotString(note)
+      << " at screen 0.01, screen 0.02 font ',9'\n";
+  }
   if (columns.size() == 1 && !free_fall && !by_shape) s << "unset key\n";  // the colour bar says which run
   // The colour range is set from the runs so that the colour bar shows even for one run.
   double lo = 1e300, hi = -1e300;
@@ -135,10 +140,29 @@ std::string timeSeriesScript(const std::vector<RunResult>& runs, const std::vect
   return s.str();
 }
 
+double timeAxisEnd(const std::vector<RunResult>& runs, double fraction) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  double end = -1, last = -1;
+  for (const RunResult& r : runs) {
+    if (r.timeseries.empty()) continue;
+    TimeSeries t;
+    try {
+      t = readTimeSeries(r.timeseries);
+    } catch (const std::exception&) {
+      return kNaN;  // the plot shows what gnuplot can read, uncut
+    }
+    const double fallen = kineticEnergyFallenBy(t, fraction);
+    if (!std::isfinite(fallen)) return kNaN;
+    end = std::max(end, fallen);
+    if (!t.tau.empty()) last = std::max(last, t.tau.back());
+  }
+  return end > 0 && end < last ? end : kNaN;
+}
+
 void plotTimeSeries(const std::string& png, const std::vector<RunResult>& runs,
                     const std::vector<std::string>& columns, const std::string& ylabel, bool log_y,
                     bool free_fall) {
-  const std::string script = timeSeriesScript(runs, columns, ylabel, log_y, free_fall);
+  const std::string script = timeSeriesScript(runs, columns, ylabel, log_y, free_fall, timeAxisEnd(runs, 0.01));
   if (!script.empty()) runGnuplot(png, script);
 }
 
@@ -146,7 +170,7 @@ void plotHeightAgainstGravity(const std::string& png, const std::string& points_
   std::ostringstream s;
   s << "set datafile separator ','\nset datafile columnheaders\nset logscale x\nset grid\n"
     << "set title 'h∞ / h0 against g (the gravity article, Fig. 6)'\n"
-    << "set xlabel 'g / g0'\nset ylabel 'h∞ / h0'\nset cblabel 'a = h0 / x0'\n" << kKeyOutside
+    << "set xlabel 'g / g0'\nset ylabel 'h∞ / h0'\nset cblabel 'a = h0 / x0'\n" << viridisPalette() << kKeyOutside
     << "plot " << gnuplotString(points_csv) << " using (column('g_over_g0')):(column('h_inf_over_h0')):(column('a')) "
     << "with points pt 7 ps 1.2 lc palette title 'runs (colour: a)'\n";
   runGnuplot(png, s.str());

@@ -1,6 +1,7 @@
 // The pictures of `scaling`, drawn by gnuplot from the CSV tables it writes.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -24,14 +25,22 @@ void plotScaling(const std::string& png, const std::string& points_csv, const st
 
 /// Every run's `columns` against tau from its timeseries.csv, coloured by what varies across the
 /// runs (by shape, with a key entry per shape, when the runs have several shapes), one dash per
-/// column.
+/// column. The time axis ends where the slowest run's kinetic energy has fallen to 1% of its
+/// peak (timeAxisEnd), with a note saying so, so that one long creeping run does not squeeze the
+/// others into the left of the plot.
 void plotTimeSeries(const std::string& png, const std::vector<RunResult>& runs,
                     const std::vector<std::string>& columns, const std::string& ylabel, bool log_y,
                     bool free_fall);
 
-/// The gnuplot script plotTimeSeries runs.
+/// The tau at which the last of the runs' Ek* has fallen to `fraction` of its peak
+/// (kineticEnergyFallenBy of each timeseries.csv); NaN when one of them never falls that far, has
+/// no Ek* or cannot be read, or when the cut would not shorten the axis.
+double timeAxisEnd(const std::vector<RunResult>& runs, double fraction);
+
+/// The gnuplot script plotTimeSeries runs; a finite `end_tau` cuts the time axis there, with a note.
 std::string timeSeriesScript(const std::vector<RunResult>& runs, const std::vector<std::string>& columns,
-                             const std::string& ylabel, bool log_y, bool free_fall);
+                             const std::string& ylabel, bool log_y, bool free_fall,
+                             double end_tau = std::numeric_limits<double>::quiet_NaN());
 
 /// h_inf/h0 against g/g0, one curve per column (fixed a): the gravity article's Fig. 6.
 void plotHeightAgainstGravity(const std::string& png, const std::string& points_csv);

@@ -63,4 +63,12 @@ KineticPeak kineticPeak(const TimeSeries& t) {
   return p;
 }
 
+double kineticEnergyFallenBy(const TimeSeries& t, double fraction) {
+  const KineticPeak peak = kineticPeak(t);
+  if (!std::isfinite(peak.Ek_star)) return std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t i = 0; i < t.tau.size(); ++i)
+    if (t.tau[i] > peak.tau && t.Ek_star[i] <= fraction * peak.Ek_star) return t.tau[i];
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 }  // namespace gc::analysis

@@ -32,4 +32,8 @@ struct KineticPeak {
 };
 KineticPeak kineticPeak(const TimeSeries& t);
 
+/// The first tau after the peak of Ek* at which Ek* has fallen to `fraction` of that peak: where the
+/// flow is over for a plot's time axis (NaN without Ek*, or when Ek* never falls that far).
+double kineticEnergyFallenBy(const TimeSeries& t, double fraction);
+
 }  // namespace gc::analysis

@@ -152,6 +152,37 @@ double niceStep(double span, double count) {
 // "0.0125"); the data stay in metres and are scaled in the plot clauses.
 constexpr double kMm = 1e3;
 
+namespace {
+// viridis at tenths of its range (matplotlib's table), between which both gnuplot and
+// viridisColour interpolate linearly in RGB.
+constexpr unsigned kViridisTenths[11] = {0x440154, 0x482475, 0x414487, 0x355f8d, 0x2a788e, 0x21918c,
+                                         0x22a884, 0x44bf70, 0x7ad151, 0xbddf26, 0xfde725};
+}  // namespace
+
+std::string viridisPalette() {
+  std::string s = "set palette defined (";
+  char stop[32];
+  for (int k = 0; k <= 10; ++k) {
+    std::snprintf(stop, sizeof stop, "%s%.1f '#%06x'", k ? ", " : "", k / 10.0, kViridisTenths[k]);
+    s += stop;
+  }
+  return s + ")\n";
+}
+
+std::string viridisColour(std::size_t i, std::size_t n) {
+  const double t = n > 1 ? 0.9 * static_cast<double>(i) / static_cast<double>(n - 1) : 0.0;
+  const int k = std::min(9, static_cast<int>(t * 10));
+  const double f = t * 10 - k;
+  unsigned rgb = 0;
+  for (int shift : {16, 8, 0}) {
+    const double a = (kViridisTenths[k] >> shift) & 0xff, b = (kViridisTenths[k + 1] >> shift) & 0xff;
+    rgb |= static_cast<unsigned>(std::lround(a + f * (b - a))) << shift;
+  }
+  char out[8];
+  std::snprintf(out, sizeof out, "#%06x", rgb);
+  return out;
+}
+
 std::string grainPlotSetup(const FrameLayout& l, double max_speed) {
   std::ostringstream s;
   // Tick labels at least about 70 px apart, so that they never run into each other on a narrow plot.
@@ -166,8 +197,7 @@ std::string grainPlotSetup(const FrameLayout& l, double max_speed) {
     << "set xrange [" << kMm * l.box.x_lo_m << ":" << kMm * l.box.x_hi_m << "]\nset yrange [" << kMm * l.box.y_lo_m
     << ":" << kMm * l.box.y_hi_m
     << "]\nset xlabel 'x (mm)'\nset ylabel 'y (mm)'\nset xtics out nomirror\nset ytics out nomirror\n"
-    // viridis (perceptually uniform, readable in grey and by colour-blind readers), at its quartiles
-    << "set palette defined (0 '#440154', 0.25 '#3b528b', 0.5 '#21918c', 0.75 '#5ec962', 1 '#fde725')\n"
+    << viridisPalette()
     << "set cbrange [0:" << (max_speed > 0 ? max_speed : 1e-3) << "]\nset cblabel 'speed (m/s)'\n"
     << "set colorbox user origin screen " << (FrameLayout::kLeft_px + l.plot_width_px + 25) / W << ", screen "
     << FrameLayout::kBottom_px / H << " size screen " << 18 / W << ", screen " << l.plot_height_px / H << "\n"

@@ -63,6 +63,15 @@ struct Beyond {
 };
 Beyond grainsBeyond(const GrainOutlines& grains, const FrameBox& frame);
 
+/// The one palette of every picture the tool draws (grains by speed, study plots by what varies):
+/// viridis, perceptually uniform and readable in grey and by colour-blind readers. As gnuplot's
+/// "set palette defined (...)" line.
+std::string viridisPalette();
+
+/// The colour ("#rrggbb") of the i-th of n discrete values, sampled from viridisPalette between its
+/// dark end and 0.9 of the way (its palest tenth would hardly show on white).
+std::string viridisColour(std::size_t i, std::size_t n);
+
 /// The gnuplot settings of a grain picture on `layout` (ranges, margins for equal scales, palette,
 /// colour bar). Shared by pictures and movie frames.
 std::string grainPlotSetup(const FrameLayout& layout, double max_speed_m_s);

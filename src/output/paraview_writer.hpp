@@ -1,6 +1,7 @@
-// ParaView files (VTK XML, ASCII): a .vtp PolyData per frame and a .pvd collection that ParaView
-// opens as a time series (File > Open collapse.pvd, Apply; the grains as points, shown as discs
-// with the Point Gaussian representation scaled by radius_m, or with a Glyph filter).
+// ParaView files (VTK XML, the arrays appended as raw binary): a .vtp PolyData per frame and a .pvd
+// collection that ParaView opens as a time series (File > Open collapse.pvd, Apply; the grains as
+// points, shown as discs with the Point Gaussian representation scaled by radius_m, or with a Glyph
+// filter).
 // No physics here: the experiments fill the arrays.
 #pragma once
 

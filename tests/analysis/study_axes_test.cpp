@@ -1,7 +1,12 @@
 // Study plots colour by what varies and name what is fixed.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <sstream>
+
+#include "output/figures.hpp"
 #include "scaling_plots.hpp"
+#include "support/temp_files.hpp"
 #include "study_axes.hpp"
 
 namespace gc::analysis {
@@ -83,6 +88,51 @@ TEST(StudyAxes, AgainstAColoursByWhatElseVaries) {
   std::vector<RunResult> many;
   for (int i = 0; i < 12; ++i) many.push_back(run(2, 0.5 + 0.04 * i, 1));
   EXPECT_TRUE(studyAxesAgainstA(many).colour_values.empty());
+}
+
+// Two runs whose Ek* = exp(-tau / T) falls to 1% at tau = T ln 100 (T = 1: 4.605; T = 2: 9.21),
+// written to tau = 30: the time axis ends at the slower run's 9.3 (the first sample past 9.21),
+// with a note; a run whose energy never falls that far keeps the whole axis.
+TEST(TimeSeriesPlot, CutsTheTimeAxisWhereTheSlowestRunsKineticEnergyHasFallenTo1Percent) {
+  const std::string dir = test::tempDir();
+  auto series = [&](const std::string& name, double T) {
+    std::ostringstream s;
+    s << "tau,dh_star,I,Ek_star\n";
+    for (int k = 0; k <= 300; ++k) s << 0.1 * k << ",0,0.01," << (T > 0 ? std::exp(-0.1 * k / T) : 1.0) << "\n";
+    return test::writeFile(dir + "/" + name + ".csv", s.str());
+  };
+  RunResult fast = run(2, 0.5, 1), slow = run(6, 0.5, 1), creeping = run(9, 0.5, 1);
+  fast.timeseries = series("fast", 1);
+  slow.timeseries = series("slow", 2);
+  creeping.timeseries = series("creeping", 0);
+  const double end = timeAxisEnd({fast, slow}, 0.01);
+  EXPECT_NEAR(end, 9.3, 1e-9);
+  const std::string script = timeSeriesScript({fast, slow}, {"Ek_star"}, "E", false, false, end);
+  EXPECT_NE(script.find("set xrange [0:9.3]"), std::string::npos) << script;
+  EXPECT_NE(script.find("time axis cut at τ = 9.3, where E_k* of the slowest run has fallen to 1% of its peak"),
+            std::string::npos) << script;
+  EXPECT_TRUE(std::isnan(timeAxisEnd({fast, creeping}, 0.01)));
+  EXPECT_EQ(timeSeriesScript({fast, creeping}, {"Ek_star"}, "E", false, false).find("set xrange"), std::string::npos);
+}
+
+// One palette everywhere: the colour bars are viridis, and the discrete colours (shapes, a few
+// values of mu) are samples of it from its dark end to 0.9 of the way.
+TEST(StudyPlots, UseOnePaletteViridis) {
+  EXPECT_EQ(viridisColour(0, 5), "#440154");
+  EXPECT_EQ(viridisColour(4, 5), "#bddf26");
+  // Half-way of 0.9 is 0.45, the mean of the tenths 0.4 (#2a788e) and 0.5 (#21918c), rounded.
+  EXPECT_EQ(viridisColour(1, 3), "#26858d");
+  EXPECT_EQ(viridisColour(0, 1), "#440154");
+  EXPECT_NE(viridisPalette().find("0.0 '#440154'"), std::string::npos);
+  EXPECT_NE(viridisPalette().find("1.0 '#fde725'"), std::string::npos);
+  RunResult circle = run(3.15, 0.5, 1), n3 = run(3.38, 0.5, 1), wide = run(6, 0.5, 1);
+  n3.shape = "N3";
+  circle.timeseries = "c/timeseries.csv", n3.timeseries = "n/timeseries.csv", wide.timeseries = "w/timeseries.csv";
+  const std::string shapes = timeSeriesScript({circle, n3}, {"Ek_star"}, "E", false, false);
+  EXPECT_NE(shapes.find("lc rgb '" + viridisColour(0, 2) + "' title 'circle'"), std::string::npos) << shapes;
+  EXPECT_NE(shapes.find("lc rgb '" + viridisColour(1, 2) + "' title 'N3'"), std::string::npos) << shapes;
+  const std::string by_a = timeSeriesScript({circle, wide}, {"Ek_star"}, "E", false, false);
+  EXPECT_NE(by_a.find(viridisPalette()), std::string::npos) << by_a;
 }
 
 }  // namespace

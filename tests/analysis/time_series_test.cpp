@@ -44,5 +44,15 @@ TEST(TimeSeries, AnOlderRunWithoutEkHasNoPeak) {
   EXPECT_TRUE(std::isnan(inertialNumberBetween(t, 6.0, 7.0))) << "no samples in the interval";
 }
 
+// The bump 0.25 exp(-((tau - 0.7) / 0.3)^2) falls to 1% of its peak where (tau - 0.7) / 0.3 =
+// sqrt(ln 100) = 2.146, at tau = 1.344: the first sample at or past it is tau = 1.4.
+TEST(TimeSeries, FindsWhereTheKineticEnergyHasFallenToAFractionOfItsPeak) {
+  const TimeSeries t = readTimeSeries(writeSeries(true));
+  EXPECT_NEAR(kineticEnergyFallenBy(t, 0.01), 1.4, 1e-12);
+  EXPECT_NEAR(kineticEnergyFallenBy(t, 0.5), 1.0, 1e-12) << "half the peak at tau = 0.95: the sample tau = 1.0";
+  EXPECT_TRUE(std::isnan(kineticEnergyFallenBy(t, 1e-300))) << "never that low within tau 5";
+  EXPECT_TRUE(std::isnan(kineticEnergyFallenBy(readTimeSeries(writeSeries(false)), 0.01))) << "no Ek*";
+}
+
 }  // namespace
 }  // namespace gc::analysis

@@ -16,6 +16,7 @@
 #include "output/csv_reader.hpp"
 #include "support/temp_files.hpp"
 #include "support/test_column.hpp"
+#include "support/vtp_reader.hpp"
 
 namespace gc {
 namespace {
@@ -29,16 +30,9 @@ std::vector<std::string> attributes(const std::string& xml, const std::string& t
   return out;
 }
 
-// The numbers of the DataArray named `name`.
-std::vector<double> dataArray(const std::string& xml, const std::string& name) {
-  const std::string open = "Name=\"" + name + "\"";
-  const std::size_t at = xml.find(open);
-  if (at == std::string::npos) return {};
-  const std::size_t from = xml.find('>', at) + 1, to = xml.find("</DataArray>", from);
-  std::istringstream in(xml.substr(from, to - from));
-  std::vector<double> v;
-  for (double x; in >> x;) v.push_back(x);
-  return v;
+// The numbers of the array named `name` (raw appended binary, read back by the test's own reader).
+std::vector<double> dataArray(const std::string& vtp, const std::string& name) {
+  return test::readVtpArray(vtp, name).values;
 }
 
 ColumnScene smallRun() {
@@ -143,11 +137,7 @@ TEST(CollapseObservers, ParaViewFramesReadBackAsATimeSeries) {
   for (double f : fn) total += f;
   EXPECT_GT(total, 0.0) << "a deposit at rest presses on its contacts";
   // Ids are integers, angles wrapped, and each contact names its grains and carries its vectors.
-  auto typeOf = [](const std::string& text, const std::string& name) {
-    const std::size_t at = text.find("Name=\"" + name + "\"");
-    const std::size_t type = text.rfind("type=\"", at);
-    return text.substr(type + 6, text.find('"', type + 6) - type - 6);
-  };
+  auto typeOf = [](const std::string& text, const std::string& name) { return test::readVtpArray(text, name).type; };
   EXPECT_EQ(typeOf(grains, "grain"), "Int32");
   EXPECT_EQ(typeOf(grains, "kind"), "Int32");
   EXPECT_EQ(typeOf(grains, "radius_m"), "Float64");

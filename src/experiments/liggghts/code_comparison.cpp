@@ -84,7 +84,7 @@ void writeComparisonSummary(const std::string& path, const CodeRun& a, const Cod
 bool plotComparison(const std::string& png_path, const std::string& csv, const CodeRun& a, const CodeRun& b,
                     const std::string& title) {
   std::ostringstream s;
-  auto curve = [&](const CodeRun& r, const char* column, const char* colour) {
+  auto curve = [&](const CodeRun& r, const char* column, const std::string& colour) {
     std::ostringstream c;
     c << gnuplotString(csv) << " using (strcol('code') eq " << gnuplotString(r.code) << " ? column('tau') : NaN):(column('"
       << column << "')) with lines lw 2 lc rgb '" << colour << "' title " << gnuplotString(r.code);
@@ -94,9 +94,9 @@ bool plotComparison(const std::string& png_path, const std::string& csv, const C
     << "set multiplot layout 1,2 title " << gnuplotString(title) << "\n"
     << "set xlabel 'τ = t / √(2 h0 / g)'\nset grid\n"
     << "set ylabel 'h* = h_m / h0'\nset yrange [0:1.05]\n"
-    << "plot " << curve(a, "h_star", "#2050c0") << ", " << curve(b, "h_star", "#c03020") << "\n"
+    << "plot " << curve(a, "h_star", viridisColour(0, 2)) << ", " << curve(b, "h_star", viridisColour(1, 2)) << "\n"
     << "set ylabel 'x* = (x_f - x0) / x0'\nset yrange [*:*]\n"
-    << "plot " << curve(a, "x_star", "#2050c0") << ", " << curve(b, "x_star", "#c03020") << "\n"
+    << "plot " << curve(a, "x_star", viridisColour(0, 2)) << ", " << curve(b, "x_star", viridisColour(1, 2)) << "\n"
     << "unset multiplot\n";
   return runGnuplot(png_path, s.str());
 }
