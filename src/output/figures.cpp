@@ -28,8 +28,8 @@ std::string gnuplotString(const std::string& text) {
 namespace {
 
 // The script's single-quoted strings made to work from `folder`: a path inside it becomes
-// relative to it, so that a copied run folder replots as it is; another relative path that exists
-// from here becomes absolute. Other strings (titles, formats) are left as they are.
+// relative to it, so that a copied run folder replots as it is; a file outside it is named relative
+// to it too ("../runs/NAME/timeseries.csv"). Other strings (titles, formats) are left as they are.
 std::string relativeToFolder(const std::string& script, const std::string& folder) {
   namespace fs = std::filesystem;
   std::string out;
@@ -52,10 +52,14 @@ std::string relativeToFolder(const std::string& script, const std::string& folde
     }
     const std::string prefix = folder + "/";
     std::error_code ec;
-    if (value.rfind(prefix, 0) == 0 && value.size() > prefix.size())
+    if (value.rfind(prefix, 0) == 0 && value.size() > prefix.size()) {
       value = value.substr(prefix.size());
-    else if (!value.empty() && value[0] != '/' && value.find('\n') == std::string::npos && fs::exists(value, ec))
-      value = fs::absolute(value).string();
+    } else if (!value.empty() && value.find('\n') == std::string::npos && fs::is_regular_file(value, ec)) {
+      // A file elsewhere (a study's time series beside its runs): named from the folder too, so
+      // that the study's tree replots wherever it is copied.
+      const fs::path relative = fs::relative(fs::absolute(value, ec), fs::absolute(folder, ec), ec);
+      if (!ec && !relative.empty()) value = relative.string();
+    }
     out += gnuplotString(value);
     i = j + 1;
   }
@@ -298,17 +302,23 @@ bool plotForceChains(const std::string& png_path, const GrainPicture& p, const s
 }
 
 bool plotHeightAndRunout(const std::string& png_path, const std::string& csv, const std::string& title) {
+  // h* is the top at the axis over the highest grain's height h0, so it starts a little below 1 (a
+  // grain at the axis is rarely the highest); the label says so. The keys go under the plots, where
+  // no curve runs.
+  const std::string data = gnuplotString(csv);
   std::ostringstream s;
   s << "set datafile separator ','\nset datafile columnheaders\n"
     << "set multiplot layout 1,2 title " << gnuplotString(title) << "\n"
-    << "set xlabel 'τ = t / √(2 h0 / g)'\nset grid\n"
-    << "set ylabel 'h* = h_m / h0'\nset yrange [0:1.05]\n"
-    << "plot " << gnuplotString(csv) << " using (column('tau')):(column('h_star')) with lines lw 2 title 'h*', "
-    << "1 - x**2 with lines dt 2 lc rgb 'gray' title 'free fall 1 - τ²'\n"
+    << "set xlabel 'τ = t / √(2 h0 / g)'\nset grid\nset key outside bottom center horizontal\nset bmargin 7\n"
+    << "set ylabel 'h* = h_m / h0 (h_m the top at the axis, h0 the highest grain)'\nset yrange [0:1.05]\n"
+    << "plot " << data << " using (column('tau')):(column('h_star')) with lines lw 2 lc rgb '" << viridisColour(0, 3)
+    << "' title 'h*', 1 - x**2 with lines dt 2 lc rgb 'gray' title 'free fall 1 - τ²'\n"
     << "set ylabel 'x* = (x_f - x0) / x0'\nset yrange [*:*]\n"
-    << "plot " << gnuplotString(csv) << " using (column('tau')):(column('x_star')) with lines lw 2 lc rgb '#c03020' title 'x* (deposit)', "
-    << gnuplotString(csv) << " using (column('tau')):(column('x_star_cluster')) with lines lw 1 lc rgb '#909090' "
-    << "title 'x* of the main cluster (trains included)'\n"
+    << "plot " << data << " using (column('tau')):(column('x_star')) with lines lw 2 lc rgb '" << viridisColour(0, 3)
+    << "' title 'front of the deposit', " << data << " using (column('tau')):(column('x_star_thickness')) with lines lw 2 lc rgb '"
+    << viridisColour(1, 3) << "' title 'thickness below one diameter', " << data
+    << " using (column('tau')):(column('x_star_cluster')) with lines lw 1 dt 2 lc rgb 'gray' "
+    << "title 'main cluster (trains included)'\n"
     << "unset multiplot\n";
   return runGnuplot(png_path, s.str());
 }

@@ -37,5 +37,28 @@ TEST(GnuplotScripts, ACopiedFolderReplotsFromItsOwnScript) {
   EXPECT_TRUE(fs::exists(copy + "/plot.png"));
 }
 
+// A study's plot folder names the runs' time series beside it: from the folder, so that the study's
+// tree copied elsewhere replots from its scripts.
+TEST(GnuplotScripts, AStudyTreeCopiedElsewhereReplotsItsTimeSeries) {
+  if (findOnPath("gnuplot").empty()) GTEST_SKIP() << "gnuplot-nox is not installed";
+  const std::string base = test::tempDir();
+  const std::string study = base + "/study";
+  fs::create_directories(study + "/runs/a2");
+  fs::create_directories(study + "/scaling");
+  test::writeFile(study + "/runs/a2/timeseries.csv", "tau,Ek_star\n0,0\n1,0.2\n2,0.01\n");
+  ASSERT_TRUE(runGnuplot(study + "/scaling/energy.png", "set datafile separator ','\nplot " +
+                                                             gnuplotString(study + "/runs/a2/timeseries.csv") +
+                                                             " using 1:2 skip 1 with lines title 'Ek'\n"));
+  const std::string script = test::readFile(study + "/scaling/energy.gp");
+  EXPECT_EQ(script.find(base), std::string::npos) << script;
+  EXPECT_NE(script.find("'../runs/a2/timeseries.csv'"), std::string::npos) << script;
+  const std::string copy = base + "/elsewhere";
+  fs::copy(study, copy, fs::copy_options::recursive);
+  fs::remove_all(study);
+  fs::remove(copy + "/scaling/energy.png");
+  EXPECT_EQ(runChildProcess({{"gnuplot", "energy.gp"}, copy + "/scaling", "", ""}), 0);
+  EXPECT_TRUE(fs::exists(copy + "/scaling/energy.png"));
+}
+
 }  // namespace
 }  // namespace gc

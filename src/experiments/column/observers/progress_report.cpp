@@ -12,7 +12,7 @@ void ProgressReport::sample(const CollapseContext& c, const CollapseSample& s) {
   const double per_tau_s = progress_.elapsed_s() / (s.tau - first_tau_);  // wall time per unit of tau so far
   char left[160];
   if (s.tau < kLatestMeasuredRestTau && kLatestMeasuredRestTau < max_tau)
-    std::snprintf(left, sizeof left, "about %.0f s left if it comes to rest by tau %.0f as the measured columns did, "
+    std::snprintf(left, sizeof left, "estimated %.0f s left if it comes to rest by tau %.0f as the measured columns did, "
                   "at most %.0f s (max_tau %.3g)", per_tau_s * (kLatestMeasuredRestTau - s.tau),
                   kLatestMeasuredRestTau, per_tau_s * (max_tau - s.tau), max_tau);
   else if (s.tau >= kLatestMeasuredRestTau)
