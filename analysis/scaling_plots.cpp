@@ -36,6 +36,19 @@ std::string symbol(const std::string& column) {
   return column;
 }
 
+// Tics at 1, 1.5, 2, 3, 5 and 7 of every decade from 1e-3 to 1e3, for log axes whose range is the
+// data's (it may hold no whole decade).
+std::string logTics() {
+  std::string s;
+  char tic[32];
+  for (double decade = 1e-3; decade < 2e3; decade *= 10)
+    for (double m : {1.0, 1.5, 2.0, 3.0, 5.0, 7.0}) {
+      std::snprintf(tic, sizeof tic, "%s%g", s.empty() ? "" : ", ", m * decade);
+      s += tic;
+    }
+  return s;
+}
+
 // Keys beside the data, not over it.
 constexpr const char* kKeyOutside = "set key outside right top box\n";
 
@@ -46,7 +59,11 @@ void plotScaling(const std::string& png, const std::string& points_csv, const st
   std::ostringstream s;
   s << "set datafile separator ','\nset datafile columnheaders\nset logscale xy\nset grid\n"
     << "set title " << fixedTitle(axes, ylabel + " against a") << "\n"
-    << "set xlabel 'a = h0 / x0'\nset ylabel '" << ylabel << "'\n" << kKeyOutside;
+    << "set xlabel 'a = h0 / x0'\nset ylabel '" << ylabel << "'\n" << kKeyOutside
+    // A margin round the points (8% of the plot each side), so that none sits on the frame; the
+    // range then may hold no whole decade, so the axes are labelled within decades too.
+    << "set autoscale fix\nset offsets graph 0.08, graph 0.08, graph 0.08, graph 0.08\n"
+    << "set xtics (" << logTics() << ")\nset ytics (" << logTics() << ")\n";
   if (axes.colour_values.empty()) {
     s << colourScale(axes) << "plot " << gnuplotString(points_csv) << " using (column('a')):(column('" << quantity
       << "')):(column('" << axes.colour_column << "')) with points pt 7 ps 1.3 lc palette title 'runs (colour: "
