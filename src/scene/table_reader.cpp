@@ -3,6 +3,8 @@
 #include <toml.hpp>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -169,6 +171,59 @@ std::set<std::pair<std::string, std::string>>& askedKeys() {
   return asked;
 }
 
+thread_local KeyRecord* active_record = nullptr;
+
+// The shortest decimal that reads back to v, as TOML takes it (a float keeps a '.' or an exponent).
+std::string tomlNumber(double v, bool integer) {
+  if (integer) return std::to_string(static_cast<long long>(v));
+  char buf[40];
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  std::string out = buf;
+  if (out.find_first_of(".eEn") == std::string::npos) out += ".0";
+  return out;
+}
+
+std::string tomlString(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+KeyRecord::KeyRecord() : outer_(active_record) { active_record = this; }
+KeyRecord::~KeyRecord() { active_record = outer_; }
+void KeyRecord::add(KeyDeclaration d) {
+  for (const KeyDeclaration& k : keys_)
+    if (k.table == d.table && k.key == d.key) return;
+  keys_.push_back(std::move(d));
+}
+
+namespace {
+
+// Records what a reader declared for `key` (nothing when no KeyRecord is alive).
+void declare(const std::string& where, const std::string& key, KeyDeclaration d) {
+  if (!active_record) return;
+  d.table = where.substr(0, where.find(" #"));
+  d.key = key;
+  active_record->add(std::move(d));
+}
+
+KeyDeclaration numberDeclaration(double v, Range range) {
+  KeyDeclaration d;
+  d.kind = KeyDeclaration::Kind::Number;
+  d.number = v;
+  d.value_toml = tomlNumber(v, false);
+  d.range = range;
+  return d;
+}
+
 }  // namespace
 
 std::set<std::pair<std::string, std::string>> keysAskedFor() {
@@ -220,6 +275,12 @@ std::vector<TableReader> TableReader::tables(const std::string& key) {
 }
 
 double TableReader::number(const std::string& key, double fallback, Range range) {
+  const double x = readNumber(key, fallback, range);
+  declare(where_, key, numberDeclaration(x, range));
+  return x;
+}
+
+double TableReader::readNumber(const std::string& key, double fallback, Range range) {
   const TomlValue* w = get(key);
   const toml::value* v = w ? &unwrap(w) : nullptr;
   if (!v) return fallback;
@@ -238,6 +299,17 @@ double TableReader::number(const std::string& key, double fallback, Range range)
 
 long long TableReader::integer(const std::string& key, long long fallback, long long lo,
                                long long hi) {
+  const long long x = readInteger(key, fallback, lo, hi);
+  KeyDeclaration d;
+  d.kind = KeyDeclaration::Kind::Integer;
+  d.number = static_cast<double>(x);
+  d.value_toml = std::to_string(x);
+  d.lo = lo, d.hi = hi;
+  declare(where_, key, std::move(d));
+  return x;
+}
+
+long long TableReader::readInteger(const std::string& key, long long fallback, long long lo, long long hi) {
   const TomlValue* w = get(key);
   const toml::value* v = w ? &unwrap(w) : nullptr;
   if (!v) return fallback;
@@ -253,12 +325,26 @@ long long TableReader::integer(const std::string& key, long long fallback, long 
 bool TableReader::flag(const std::string& key, bool fallback) {
   const TomlValue* w = get(key);
   const toml::value* v = w ? &unwrap(w) : nullptr;
-  if (!v) return fallback;
-  if (!v->is_boolean()) fail(key, "must be true or false");
-  return v->as_boolean();
+  if (v && !v->is_boolean()) fail(key, "must be true or false");
+  const bool x = v ? v->as_boolean() : fallback;
+  KeyDeclaration d;
+  d.kind = KeyDeclaration::Kind::Flag;
+  d.number = x;
+  d.value_toml = x ? "true" : "false";
+  declare(where_, key, std::move(d));
+  return x;
 }
 
 std::string TableReader::text(const std::string& key, const std::string& fallback) {
+  const std::string x = readText(key, fallback);
+  KeyDeclaration d;
+  d.kind = KeyDeclaration::Kind::Text;
+  d.value_toml = tomlString(x);
+  declare(where_, key, std::move(d));
+  return x;
+}
+
+std::string TableReader::readText(const std::string& key, const std::string& fallback) {
   const TomlValue* w = get(key);
   const toml::value* v = w ? &unwrap(w) : nullptr;
   if (!v) return fallback;
@@ -268,17 +354,36 @@ std::string TableReader::text(const std::string& key, const std::string& fallbac
 
 std::string TableReader::choice(const std::string& key, const std::string& fallback,
                                 const std::vector<std::string>& allowed) {
-  const std::string s = text(key, fallback);
+  const std::string s = readText(key, fallback);
   if (std::find(allowed.begin(), allowed.end(), s) == allowed.end()) {
     std::string list;
     for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + ("\"" + a + "\"");
     fail(key, "= \"" + s + "\" is not one of " + list);
   }
+  KeyDeclaration d;
+  d.kind = KeyDeclaration::Kind::Choice;
+  d.value_toml = tomlString(s);
+  d.allowed = allowed;
+  declare(where_, key, std::move(d));
   return s;
 }
 
 std::vector<double> TableReader::numbers(const std::string& key, const std::vector<double>& fallback,
                                          Range range) {
+  const std::vector<double> x = readNumbers(key, fallback, range);
+  KeyDeclaration d;
+  d.kind = KeyDeclaration::Kind::Numbers;
+  d.numbers = x;
+  d.range = range;
+  d.value_toml = "[";
+  for (std::size_t i = 0; i < x.size(); ++i) d.value_toml += (i ? ", " : "") + tomlNumber(x[i], false);
+  d.value_toml += "]";
+  declare(where_, key, std::move(d));
+  return x;
+}
+
+std::vector<double> TableReader::readNumbers(const std::string& key, const std::vector<double>& fallback,
+                                             Range range) {
   const TomlValue* w = get(key);
   const toml::value* v = w ? &unwrap(w) : nullptr;
   if (!v) return fallback;

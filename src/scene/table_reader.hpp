@@ -38,6 +38,38 @@ struct Range {
 /// documentation of the scene keys must cover (tests/unit/scene_keys_doc_test.cpp).
 std::set<std::pair<std::string, std::string>> keysAskedFor();
 
+/// What a reader declared when it read one key: its kind, what it allows, and the value it resolved
+/// (the file's, or the default), written as TOML. The readers are the one place a key is declared;
+/// tests derive from these records what every key must do (change the run's fingerprint, or be
+/// named as an output setting).
+struct KeyDeclaration {
+  enum class Kind { Number, Integer, Flag, Text, Choice, Numbers };
+  std::string table, key;  // table as keysAskedFor names it
+  Kind kind = Kind::Number;
+  std::string value_toml;  // the resolved value: 0.5, 3, true, "hertz", [0, 0.3]
+  double number = 0;       // the resolved value (Number, Integer, Flag as 0/1)
+  std::vector<double> numbers;
+  Range range{0, 0};                 // Number, Numbers
+  long long lo = 0, hi = 0;          // Integer
+  std::vector<std::string> allowed;  // Choice
+};
+
+/// While alive, records the declaration of every key read on this thread, in reading order (a key
+/// read twice once, at its first read).
+class KeyRecord {
+ public:
+  KeyRecord();
+  ~KeyRecord();
+  KeyRecord(const KeyRecord&) = delete;
+  KeyRecord& operator=(const KeyRecord&) = delete;
+  const std::vector<KeyDeclaration>& keys() const { return keys_; }
+  void add(KeyDeclaration d);
+
+ private:
+  KeyRecord* outer_;
+  std::vector<KeyDeclaration> keys_;
+};
+
 /// The text of a scene file, bounded in size as every scene reader bounds it; throws SceneError.
 std::string sceneFileText(const std::string& file);
 
@@ -74,6 +106,11 @@ class TableReader {
  private:
   TableReader(const TomlValue* table, std::string file, std::string where);
   const TomlValue* get(const std::string& key);
+  // The reads themselves; the public functions add the key's declaration to a live KeyRecord.
+  double readNumber(const std::string& key, double fallback, Range range);
+  long long readInteger(const std::string& key, long long fallback, long long lo, long long hi);
+  std::string readText(const std::string& key, const std::string& fallback);
+  std::vector<double> readNumbers(const std::string& key, const std::vector<double>& fallback, Range range);
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
 
   std::shared_ptr<const void> root_;  // keeps the parsed file alive
