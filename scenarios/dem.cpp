@@ -10,6 +10,7 @@
 
 #include "engine/guard.hpp"
 #include "experiments/command_errors.hpp"
+#include "experiments/step_loop.hpp"
 #include "output/csv_writer.hpp"
 #include "output/progress.hpp"
 #include "scene/engine_scene.hpp"
@@ -85,14 +86,24 @@ int main(int argc, char** argv) {
     world.prepare();
     limits.energy_ceiling_J = gc::energyCeiling(world, 0.01);
     writeState(world, grains, contacts);
-    for (long long s = 1; s <= total; ++s) {
-      world.step();
-      if (s % 200 == 0) gc::checkWorld(world, limits);
-      if (s % every == 0 || s == total) {
-        gc::checkWorld(world, limits);
-        writeState(world, grains, contacts);
-      }
-      progress.update(world.time_s(), scene.duration_s);
+    // The loop's parts: the guard every 200 steps, the rows written every `every` (and at the end), progress.
+    gc::FunctionPart guard(200, [&](gc::World& w) {
+      gc::checkWorld(w, limits);
+      return false;
+    });
+    gc::FunctionPart written(every, [&](gc::World& w) {
+      gc::checkWorld(w, limits);
+      writeState(w, grains, contacts);
+      return false;
+    });
+    gc::FunctionPart report(1, [&](gc::World& w) {
+      progress.update(w.time_s(), scene.duration_s);
+      return false;
+    });
+    gc::runStepLoop(world, total, {&guard, &written, &report});
+    if (total % every != 0) {
+      gc::checkWorld(world, limits);
+      writeState(world, grains, contacts);
     }
     grains.commit();
     contacts.commit();

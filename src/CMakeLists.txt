@@ -29,7 +29,7 @@ target_link_libraries(gc_scene PUBLIC gc_engine toml11::toml11)
 # folder), and gc_experiments over it: studies, the accuracy probes, the shallow-water model of
 # chapter 5 and the LIGGGHTS cross-check.
 add_library(gc_column
-  experiments/run_directory.cpp experiments/command_errors.cpp
+  experiments/run_directory.cpp experiments/command_errors.cpp experiments/step_loop.cpp
   experiments/column/column_scene.cpp experiments/column/packing.cpp experiments/column/preparation.cpp experiments/column/random_pour.cpp experiments/column/packing_structure.cpp
   experiments/column/column_world.cpp experiments/column/deposit.cpp experiments/column/surface_profile.cpp
   experiments/column/rest_test.cpp experiments/column/collapse_meter.cpp experiments/column/collapse_run.cpp

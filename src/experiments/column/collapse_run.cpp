@@ -16,6 +16,7 @@
 #include "experiments/column/observers/guard_check.hpp"
 #include "experiments/column/packing_structure.hpp"
 #include "experiments/column/stop_request.hpp"
+#include "experiments/step_loop.hpp"
 #include "experiments/column/observers/movie_frames.hpp"
 #include "experiments/column/observers/paraview_frames.hpp"
 #include "experiments/column/observers/progress_report.hpp"
@@ -129,8 +130,8 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
     frames(0.0);
   }
   double next_checkpoint_s = interval_s > 0 ? elapsed_s() + interval_s : 1e300;
-  while (world.steps() < max_steps) {
-    // Between two steps: a checkpoint when one is due, and the end of the run when it was asked to stop.
+  // Between two steps: a checkpoint when one is due, and the end of the run when it was asked to stop.
+  auto beforeStep = [&] {
     const int signal = stopRequested();
     const bool stop = signal != 0 || world.steps() == checkpoint.stop_before_step;
     if (stop || (interval_s > 0 && world.steps() % 64 == 0 && elapsed_s() >= next_checkpoint_s)) {
@@ -144,15 +145,28 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
         throw RunStopped(std::string(what) + " to " + dir + "/" + kCheckpointFile, world.steps());
       }
     }
-    world.step();
-    for (CollapseObserver* o : observers)
-      if (o->checkInterval() > 0 && world.steps() % o->checkInterval() == 0) o->check(context);
+  };
+  // The loop's parts, in the order they look after a step: the observers' own checks (the guard),
+  // the snapshot frames, then every `every` steps the sample and the rest test, which ends the run.
+  std::vector<std::unique_ptr<StepPart>> parts;
+  for (CollapseObserver* o : observers)
+    if (o->checkInterval() > 0)
+      parts.push_back(std::make_unique<FunctionPart>(o->checkInterval(), [&context, o](World&) {
+        o->check(context);
+        return false;
+      }));
+  parts.push_back(std::make_unique<FunctionPart>(1, [&](World&) {
     frames(context.tau());
-    if (world.steps() % every != 0) continue;
-    last = meter.measure(world, &state);
+    return false;
+  }));
+  parts.push_back(std::make_unique<FunctionPart>(every, [&](World& w) {
+    last = meter.measure(w, &state);
     emit(last);
-    if (rest.update(last, std::move(state)) && run.stop_at_rest) break;
-  }
+    return rest.update(last, std::move(state)) && run.stop_at_rest;
+  }));
+  std::vector<StepPart*> looking;
+  for (auto& p : parts) looking.push_back(p.get());
+  runStepLoop(world, max_steps, looking, beforeStep);
   for (CollapseObserver* o : observers) o->frame(context, "final");  // the deposit
   if (world.steps() % every != 0) {
     last = meter.measure(world, &state);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -10,6 +11,7 @@
 
 #include "engine/guard.hpp"
 #include "output/progress.hpp"
+#include "experiments/step_loop.hpp"
 #include "engine/units.hpp"
 #include "experiments/column/column_world.hpp"
 #include "experiments/column/memory_estimate.hpp"
@@ -83,18 +85,21 @@ Packing settle(const ColumnScene& scene, const Packing& pour, PreparationReport*
   }
   world.prepare();
   limits.energy_ceiling_J = energyCeiling(world, 0.01);
+  // The loop's parts: the guard every 1000 steps; every 100, the energy test (with the progress
+  // line), which ends the settling, then the time limit.
   bool settled = false;
-  while (world.time_s() < c.settle_max_time_s) {
-    for (int s = 0; s < 100; ++s) world.step();
-    if (world.steps() % 1000 == 0) checkWorld(world, limits);
-    const double ek = world.translationalKineticEnergy_J();
-    progress.update(world.time_s(), c.settle_max_time_s, "kinetic energy / threshold = " +
-                                                             std::to_string(ek / threshold));
-    if (world.time_s() > earliest && ek < threshold) {
-      settled = true;
-      break;
-    }
-  }
+  FunctionPart guard(1000, [&](World& w) {
+    checkWorld(w, limits);
+    return false;
+  });
+  FunctionPart energy(100, [&](World& w) {
+    const double ek = w.translationalKineticEnergy_J();
+    progress.update(w.time_s(), c.settle_max_time_s, "kinetic energy / threshold = " + std::to_string(ek / threshold));
+    settled = w.time_s() > earliest && ek < threshold;
+    return settled;
+  });
+  FunctionPart time_limit(100, [&](World& w) { return w.time_s() >= c.settle_max_time_s; });
+  runStepLoop(world, std::numeric_limits<long long>::max(), {&guard, &energy, &time_limit});
   if (!settled) {
     std::ostringstream s;
     s << "the column did not settle within settle_max_time_s = " << c.settle_max_time_s
