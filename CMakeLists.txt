@@ -10,18 +10,15 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-# The git revision the build is made from, recorded now (configure time): --version, manifest.txt
-# and summary.csv name it. Outside a git checkout (a source archive) it is "unknown".
-set(GC_GIT_REVISION "unknown")
+# The git revision the build is made from, found at every build (src/git_revision.cmake): --version,
+# manifest.txt and summary.csv name it.
 find_package(Git QUIET)
-if(GIT_FOUND AND EXISTS "${PROJECT_SOURCE_DIR}/.git")
-  execute_process(COMMAND "${GIT_EXECUTABLE}" describe --always --dirty --tags
-                  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" OUTPUT_VARIABLE GC_GIT_REVISION
-                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE gc_git_result)
-  if(NOT gc_git_result EQUAL 0 OR GC_GIT_REVISION STREQUAL "")
-    set(GC_GIT_REVISION "unknown")
-  endif()
-endif()
+set(GC_GENERATED_DIR "${PROJECT_BINARY_DIR}/generated")
+add_custom_target(gc_git_revision
+  COMMAND "${CMAKE_COMMAND}" "-DGIT_EXECUTABLE=${GIT_EXECUTABLE}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}"
+          "-DOUT=${GC_GENERATED_DIR}/gc_git_revision.hpp" -P "${PROJECT_SOURCE_DIR}/src/git_revision.cmake"
+  BYPRODUCTS "${GC_GENERATED_DIR}/gc_git_revision.hpp"
+  COMMENT "git revision of the build")
 
 # Every dependency is a Debian package (see README.md for why each is there).
 find_package(box2d 2.4 REQUIRED)          # libbox2d-dev: shapes, AABBs, broadphase

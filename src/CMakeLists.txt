@@ -51,4 +51,6 @@ add_library(gc_experiments
   experiments/liggghts/liggghts_process.cpp experiments/liggghts/code_comparison.cpp experiments/liggghts/liggghts_probes.cpp
 )
 target_link_libraries(gc_experiments PUBLIC gc_column)
-target_compile_definitions(gc_output PRIVATE GC_VERSION="${PROJECT_VERSION}" GC_GIT_REVISION="${GC_GIT_REVISION}")
+target_compile_definitions(gc_output PRIVATE GC_VERSION="${PROJECT_VERSION}")
+target_include_directories(gc_output PRIVATE "${GC_GENERATED_DIR}")  # gc_git_revision.hpp
+add_dependencies(gc_output gc_git_revision)

@@ -3,9 +3,7 @@
 #ifndef GC_VERSION
 #define GC_VERSION "unknown"
 #endif
-#ifndef GC_GIT_REVISION
-#define GC_GIT_REVISION "unknown"
-#endif
+#include "gc_git_revision.hpp"  // written at every build (src/git_revision.cmake)
 
 namespace gc {
 
