@@ -61,7 +61,7 @@ EngineScene readEngineScene(TableReader& r) {
   s.steps_per_contact = sim.number("steps_per_contact", 20, Range::closed(kMinStepsPerContact, 1e6));
   s.force_dt = sim.flag("force_dt", false);
   s.impact_speed_m_s = sim.number("impact_speed_m_s", 0, Range::nonNegative());
-  s.gravity_g0 = sim.number("gravity_g0", 1.0, Range::closed(0, 1000));
+  s.setGravity_g0(sim.number("gravity_g0", 1.0, Range::closed(0, 1000)));
   s.seed = static_cast<std::uint64_t>(sim.integer("seed", 1, 0, (1LL << 62)));
   s.allow_initial_overlap = sim.flag("allow_initial_overlap", false);
   // 0: the cores this machine has. The results do not depend on it (world.hpp). One by default:
@@ -76,7 +76,6 @@ EngineScene readEngineScene(TableReader& r) {
   const std::string mass = sim.choice("mass_model", "sphere", {"sphere", "disk"});
   s.world.mass_model = mass == "disk" ? MassModel::Disk : MassModel::Sphere;
   sim.rejectUnknownKeys();
-  s.setGravity_g0(s.gravity_g0);
 
   s.world.grain = readMaterial(r.table("material"), Material{});
   s.world.wall = readMaterial(r.table("wall_material"), s.world.grain);

@@ -29,13 +29,10 @@ GrainKind readGrainKind(TableReader& t);
 
 struct EngineScene {
   std::string file;
-  WorldSettings world;  // its gravity_m_s2 is gravity_g0 * g0: set both with setGravity_g0
-  double gravity_g0 = 1.0;
-  /// Gravity as g / g0, and the world's in SI from it: the one place both are set.
-  void setGravity_g0(double g_over_g0) {
-    gravity_g0 = g_over_g0;
-    world.gravity_m_s2 = g_over_g0 * kG0_m_s2;
-  }
+  WorldSettings world;  // gravity is stored once, in SI, as world.gravity_m_s2
+  /// Gravity as g / g0, derived from the world's (what a summary reports).
+  double gravity_g0() const { return world.gravity_m_s2 / kG0_m_s2; }
+  void setGravity_g0(double g_over_g0) { world.gravity_m_s2 = g_over_g0 * kG0_m_s2; }
   double duration_s = 0;
   double output_interval_s = 0;
   double steps_per_contact = 20;

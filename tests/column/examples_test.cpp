@@ -41,7 +41,7 @@ TEST(Examples, YourOwnColumnInFiveMinutes) {
   const ColumnScene s = loadColumnScene(scene);
   EXPECT_EQ(s.column.grains, 60);
   EXPECT_DOUBLE_EQ(s.engine.world.grain.friction, 0.7);
-  EXPECT_DOUBLE_EQ(s.engine.gravity_g0, 0.5);
+  EXPECT_DOUBLE_EQ(s.engine.gravity_g0(), 0.5);
 }
 
 TEST(Examples, TheStudyExamplesPlanTheRunsTheySay) {

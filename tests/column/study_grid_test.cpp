@@ -75,21 +75,17 @@ TEST(StudyGrid, SeveralPackingsPerColumnHaveTheirOwnSeedsAndNamesTheColumnsMeanF
 }
 
 TEST(StudyGrid, EachRunsGravityIsItsLabel) {
-  // One copy of gravity: the world's g in SI is the run's g / g0 times g0, for every cell, so that
-  // a run labelled 0.1 g0 runs at 0.1 g0 (a plan that set only the label ran at the base's g).
+  // Gravity is stored once, in the world's SI value: a run labelled 0.1 g0 runs at 0.1 g0 and
+  // reports 0.1 (a plan that set only a label ran at the base's g).
   const StudyPlan plan = gravityStudyPlan(test::smallColumnScene(100, 2), {2}, {0.5}, {0.1, 1, 10}, "out");
   ASSERT_EQ(plan.runs.size(), 3u);
-  for (const StudyRun& r : plan.runs) {
-    EXPECT_DOUBLE_EQ(r.scene.engine.world.gravity_m_s2, r.scene.engine.gravity_g0 * kG0_m_s2) << r.name;
-    EXPECT_NE(r.name.find("_g" + shortestNumber(r.scene.engine.gravity_g0)), std::string::npos) << r.name;
+  const double expected[] = {0.1, 1, 10};
+  for (std::size_t k = 0; k < plan.runs.size(); ++k) {
+    const StudyRun& r = plan.runs[k];
+    EXPECT_DOUBLE_EQ(r.scene.engine.world.gravity_m_s2, expected[k] * kG0_m_s2) << r.name;
+    EXPECT_EQ(r.scene.engine.gravity_g0(), expected[k]) << r.name << ": reported exactly as the study gives it";
+    EXPECT_NE(r.name.find("_g" + shortestNumber(expected[k])), std::string::npos) << r.name;
   }
-  // A scene whose two copies disagree is refused by the collapse, not run at the wrong g.
-  ColumnScene wrong = plan.runs[0].scene;
-  wrong.engine.world.gravity_m_s2 = kG0_m_s2;
-  Packing p;
-  p.half_width_m = 1e-3;
-  p.grains.push_back({GrainKind::circle(), 0.9e-3, 0.0, 0.45e-3, 0.0});
-  EXPECT_THROW(runCollapse(wrong, p, test::tempDir()), std::logic_error);
 }
 
 }  // namespace

@@ -102,7 +102,7 @@ CollapseSummary summariseCollapse(const ColumnScene& scene, const Packing& packi
   s.a = s.h0_m / s.x0_m;
   s.mu = scene.engine.world.grain.friction;
   s.e = scene.engine.world.grain.restitution;
-  s.g_over_g0 = scene.engine.gravity_g0;
+  s.g_over_g0 = scene.engine.gravity_g0();
   s.dt_s = dt.dt_s;
   s.time_step = dt;
   s.seed = scene.engine.seed;

@@ -32,12 +32,6 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
   const ColumnSpec& c = scene.column;
   const RunSpec& run = scene.run;
   refuseColumnsBeyondMemory(c, scene.engine.file);
-  // The summary reports g / g0 and the world runs at gravity_m_s2: a scene whose two disagree
-  // (one set without the other, not through setGravity_g0) would report the wrong g.
-  if (std::fabs(scene.engine.world.gravity_m_s2 - scene.engine.gravity_g0 * kG0_m_s2) >
-      1e-12 * std::max(1.0, scene.engine.world.gravity_m_s2))
-    throw std::logic_error("the run's gravity (" + std::to_string(scene.engine.world.gravity_m_s2) +
-                           " m/s^2) is not its g/g0 (" + std::to_string(scene.engine.gravity_g0) + ") times g0");
   const double g = scene.engine.world.gravity_m_s2;
   const double h0 = packing.height_m(), x0 = packing.half_width_m;
   const double t_unit = std::sqrt(2 * h0 / g);  // tau = t / sqrt(2 h0 / g) (gravity article Eq. 5)

@@ -115,7 +115,7 @@ ColumnScene readColumnScene(TableReader& r) {
                      shortestNumber(u.max_tau / u.movie_interval_tau) + " frames up to max_tau (at most " +
                      shortestNumber(kMaxMovieFrames) + ")");
 
-  if (s.engine.gravity_g0 <= 0)
+  if (s.engine.gravity_g0() <= 0)
     throw SceneError(file + ": [simulation] gravity_g0 must be > 0 for a column collapse");
   return s;
 }

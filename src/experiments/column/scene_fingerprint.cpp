@@ -33,7 +33,7 @@ std::string sceneDescription(const ColumnScene& scene, FingerprintScope scope) {
   material(s, "wall_material", w.wall);
   s << "contact = " << describe(w.contact) << ", hooke_velocity_m_s " << n(w.contact.hooke_velocity_m_s) << "\n"
     << "mass_model = " << (w.mass_model == MassModel::Disk ? "disk" : "sphere") << "\n"
-    << "gravity_g0 = " << n(e.gravity_g0) << "\n"
+    << "gravity_g0 = " << n(e.gravity_g0()) << "\n"
     << "steps_per_contact = " << n(e.steps_per_contact) << "\ndt_s = " << n(e.dt_s) << "\nforce_dt = " << e.force_dt
     << "\nimpact_speed_m_s = " << n(e.impact_speed_m_s) << "\nseed = " << e.seed << "\n"
     << "freeze = " << w.freeze.enabled << " " << n(w.freeze.speed_m_s) << " " << n(w.freeze.wake_speed_m_s) << " "

@@ -207,7 +207,7 @@ std::string taskListCsv(const StudyPlan& plan, const std::string& out_dir) {
     const bool prepare = t.kind == StudyTask::Kind::Prepare;
     const ColumnScene& s = prepare ? plan.columns[t.index].scene : plan.runs[t.index].scene;
     const std::string output = prepare ? plan.columns[t.index].packing_path : runDir(out_dir, plan.runs[t.index]);
-    const double g = prepare ? s.column.prepare_gravity_g0 : s.engine.gravity_g0;
+    const double g = prepare ? s.column.prepare_gravity_g0 : s.engine.gravity_g0();
     csv << t.id << "," << (prepare ? "prepare" : "collapse") << "," << t.name << ","
         << (t.depends_on >= 0 ? std::to_string(t.depends_on) : "") << "," << s.column.grain.name() << ","
         << s.column.grains << "," << shortestNumber(s.column.aspect_ratio) << ","
