@@ -432,9 +432,11 @@ int main(int argc, char** argv) {
                                                             "free_fall_tolerance", "I_final", "I_median_tau1_3",
                                                             "Ek_star_max", "tau_Ek_star_max"});
     int with_series = 0;
+    TimeAxisEnd time_axis_end(0.01);  // the time-series plots end where the slowest run's Ek* is at 1% of its peak
     for (const RunResult& r : runs) {
       if (r.timeseries.empty()) continue;
       const TimeSeries t = readTimeSeries(r.timeseries);
+      time_axis_end.add(t);
       ++with_series;
       tss << (r.run.empty() ? r.source : r.run) << r.a << r.mu << r.g_over_g0 << freeFallUntil(t, tolerance)
           << tolerance;
@@ -476,9 +478,11 @@ int main(int argc, char** argv) {
           if (p.law == "beta_of_mu") published = {p.slope, p.intercept, p.source};
         plotBetaOfMu(out_dir + "/beta_of_mu.png", out_dir + "/laws_at_mu.csv", cells, fit, published);
       }
-      plotTimeSeries(out_dir + "/energy.png", runs, {"Ep_star", "Ek_star", "Edis_star"}, "Ep*, Ek*, Edis* (of the initial total)", false, false);
-      plotTimeSeries(out_dir + "/inertial_number.png", runs, {"I"}, "I (gravity article Eq. 7)", true, false);
-      plotTimeSeries(out_dir + "/dh_star.png", runs, {"dh_star"}, "dh* = 1 - h*", true, true);
+      const double end_tau = time_axis_end.tau();
+      plotTimeSeries(out_dir + "/energy.png", runs, {"Ep_star", "Ek_star", "Edis_star"},
+                     "Ep*, Ek*, Edis* (of the initial total)", false, false, end_tau);
+      plotTimeSeries(out_dir + "/inertial_number.png", runs, {"I"}, "I (gravity article Eq. 7)", true, false, end_tau);
+      plotTimeSeries(out_dir + "/dh_star.png", runs, {"dh_star"}, "dh* = 1 - h*", true, true, end_tau);
     }
     std::printf("tables and plots in %s/\n", out_dir.c_str());
   } catch (const std::exception& e) {

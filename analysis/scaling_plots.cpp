@@ -7,7 +7,6 @@
 #include <utility>
 
 #include "output/figures.hpp"
-#include "time_series.hpp"
 
 namespace gc::analysis {
 
@@ -157,29 +156,10 @@ std::string timeSeriesScript(const std::vector<RunResult>& runs, const std::vect
   return s.str();
 }
 
-double timeAxisEnd(const std::vector<RunResult>& runs, double fraction) {
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  double end = -1, last = -1;
-  for (const RunResult& r : runs) {
-    if (r.timeseries.empty()) continue;
-    TimeSeries t;
-    try {
-      t = readTimeSeries(r.timeseries);
-    } catch (const std::exception&) {
-      return kNaN;  // the plot shows what gnuplot can read, uncut
-    }
-    const double fallen = kineticEnergyFallenBy(t, fraction);
-    if (!std::isfinite(fallen)) return kNaN;
-    end = std::max(end, fallen);
-    if (!t.tau.empty()) last = std::max(last, t.tau.back());
-  }
-  return end > 0 && end < last ? end : kNaN;
-}
-
 void plotTimeSeries(const std::string& png, const std::vector<RunResult>& runs,
                     const std::vector<std::string>& columns, const std::string& ylabel, bool log_y,
-                    bool free_fall) {
-  const std::string script = timeSeriesScript(runs, columns, ylabel, log_y, free_fall, timeAxisEnd(runs, 0.01));
+                    bool free_fall, double end_tau) {
+  const std::string script = timeSeriesScript(runs, columns, ylabel, log_y, free_fall, end_tau);
   if (!script.empty()) runGnuplot(png, script);
 }
 

@@ -25,19 +25,13 @@ void plotScaling(const std::string& png, const std::string& points_csv, const st
 
 /// Every run's `columns` against tau from its timeseries.csv, coloured by what varies across the
 /// runs (by shape, with a key entry per shape, when the runs have several shapes), one dash per
-/// column. The time axis ends where the slowest run's kinetic energy has fallen to 1% of its
-/// peak (timeAxisEnd), with a note saying so, so that one long creeping run does not squeeze the
-/// others into the left of the plot.
+/// column. A finite `end_tau` (TimeAxisEnd, time_series.hpp) ends the time axis there, with a
+/// note saying so.
 void plotTimeSeries(const std::string& png, const std::vector<RunResult>& runs,
                     const std::vector<std::string>& columns, const std::string& ylabel, bool log_y,
-                    bool free_fall);
+                    bool free_fall, double end_tau);
 
-/// The tau at which the last of the runs' Ek* has fallen to `fraction` of its peak
-/// (kineticEnergyFallenBy of each timeseries.csv); NaN when one of them never falls that far, has
-/// no Ek* or cannot be read, or when the cut would not shorten the axis.
-double timeAxisEnd(const std::vector<RunResult>& runs, double fraction);
-
-/// The gnuplot script plotTimeSeries runs; a finite `end_tau` cuts the time axis there, with a note.
+/// The gnuplot script plotTimeSeries runs.
 std::string timeSeriesScript(const std::vector<RunResult>& runs, const std::vector<std::string>& columns,
                              const std::string& ylabel, bool log_y, bool free_fall,
                              double end_tau = std::numeric_limits<double>::quiet_NaN());

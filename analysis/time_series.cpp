@@ -71,4 +71,15 @@ double kineticEnergyFallenBy(const TimeSeries& t, double fraction) {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
+void TimeAxisEnd::add(const TimeSeries& t) {
+  const double fallen = kineticEnergyFallenBy(t, fraction_);
+  if (!std::isfinite(fallen)) uncut_ = true;
+  else end_ = std::max(end_, fallen);
+  if (!t.tau.empty()) last_ = std::max(last_, t.tau.back());
+}
+
+double TimeAxisEnd::tau() const {
+  return !uncut_ && end_ > 0 && end_ < last_ ? end_ : std::numeric_limits<double>::quiet_NaN();
+}
+
 }  // namespace gc::analysis

@@ -36,4 +36,21 @@ KineticPeak kineticPeak(const TimeSeries& t);
 /// flow is over for a plot's time axis (NaN without Ek*, or when Ek* never falls that far).
 double kineticEnergyFallenBy(const TimeSeries& t, double fraction);
 
+/// Where a plot of several runs' time series ends: at the tau at which the last of them has Ek*
+/// fallen to `fraction` of its peak (kineticEnergyFallenBy), so that one long creeping run does not
+/// squeeze the others into the left of the plot. Fed each series as it is read.
+class TimeAxisEnd {
+ public:
+  explicit TimeAxisEnd(double fraction) : fraction_(fraction) {}
+  void add(const TimeSeries& t);
+  /// NaN when a series never falls that far or has no Ek*, when there are none, or when the cut
+  /// would not shorten the axis.
+  double tau() const;
+
+ private:
+  double fraction_;
+  double end_ = -1, last_ = -1;
+  bool uncut_ = false;
+};
+
 }  // namespace gc::analysis

@@ -7,6 +7,7 @@
 #include "output/figures.hpp"
 #include "scaling_plots.hpp"
 #include "support/temp_files.hpp"
+#include "time_series.hpp"
 #include "study_axes.hpp"
 
 namespace gc::analysis {
@@ -105,13 +106,19 @@ TEST(TimeSeriesPlot, CutsTheTimeAxisWhereTheSlowestRunsKineticEnergyHasFallenTo1
   fast.timeseries = series("fast", 1);
   slow.timeseries = series("slow", 2);
   creeping.timeseries = series("creeping", 0);
-  const double end = timeAxisEnd({fast, slow}, 0.01);
+  // The axis end of some runs' series, each read as `scaling` reads it.
+  auto axisEnd = [](const std::vector<RunResult>& runs) {
+    TimeAxisEnd end(0.01);
+    for (const RunResult& r : runs) end.add(readTimeSeries(r.timeseries));
+    return end.tau();
+  };
+  const double end = axisEnd({fast, slow});
   EXPECT_NEAR(end, 9.3, 1e-9);
   const std::string script = timeSeriesScript({fast, slow}, {"Ek_star"}, "E", false, false, end);
   EXPECT_NE(script.find("set xrange [0:9.3]"), std::string::npos) << script;
   EXPECT_NE(script.find("time axis cut at τ = 9.3, where E_k* of the slowest run has fallen to 1% of its peak"),
             std::string::npos) << script;
-  EXPECT_TRUE(std::isnan(timeAxisEnd({fast, creeping}, 0.01)));
+  EXPECT_TRUE(std::isnan(axisEnd({fast, creeping})));
   EXPECT_EQ(timeSeriesScript({fast, creeping}, {"Ek_star"}, "E", false, false).find("set xrange"), std::string::npos);
 }
 
