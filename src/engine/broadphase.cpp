@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <stdexcept>
 
+#include "engine/index_list.hpp"
+
 namespace gc {
 
 namespace {
@@ -70,12 +72,12 @@ void Broadphase::addShapes(const GrainStore& grains) {
   }
 }
 
-void Broadphase::update(const GrainStore& grains, PairList& pairs, const char* frozen) {
-  const int n = static_cast<int>(proxy_.size());
+void Broadphase::update(const GrainStore& grains, PairList& pairs, const std::vector<int>* moving) {
+  const IndexList walk = IndexList::of(moving, proxy_.size());
   int reinserted = 0;
-  for (int s = 0; s < n; ++s) {
-    if (frozen && frozen[grains.shape_body[s]]) continue;
-    const b2AABB box = tightAabb(grains, s);
+  for (std::size_t j = 0; j < walk.size(); ++j) {
+    const std::size_t s = walk[j];
+    const b2AABB box = tightAabb(grains, static_cast<int>(s));
     const b2Vec2 centre = box.GetCenter();
     const b2Vec2 displacement(centre.x - last_x_[s], centre.y - last_y_[s]);
     last_x_[s] = centre.x;

@@ -29,9 +29,9 @@ class Broadphase {
   void addShapes(const GrainStore& grains);
 
   /// Moves every proxy to its shape's current AABB, lists new candidate pairs (never two shapes
-  /// of one body) and prunes pairs whose fat AABBs separated. Shapes of bodies marked in `frozen`
-  /// (when not null) have not moved and are skipped.
-  void update(const GrainStore& grains, PairList& pairs, const char* frozen = nullptr);
+  /// of one body) and prunes pairs whose fat AABBs separated. Only the shapes in `moving` (the
+  /// shapes of grains not frozen, ascending) are moved when it is not null: the others stayed put.
+  void update(const GrainStore& grains, PairList& pairs, const std::vector<int>* moving = nullptr);
 
   /// Checkpoints (world_state.cpp): every proxy's fat AABB and displacement hint, between steps.
   void save(StateWriter& w) const;

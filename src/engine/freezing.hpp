@@ -10,10 +10,18 @@
 // computed, so a woken grain's first kick uses all its contacts. In a deposit whose core has
 // stopped this saves most of the work; what it costs in accuracy is measured by accuracy_cost
 // (variant "freeze resting grains").
+//
+// Frozen grains are taken out of what the step walks, as Box2D moves sleeping bodies out of its
+// solver arrays: the freezer keeps the grains and shapes that are awake, and the pairs with at
+// least one awake grain, as ascending index lists (index_list.hpp), rebuilt only when a grain
+// freezes or wakes or the pair list changes. The integrator, the shape positions, the
+// broadphase, the pair and wall passes and the freezer's own tests walk those lists, so a
+// deposit that is 98% frozen costs the step its 2% (effects_cost_bench, docs/performance.md).
 #pragma once
 
 #include "engine/state_stream.hpp"
 
+#include <cstdint>
 #include <vector>
 
 #include "engine/grain_store.hpp"
@@ -44,6 +52,16 @@ class Freezer {
   const char* frozen() const { return s_.enabled && !frozen_.empty() ? frozen_.data() : nullptr; }
   int frozenCount() const { return frozen_count_; }
 
+  /// Rebuilds the lists below when a grain froze or woke, or the pair list changed, since they
+  /// were last built. The world calls it after every phase that can change either.
+  void refresh(const GrainStore& g, const PairList& pairs);
+  /// The bodies, and the shapes, not frozen (ascending); null when freezing is off (walk all).
+  const std::vector<int>* awakeBodies() const { return frozen() ? &awake_bodies_ : nullptr; }
+  const std::vector<int>* awakeShapes() const { return frozen() ? &awake_shapes_ : nullptr; }
+  /// The pairs with at least one grain not frozen (ascending); null when freezing is off. Throws
+  /// std::logic_error when `pairs` changed since the last refresh (a phase forgot to call it).
+  const std::vector<int>* activePairs(const PairList& pairs) const;
+
   static constexpr int kInterval = 10;
 
   /// Checkpoints (world_state.cpp): which grains are frozen and how long each has rested.
@@ -57,6 +75,11 @@ class Freezer {
   std::vector<int> still_;        // resting steps (counted kInterval at a time)
   std::vector<char> disturbed_;   // scratch: a touching neighbour moves
   int frozen_count_ = 0;
+  // The lists refresh() keeps, and what they were built from.
+  std::vector<int> awake_bodies_, awake_shapes_, active_pairs_;
+  bool set_changed_ = true;            // a grain froze or woke since the lists were built
+  std::uint64_t pair_generation_ = 0;  // PairList::generation() they were built at
+  bool pairs_built_ = false;
 };
 
 }  // namespace gc

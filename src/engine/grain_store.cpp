@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/index_list.hpp"
 #include "engine/units.hpp"
 
 namespace gc {
@@ -72,17 +73,25 @@ int GrainStore::addGrain(const GrainShape& shape, const MassProperties& mass, do
   return id;
 }
 
-void GrainStore::updateShapePositions() {
+void GrainStore::updateShapePositions(const std::vector<int>* bodies) {
   if (!has_offset_shapes && !has_capsules && !has_polygons) {
     // One centred circle per body: shape i belongs to body i.
-    shape_x_m = x_m;
-    shape_y_m = y_m;
+    if (!bodies) {
+      shape_x_m = x_m;
+      shape_y_m = y_m;
+      return;
+    }
+    for (const int b : *bodies) {
+      shape_x_m[b] = x_m[b];
+      shape_y_m[b] = y_m[b];
+    }
     return;
   }
   // One cosine and sine per body; a capsule's half vector is its body-frame half vector turned
   // by the body's rotation (no trigonometry per shape).
-  const std::size_t bodies = bodyCount();
-  for (std::size_t b = 0; b < bodies; ++b) {
+  const IndexList walk = IndexList::of(bodies, bodyCount());
+  for (std::size_t j = 0; j < walk.size(); ++j) {
+    const std::size_t b = walk[j];
     const double c = std::cos(angle_rad[b]), s = std::sin(angle_rad[b]);
     for (int i = first_shape[b]; i < first_shape[b] + shape_count[b]; ++i) {
       shape_x_m[i] = x_m[b] + c * shape_lx_m[i] - s * shape_ly_m[i];
@@ -96,13 +105,15 @@ void GrainStore::updateShapePositions() {
   }
   if (!has_polygons) return;
   // Polygon vertices, in a pass of their own so that grains without polygons pay nothing for them.
-  for (std::size_t i = 0; i < shapeCount(); ++i) {
-    if (shape_poly_first[i] < 0) continue;
-    const int b = shape_body[i];
+  for (std::size_t j = 0; j < walk.size(); ++j) {
+    const std::size_t b = walk[j];
     const double c = std::cos(angle_rad[b]), s = std::sin(angle_rad[b]);
-    for (int v = shape_poly_first[i]; v < shape_poly_first[i] + shape_poly_count[i]; ++v) {
-      poly_x_m[v] = x_m[b] + c * poly_lx_m[v] - s * poly_ly_m[v];
-      poly_y_m[v] = y_m[b] + s * poly_lx_m[v] + c * poly_ly_m[v];
+    for (int i = first_shape[b]; i < first_shape[b] + shape_count[b]; ++i) {
+      if (shape_poly_first[i] < 0) continue;
+      for (int v = shape_poly_first[i]; v < shape_poly_first[i] + shape_poly_count[i]; ++v) {
+        poly_x_m[v] = x_m[b] + c * poly_lx_m[v] - s * poly_ly_m[v];
+        poly_y_m[v] = y_m[b] + s * poly_lx_m[v] + c * poly_ly_m[v];
+      }
     }
   }
 }

@@ -108,8 +108,9 @@ struct GrainStore {
   int addGrain(const GrainShape& shape, const MassProperties& mass, double x_m, double y_m,
                double angle_rad);
 
-  /// Recomputes the world positions of the shapes of every body from its position and angle.
-  void updateShapePositions();
+  /// Recomputes the world positions of the shapes of every body from its position and angle, or
+  /// of the bodies in `bodies` only (the grains not frozen, which alone move).
+  void updateShapePositions(const std::vector<int>* bodies = nullptr);
 
  private:
   std::vector<double> shape_axis_cos_, shape_axis_sin_;  // of shape_axis_rad, for updateShapePositions

@@ -6,14 +6,16 @@
 // velocity v^{k+1/2} = v^k + dt f^k / (2 m). Rotation is integrated the same way (Eq. 4.2).
 #pragma once
 
+#include <vector>
+
 #include "engine/grain_store.hpp"
 
 namespace gc {
 
-/// v += dt/2 F/m (and omega += dt/2 torque/I when `rotation`); bodies with frozen[i] set (when
-/// `frozen` is not null) are left alone.
-void halfKick(GrainStore& g, double dt_s, bool rotation, const char* frozen = nullptr);
-/// x += dt v (and angle += dt omega when `rotation`), frozen bodies excepted.
-void drift(GrainStore& g, double dt_s, bool rotation, const char* frozen = nullptr);
+/// v += dt/2 F/m (and omega += dt/2 torque/I when `rotation`) for the bodies in `bodies` (the
+/// grains not frozen: freezing.hpp), or for every body when it is null.
+void halfKick(GrainStore& g, double dt_s, bool rotation, const std::vector<int>* bodies = nullptr);
+/// x += dt v (and angle += dt omega when `rotation`), for the same bodies.
+void drift(GrainStore& g, double dt_s, bool rotation, const std::vector<int>* bodies = nullptr);
 
 }  // namespace gc

@@ -15,6 +15,7 @@ bool PairList::add(int a, int b, PairKind k) {
   if (a > b) std::swap(a, b);
   const auto [it, inserted] = index_.emplace(key(a, b), static_cast<std::uint32_t>(size()));
   if (!inserted) return false;
+  ++generation_;
   shape_a.push_back(a);
   shape_b.push_back(b);
   kind.push_back(k);
@@ -28,6 +29,7 @@ bool PairList::add(int a, int b, PairKind k) {
 
 void PairList::removeAt(std::size_t k) {
   index_.erase(key(shape_a[k], shape_b[k]));
+  ++generation_;
   const std::size_t last = size() - 1;
   if (k != last) {
     shape_a[k] = shape_a[last];
@@ -82,6 +84,7 @@ void PairList::restore(StateReader& r) {
 }
 
 void PairList::clear() {
+  ++generation_;
   shape_a.clear();
   shape_b.clear();
   kind.clear();

@@ -29,6 +29,9 @@ struct PairList {
   std::vector<double> apart_m;
 
   std::size_t size() const { return shape_a.size(); }
+  /// Changes whenever a pair is added or removed or the list replaced: lists of pair indices
+  /// built from it (the freezer's) are stale when it differs from the value they were built at.
+  std::uint64_t generation() const { return generation_; }
   int historySize() const { return history_size_; }
   /// Sets the doubles of history per pair; only before the first pair is added.
   void setHistorySize(int n);
@@ -54,6 +57,7 @@ struct PairList {
     return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
   }
   int history_size_ = 0;
+  std::uint64_t generation_ = 0;
   std::unordered_map<std::uint64_t, std::uint32_t> index_;
 };
 

@@ -1,8 +1,8 @@
 // The grain-pair pass of a step: each candidate pair through the narrow phase of its kind (two
 // circles inline; a capsule or a polygon out of line, so that the common path stays small), its
 // force handed to an output policy (body_forces.hpp: added to the bodies at once, or kept in the
-// pair's slot when pairs run on several threads). Included by world.cpp only, where the contact law
-// is bound.
+// pair's slot when pairs run on several threads). Pairs of two frozen grains are not walked (the
+// freezer's active pairs). Included by world.cpp only, where the contact law is bound.
 #pragma once
 
 #include <algorithm>
@@ -12,6 +12,7 @@
 #include "engine/contact/narrow_phase.hpp"
 #include "engine/contact/polygon_contact.hpp"
 #include "engine/grain_store.hpp"
+#include "engine/index_list.hpp"
 #include "engine/pair_list.hpp"
 
 namespace gc::pass {
@@ -106,13 +107,14 @@ template <class Law, bool kRotation>
 [[gnu::noinline]] void parallelPairContacts(const ContactAssembler<Law, kRotation>& assemble,
                                             const typename Law::Params& gp, const NormalHooke::Params& area,
                                             const GrainStore& g, PairList& p, const char* frozen,
-                                            const double* motion_m, int threads, BodyForces* forces, char* pushes) {
-  const long long n_pairs = static_cast<long long>(p.size());
+                                            const double* motion_m, IndexList walk, int threads, BodyForces* forces,
+                                            char* pushes) {
+  const long long n_pairs = static_cast<long long>(walk.size());
 #pragma omp parallel for num_threads(threads) schedule(static)
-  for (long long k = 0; k < n_pairs; ++k) {
+  for (long long j = 0; j < n_pairs; ++j) {
+    const std::size_t k = walk[static_cast<std::size_t>(j)];
     const int a = g.shape_body[p.shape_a[k]], b = g.shape_body[p.shape_b[k]];
-    pushes[k] = pairContact(assemble, gp, area, g, p, frozen, motion_m, static_cast<std::size_t>(k), a, b,
-                            KeepInSlot{forces[k]});
+    pushes[k] = pairContact(assemble, gp, area, g, p, frozen, motion_m, k, a, b, KeepInSlot{forces[k]});
   }
 }
 

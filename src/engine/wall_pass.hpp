@@ -1,7 +1,8 @@
 // The wall pass of a step: every end of every shape (a circle's centre, a capsule's two core ends)
 // against every active wall, each end with its own contact slot (walls.hpp), a polygon through the
 // area law against the half-plane. Walls are not in the broadphase: a shape is tested against a
-// wall analytically, and an inactive wall costs nothing. Included by world.cpp only.
+// wall analytically, and an inactive wall costs nothing. Frozen grains' shapes are not walked
+// (the list of awake shapes: freezing.hpp). Included by world.cpp only.
 #pragma once
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include "engine/contact/narrow_phase.hpp"
 #include "engine/contact/polygon_contact.hpp"
 #include "engine/grain_store.hpp"
+#include "engine/index_list.hpp"
 #include "engine/walls.hpp"
 
 namespace gc::pass {
@@ -45,10 +47,9 @@ template <class Law, bool kRotation>
 
 template <class Law, bool kRotation>
 void wallPass(const ContactAssembler<Law, kRotation>& assemble, const typename Law::Params& wp,
-              const NormalHooke::Params& area_wall, double dt_s, GrainStore& g, WallSet& walls, const char* frozen,
+              const NormalHooke::Params& area_wall, double dt_s, GrainStore& g, WallSet& walls, IndexList shapes,
               const double* motion_m) {
   constexpr int H = Law::kHistory;
-  const std::size_t shapes = g.shapeCount();
   for (std::size_t w = 0; w < walls.walls.size(); ++w) {
     const Wall& wall = walls.walls[w];
     if (!wall.active) continue;
@@ -77,15 +78,15 @@ void wallPass(const ContactAssembler<Law, kRotation>& assemble, const typename L
       ft_out[slot] = f.ft_N;
     };
     if (!g.has_capsules && !g.has_polygons) {
-      for (std::size_t s = 0; s < shapes; ++s) {
-        if (frozen && frozen[g.shape_body[s]]) continue;
+      for (std::size_t j = 0; j < shapes.size(); ++j) {
+        const std::size_t s = shapes[j];
         SingleContact cp;
         touch(s, s, planeCircle(wall, g, s, &cp), cp);
       }
       continue;
     }
-    for (std::size_t s = 0; s < shapes; ++s) {
-      if (frozen && frozen[g.shape_body[s]]) continue;
+    for (std::size_t j = 0; j < shapes.size(); ++j) {
+      const std::size_t s = shapes[j];
       if (g.has_polygons && g.isPolygon(s)) {
         polygonWallContact<Law, kRotation>(g, area_wall, wp, dt_s, s, wall, history, overlap_out, fn_out, ft_out);
         continue;

@@ -10,6 +10,7 @@
 
 #include "engine/contact/contact_law.hpp"
 #include "engine/elastic_energy.hpp"
+#include "engine/index_list.hpp"
 #include "engine/integrator.hpp"
 #include "engine/pair_pass.hpp"
 #include "engine/wall_pass.hpp"
@@ -74,6 +75,7 @@ void World::prepare() {
   grains_.updateShapePositions();
   broadphase_->addShapes(grains_);
   broadphase_->update(grains_, pairs_);
+  freezer_.refresh(grains_, pairs_);
   walls_.resize(grains_.wallSlotCount(), grains_.shapeCount(), pairs_.historySize());
   if (grains_.has_capsules) {
     // Anchors reset when a grain has moved a twentieth of the smallest radius: by then the
@@ -101,14 +103,17 @@ void World::step() {
   finalKick();
 }
 
+// Each phase walks only the grains, shapes and pairs that are awake (freezing.hpp), and refreshes
+// the freezer's lists after changing the pair list or the frozen set.
 void World::kickAndDrift() {
-  halfKick(grains_, settings_.dt_s, rotation_, freezer_.frozen());
-  drift(grains_, settings_.dt_s, rotation_, freezer_.frozen());
+  halfKick(grains_, settings_.dt_s, rotation_, freezer_.awakeBodies());
+  drift(grains_, settings_.dt_s, rotation_, freezer_.awakeBodies());
 }
 
 void World::updateContacts() {
-  grains_.updateShapePositions();
-  broadphase_->update(grains_, pairs_, freezer_.frozen());
+  grains_.updateShapePositions(freezer_.awakeBodies());
+  broadphase_->update(grains_, pairs_, freezer_.awakeShapes());
+  freezer_.refresh(grains_, pairs_);
   if (grains_.has_capsules && motion_.update(grains_)) {
     pairs_.forgetSeparations();
     walls_.forgetSeparations();
@@ -117,12 +122,14 @@ void World::updateContacts() {
 
 void World::computeForces() {
   freezer_.wake(grains_, pairs_);
+  freezer_.refresh(grains_, pairs_);
   (this->*force_kernel_)();
 }
 
 void World::finalKick() {
-  halfKick(grains_, settings_.dt_s, rotation_, freezer_.frozen());
+  halfKick(grains_, settings_.dt_s, rotation_, freezer_.awakeBodies());
   freezer_.freeze(grains_, pairs_, steps_ + 1);
+  freezer_.refresh(grains_, pairs_);
   ++steps_;
   time_s_ = steps_ * settings_.dt_s;  // a product, not a running sum: no drift over 10^6 steps
 }
@@ -141,31 +148,35 @@ void World::forceKernel() {
   const char* frozen = freezer_.frozen();
   const double* motion_m = motion_.moved_m();  // read by capsule pairs only
 
-  // Grain pairs, each through the narrow phase of its kind (pairContact).
+  // Grain pairs, each through the narrow phase of its kind (pairContact): every pair, or those with
+  // an awake grain when grains freeze.
   const typename Law::Params gp = Law::params(grain_pair_, settings_.contact);
   PairList& p = pairs_;
-  const std::size_t count = p.size();
+  const IndexList walk = IndexList::of(freezer_.activePairs(p), p.size());
   const int threads = settings_.threads;
   if (threads <= 1) {
-    for (std::size_t k = 0; k < count; ++k) {
+    for (std::size_t j = 0; j < walk.size(); ++j) {
+      const std::size_t k = walk[j];
       const int a = g.shape_body[p.shape_a[k]], b = g.shape_body[p.shape_b[k]];
       pass::pairContact(assemble, gp, area_grain_, g, p, frozen, motion_m, k, a, b, AddToBodies<kRotation>{g, a, b});
     }
   } else {
     // The pairs in parallel, each into its own slot; then their forces added to the bodies in
     // pair order, as the serial loop above adds them: the same sums for any number of threads.
-    pair_forces_.resize(count);
-    pair_pushes_.resize(count);
-    pass::parallelPairContacts(assemble, gp, area_grain_, g, p, frozen, motion_m, threads, pair_forces_.data(),
+    pair_forces_.resize(p.size());
+    pair_pushes_.resize(p.size());
+    pass::parallelPairContacts(assemble, gp, area_grain_, g, p, frozen, motion_m, walk, threads, pair_forces_.data(),
                                pair_pushes_.data());
-    for (std::size_t k = 0; k < count; ++k)
+    for (std::size_t j = 0; j < walk.size(); ++j) {
+      const std::size_t k = walk[j];
       if (pair_pushes_[k])
         AddToBodies<kRotation>{g, g.shape_body[p.shape_a[k]], g.shape_body[p.shape_b[k]]}.take(pair_forces_[k]);
+    }
   }
 
-  // Walls: every end of every shape (wall_pass.hpp).
+  // Walls: every end of every shape not frozen (wall_pass.hpp).
   pass::wallPass<Law, kRotation>(assemble, Law::params(wall_pair_, settings_.contact), area_wall_, settings_.dt_s,
-                                 g, walls_, frozen, motion_m);
+                                 g, walls_, IndexList::of(freezer_.awakeShapes(), g.shapeCount()), motion_m);
 }
 
 template <class Law>

@@ -95,6 +95,8 @@ class World {
   const WallSet& walls() const { return walls_; }
   /// Grains frozen at rest (0 when freezing is off).
   int frozenCount() const { return freezer_.frozenCount(); }
+  /// The frozen grains and the lists of what is awake that the step walks (freezing.hpp).
+  const Freezer& freezer() const { return freezer_; }
 
   // Energies, SI. Potential energy is m g y of the centre of mass (y = 0 at the origin).
   double translationalKineticEnergy_J() const;

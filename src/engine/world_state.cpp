@@ -64,6 +64,7 @@ void World::restoreState(StateReader& r) {
   broadphase_ = std::make_unique<Broadphase>(LengthScale{settings_.length_unit_m});
   broadphase_->restore(grains_, pairs_, r);
   freezer_.restore(r, grains_.bodyCount());
+  freezer_.refresh(grains_, pairs_);
   motion_.restore(r);
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "experiments/column/column_world.hpp"
 #include "experiments/column/preparation.hpp"
@@ -36,19 +37,25 @@ TEST(Freezing, ASettledColumnFreezesAndStaysPut) {
   EXPECT_LT(worst, 1e-3 * s.column.diameter_m);
 }
 
-TEST(Freezing, AFallingGrainWakesWhatItHitsAndTheColumnRefreezes) {
+// The small column settled for 30000 steps (most of it frozen: *frozen_before), then a grain
+// released two diameters above its top at 0.5 m/s downwards.
+World frozenColumnWithAFallingGrain(int* frozen_before) {
   const ColumnScene s = smallColumn();
   const Packing p = prepareColumn(s);
   const TimeStep dt = sceneTimeStep(s.engine, s.column.diameter_m, 1.0);
   World w = makeColumnWorld(s, p, dt.dt_s, kG0_m_s2, true);
   w.prepare();
   for (int i = 0; i < 30000; ++i) w.step();
-  const int frozen_before = w.frozenCount();
+  *frozen_before = w.frozenCount();
+  w.addGrain(circleGrain(s.column.diameter_m), 0.0, p.height_m() + 2 * s.column.diameter_m, 0, 0, -0.5);
+  w.prepare();
+  return w;
+}
+
+TEST(Freezing, AFallingGrainWakesWhatItHitsAndTheColumnRefreezes) {
+  int frozen_before = 0;
+  World world = frozenColumnWithAFallingGrain(&frozen_before);
   ASSERT_GT(frozen_before, 0);
-  // A grain falling onto the top of the column at 0.5 m/s.
-  World& world = w;
-  world.addGrain(circleGrain(s.column.diameter_m), 0.0, p.height_m() + 2 * s.column.diameter_m, 0, 0, -0.5);
-  world.prepare();
   GuardLimits limits;
   limits.energy_ceiling_J = energyCeiling(world, 1e-3);
   int fewest = frozen_before;
@@ -63,6 +70,40 @@ TEST(Freezing, AFallingGrainWakesWhatItHitsAndTheColumnRefreezes) {
   EXPECT_GT(world.frozenCount(), fewest) << "and they froze again once at rest";
 }
 
+// The step walks lists of what is awake instead of testing a flag per grain: after every phase
+// that can change them, the lists must be exactly the grains and shapes not frozen and the pairs
+// with a grain not frozen, ascending, or frozen grains would be moved or awake ones left behind.
+TEST(Freezing, TheStepWalksExactlyTheAwakeGrainsShapesAndPairs) {
+  // The falling grain wakes some and they freeze again: the lists change while checked.
+  int frozen_before = 0;
+  World w = frozenColumnWithAFallingGrain(&frozen_before);
+  ASSERT_GT(frozen_before, 0);
+  int changes = 0, last_frozen = w.frozenCount();
+  for (int i = 1; i <= 20000; ++i) {
+    w.step();
+    if (w.frozenCount() != last_frozen) ++changes;
+    last_frozen = w.frozenCount();
+    if (i % 250 != 0) continue;
+    const GrainStore& g = w.grains();
+    const char* frozen = w.freezer().frozen();
+    ASSERT_NE(frozen, nullptr);
+    std::vector<int> bodies, shapes, pairs;
+    for (std::size_t b = 0; b < g.bodyCount(); ++b) {
+      if (frozen[b]) continue;
+      bodies.push_back(static_cast<int>(b));
+      for (int sh = g.first_shape[b]; sh < g.first_shape[b] + g.shape_count[b]; ++sh) shapes.push_back(sh);
+    }
+    const PairList& pl = w.pairs();
+    for (std::size_t k = 0; k < pl.size(); ++k)
+      if (!frozen[g.shape_body[pl.shape_a[k]]] || !frozen[g.shape_body[pl.shape_b[k]]]) pairs.push_back(static_cast<int>(k));
+    ASSERT_EQ(*w.freezer().awakeBodies(), bodies) << "step " << i;
+    ASSERT_EQ(*w.freezer().awakeShapes(), shapes) << "step " << i;
+    ASSERT_EQ(*w.freezer().activePairs(pl), pairs) << "step " << i;
+    EXPECT_EQ(static_cast<int>(g.bodyCount() - bodies.size()), w.frozenCount());
+  }
+  EXPECT_GT(changes, 2) << "grains woke and froze during the check";
+}
+
 TEST(Freezing, OffByDefault) {
   // A grain at rest (no gravity) for 3000 steps, beyond the 2000 resting steps that freeze it when
   // freezing is on: frozen only when asked.
@@ -73,6 +114,7 @@ TEST(Freezing, OffByDefault) {
   off.addGrain(circleGrain(1e-3), 0, 0);
   for (int i = 0; i < 3000; ++i) off.step();
   EXPECT_EQ(off.frozenCount(), 0);
+  EXPECT_EQ(off.freezer().awakeBodies(), nullptr) << "off: every grain is walked";
   s.freeze.enabled = true;
   World on(s);
   on.addGrain(circleGrain(1e-3), 0, 0);

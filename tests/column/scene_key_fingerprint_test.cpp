@@ -177,9 +177,11 @@ TEST(SceneKeys, EveryKeyTheReadersDeclareChangesTheFingerprintOrIsNamedAnOutputS
                                      << "): a resumed study would take a run made with another value for done";
     }
   }
-  for (const auto& id : c.untried)
-    if (!declared.count(id))
+  for (const auto& id : c.untried) {
+    if (!declared.count(id)) {
       EXPECT_EQ(id.second, "packing_file") << "[" << id.first << "] " << id.second << ": no other valid value to try";
+    }
+  }
   EXPECT_GE(declared.size() - kNotInputs.size(), 40u) << "the keys that are inputs, over the scenes";
   for (const auto& [id, why] : kNotInputs)
     EXPECT_TRUE(declared.count(id)) << "[" << id.first << "] " << id.second << " is named here but no reader declared it";

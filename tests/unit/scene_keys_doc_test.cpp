@@ -178,9 +178,11 @@ TEST(SceneKeys, TheReadmesDefaultsAndRangesAreTheReaders) {
             << name << ": the reader allows " << k.range.text();
         ++ranges;
       }
-      if (k.kind == KeyDeclaration::Kind::Choice)
-        for (const std::string& a : k.allowed)
+      if (k.kind == KeyDeclaration::Kind::Choice) {
+        for (const std::string& a : k.allowed) {
           EXPECT_NE(row.range_cell.find("\"" + a + "\""), std::string::npos) << name << ": the reader allows \"" << a << "\"";
+        }
+      }
     }
   }
   EXPECT_GE(defaults, 40) << "defaults compared";
