@@ -130,6 +130,377 @@ std::map<std::string, Group> groups(const std::vector<RunResult>& runs) {
   return g;
 }
 
+
+using FitMap = std::map<std::pair<std::string, std::string>, PowerLawFit>;  // (quantity, group) -> law
+using LineMap = std::map<std::pair<std::string, std::string>, LineFit>;     // (law, "all" or "1") -> line
+
+// The runs to fit, read and checked before the first file is written: the runs at rest (or every
+// run, with --include-not-at-rest), those left out, and the published values.
+struct Inputs {
+  std::vector<RunResult> runs, not_at_rest;
+  std::vector<PublishedLaw> published;
+  std::vector<PublishedLine> published_lines;
+};
+
+Inputs readInputs(const std::vector<std::string>& files, const std::string& reference_dir, bool include_not_at_rest) {
+  Inputs in;
+  in.runs = readSummaries(files);
+  // A run stopped at max_tau before its deposit came to rest has no final deposit: its numbers
+  // are of a flow still going, and are left out of every fit unless asked for.
+  if (!include_not_at_rest) {
+    const auto moving = std::stable_partition(in.runs.begin(), in.runs.end(), [](const RunResult& r) { return r.at_rest; });
+    in.not_at_rest.assign(moving, in.runs.end());
+    in.runs.erase(moving, in.runs.end());
+  }
+  addFlankAngles(&in.runs);
+  in.published = readPublishedScaling(reference_dir + "/published_scaling.csv");
+  in.published_lines = readPublishedLines(reference_dir + "/published_linear_laws.csv");
+  std::printf("%zu runs from %zu summary file(s)\n", in.runs.size() + in.not_at_rest.size(), files.size());
+  if (!in.not_at_rest.empty()) {
+    std::printf("left out of the fits: %zu run%s not at rest (stopped at max_tau; --include-not-at-rest keeps them):",
+                in.not_at_rest.size(), in.not_at_rest.size() == 1 ? "" : "s");
+    for (const RunResult& r : in.not_at_rest)
+      std::printf(" %s", r.run.empty() ? (r.source + ", line " + std::to_string(r.line)).c_str() : r.run.c_str());
+    std::printf("\n");
+  }
+  // The same run listed twice (a summary given twice, or a study summary and its runs' own)
+  // counts twice in every fit and shrinks the standard errors.
+  std::unordered_set<std::string> seen;
+  int duplicated = 0;
+  for (const RunResult& r : in.runs) {
+    // The run's name, grain kind and the raw bits of its numbers.
+    std::string key = r.run + '|' + r.shape + '|';
+    for (double v : {r.a, r.mu, r.g_over_g0, r.h_inf_over_h0, r.x_star})
+      key.append(reinterpret_cast<const char*>(&v), sizeof v);
+    if (!seen.insert(key).second) ++duplicated;
+  }
+  if (duplicated > 0)
+    std::fprintf(stderr, "warning: %d rows repeat another row exactly (the same run listed twice?); they weigh "
+                         "twice in the fits and shrink the standard errors\n", duplicated);
+  return in;
+}
+
+// points.csv: every run fitted.
+void writePoints(const std::vector<RunResult>& runs, const std::string& out_dir) {
+  gc::CsvWriter points(out_dir + "/points.csv", {"run", "shape", "a", "mu", "g_over_g0", "h_inf_over_h0",
+                                                 "h_inf_over_x0", "x_star", "at_rest", "x_star_cluster"});
+  for (const RunResult& r : runs) {
+    points << r.run << r.shape << r.a << r.mu << r.g_over_g0 << r.h_inf_over_h0 << r.h_inf_over_x0
+           << r.x_star << (r.at_rest ? 1 : 0);
+    if (std::isnan(r.x_star_cluster)) {
+      points.empty();
+    } else {
+      points << r.x_star_cluster;
+    }
+    points.endRow();
+  }
+  points.commit();
+}
+
+// column_means.csv: each quantity's mean and scatter over the packings of each column.
+void writeColumnMeans(const std::vector<RunResult>& runs, const std::string& out_dir) {
+  std::printf("several packings per column: power laws through the columns' means, weighted by the scatter "
+              "between packings (column_means.csv)\n");
+  gc::CsvWriter cm(out_dir + "/column_means.csv", {"quantity", "source", "column", "shape", "mu", "g_over_g0",
+                                                   "packings", "a", "mean", "sd", "se"});
+  std::vector<const RunResult*> every;
+  for (const RunResult& r : runs) every.push_back(&r);
+  for (const Quantity& q : kQuantities)
+    for (const ColumnMean& m : columnMeans(every, q.field)) {
+      cm << q.name << m.source << m.column << m.shape << m.mu << m.g_over_g0 << m.n << m.a << m.y << m.sd << m.se;
+      cm.endRow();
+    }
+  cm.commit();
+}
+
+// fits.csv: the power law of every quantity in every group. A study with several packings per
+// column (`averaged`) is fitted through the columns' means, each weighted by its packings'
+// scatter; otherwise through every run, with the residuals as the error.
+FitMap fitPowerLaws(const std::map<std::string, Group>& by_group, bool averaged, double a_min, double a_max,
+                    const std::string& out_dir) {
+  gc::CsvWriter fits(out_dir + "/fits.csv", {"quantity", "group", "n", "a_min", "a_max", "beta", "beta_se",
+                                             "beta_lo95", "beta_hi95", "lambda", "lambda_se", "lambda_lo95",
+                                             "lambda_hi95", "errors"});
+  FitMap fitted;
+  std::printf("\npower laws y = lambda a^beta (95%% intervals), a in [%g, %g]:\n", a_min, a_max);
+  for (const Quantity& q : kQuantities)
+    for (const auto& [group, grouped] : by_group) {
+      const std::vector<const RunResult*>& members = grouped.members;
+      std::vector<double> a, y, se;
+      std::string errors = "residuals of the runs";
+      if (averaged) {
+        bool scatter = true;
+        for (const ColumnMean& m : columnMeans(members, q.field)) {
+          a.push_back(m.a), y.push_back(m.y), se.push_back(m.se);
+          scatter = scatter && m.n > 1 && m.se > 0;
+        }
+        errors = scatter ? "scatter between packings" : "residuals of the column means";
+        if (!scatter) se.clear();
+      } else {
+        for (const RunResult* r : members)
+          if (!std::isnan(r->*q.field)) a.push_back(r->a), y.push_back(r->*q.field);
+      }
+      if (a.empty()) continue;  // a column none of the summaries has
+      try {
+        const std::string what = q.name + " [" + group + "]";
+        const PowerLawFit f = se.empty() ? fitPowerLaw(a, y, what, a_min, a_max)
+                                         : fitPowerLawWeighted(a, y, se, what, a_min, a_max);
+        fitted[{q.name, group}] = f;
+        fits << q.name << group << f.n << f.a_min << f.a_max << f.beta << f.beta_se << f.beta_lo << f.beta_hi
+             << f.lambda << f.lambda_se << f.lambda_lo << f.lambda_hi << errors;
+        fits.endRow();
+        std::printf("  %-23s %-14s n=%3d  beta = %+.3f +- %.3f [%+.3f, %+.3f]  lambda = %.3f [%.3f, %.3f]\n",
+                    q.name.c_str(), group.c_str(), f.n, f.beta, f.beta_se, f.beta_lo, f.beta_hi, f.lambda,
+                    f.lambda_lo, f.lambda_hi);
+      } catch (const FitError& e) {
+        if (group == "all") std::printf("  %s\n", e.what());
+      }
+    }
+  fits.commit();
+  return fitted;
+}
+
+// regimes.csv: h_inf/h0 and x* over all runs, each as two regimes or one power law (regime_fit.hpp).
+void fitRegimes(const std::vector<RunResult>& runs, const std::string& out_dir) {
+  gc::CsvWriter regimes(out_dir + "/regimes.csv", {"quantity", "group", "break_a", "break_a_se", "n_lower",
+                                                   "n_upper", "lower_coefficient", "beta", "beta_se", "lambda",
+                                                   "single_law_beta", "single_law_beta_se", "delta_aicc", "break"});
+  std::printf("\ntwo regimes (all runs):\n");
+  for (const auto& [name, kind] : std::vector<std::pair<std::string, LowerRegime>>{
+           {"h_inf_over_h0", LowerRegime::Unity}, {"x_star", LowerRegime::Linear}}) {
+    std::vector<double> a, y;
+    const Quantity& q = *std::find_if(kQuantities.begin(), kQuantities.end(), [&](const Quantity& x) { return x.name == name; });
+    for (const RunResult& r : runs) a.push_back(r.a), y.push_back(r.*q.field);
+    try {
+      const RegimeFit f = fitTwoRegimes(a, y, kind, name);
+      regimes << name << "all" << f.break_a << f.break_a_se << f.n_lower << f.n_upper << f.lower_coefficient
+              << f.beta << f.beta_se << f.lambda << f.single_beta << f.single_beta_se << f.delta_aicc
+              << (f.break_supported ? "yes" : "no");
+      regimes.endRow();
+      if (f.break_supported)
+        std::printf("  %-23s break at a = %.2f +- %.2f (%d below, %d above); above: beta = %+.3f +- %.3f "
+                    "(AICc %.1f below one power law)\n",
+                    name.c_str(), f.break_a, f.break_a_se, f.n_lower, f.n_upper, f.beta, f.beta_se, f.delta_aicc);
+      else
+        std::printf("  %-23s no break: one power law (exponent %+.3f +- %.3f) does as well (AICc of two regimes "
+                    "lower by %.1f, not more than %.0f)\n",
+                    name.c_str(), f.single_beta, f.single_beta_se, f.delta_aicc, gc::analysis::kBreakDeltaAicc);
+    } catch (const FitError& e) {
+      std::printf("  %s\n", e.what());
+    }
+  }
+  regimes.commit();
+}
+
+// beta(mu) and lambda(mu), over every g and at g0, and at each g of a grid.
+struct LinesOfMu {
+  std::vector<PowerLawAtMu> at_mu;  // the power law of h_inf/h0 at each mu (and each (mu, g) cell)
+  std::vector<LawsOfMu> laws;
+  LineMap lines;
+  bool cells = false;      // the study is a grid of (mu, g) cells
+  bool all_at_g0 = false;  // every run is at g0: its every-g lines are its g0 lines
+};
+
+// beta(mu) and log10 lambda(mu) from the per-mu fits of h_inf/h0 (gravity article Eqs. 10-11),
+// and at each g from the fits of the grid's (mu, g) cells: laws_at_mu.csv, linear_laws.csv and
+// laws_of_mu_per_g.csv.
+LinesOfMu fitLinesOfMu(const std::vector<RunResult>& runs, const std::map<std::string, Group>& by_group,
+                       const FitMap& fitted, const std::string& out_dir) {
+  LinesOfMu m;
+  for (const auto& [name, grouped] : by_group) {
+    const auto it = fitted.find({"h_inf_over_h0", name});
+    if (std::isnan(grouped.mu) || it == fitted.end()) continue;
+    m.at_mu.push_back({grouped.mu, grouped.g_over_g0, static_cast<int>(grouped.members.size()), it->second.beta,
+                       it->second.beta_se, it->second.lambda});
+  }
+  m.laws = lawsOfMu(m.at_mu);
+  m.cells = std::any_of(m.at_mu.begin(), m.at_mu.end(), [](const PowerLawAtMu& l) { return !std::isnan(l.g_over_g0); });
+  if (!m.laws.empty()) {
+    // The points the lines go through: the power law of each mu over every g ("all") and of each cell.
+    gc::CsvWriter w(out_dir + "/laws_at_mu.csv", {"mu", "g_over_g0", "runs", "beta", "beta_se", "lambda", "log10_lambda"});
+    for (const PowerLawAtMu& l : m.at_mu) {
+      w << l.mu;
+      if (std::isnan(l.g_over_g0)) w << "all"; else w << l.g_over_g0;
+      w << l.runs << l.beta << l.beta_se << l.lambda << std::log10(l.lambda);
+      w.endRow();
+    }
+    w.commit();
+  }
+  // The lines over every g (the per-mu laws of all the runs), and at g0 alone: the subset the
+  // gravity article fits them on (its section 4.1, "Reference case: g = g0"). A study whose runs
+  // are all at g0 has no cells, and its every-g lines are the g0 lines.
+  m.all_at_g0 = std::all_of(runs.begin(), runs.end(), [](const RunResult& r) { return r.g_over_g0 == 1.0; });
+  const LawsOfMu* every_g = nullptr;
+  const LawsOfMu* at_g0 = nullptr;
+  for (const LawsOfMu& l : m.laws) {
+    if (std::isnan(l.g_over_g0)) every_g = &l;
+    if (l.g_over_g0 == 1.0) at_g0 = &l;
+  }
+  if (!at_g0 && m.all_at_g0) at_g0 = every_g;
+  gc::CsvWriter lines(out_dir + "/linear_laws.csv", {"law", "g_over_g0", "n", "slope", "slope_se", "intercept", "intercept_se"});
+  auto addLines = [&](const LawsOfMu& l, const std::string& g) {
+    // ln lambda is log10 lambda times ln 10: the same fit in the other logarithm.
+    LineFit ln = l.log10_lambda;
+    for (double* v : {&ln.slope, &ln.slope_se, &ln.intercept, &ln.intercept_se}) *v *= std::log(10.0);
+    for (const auto& [law, f] : {std::pair{"beta_of_mu", l.beta}, std::pair{"log10_lambda_of_mu", l.log10_lambda},
+                                 std::pair{"ln_lambda_of_mu", ln}}) {
+      m.lines[{law, g}] = f;
+      lines << law << g << f.n << f.slope << f.slope_se << f.intercept << f.intercept_se;
+      lines.endRow();
+    }
+  };
+  if (every_g) addLines(*every_g, m.all_at_g0 ? "1" : "all");
+  if (at_g0 && at_g0 != every_g) addLines(*at_g0, "1");
+  if (!every_g) {
+    const auto mus = std::count_if(m.at_mu.begin(), m.at_mu.end(), [](const PowerLawAtMu& l) { return std::isnan(l.g_over_g0); });
+    std::printf("\nbeta(mu), lambda(mu): %td values of mu; need 3 or more\n", mus);
+  }
+  lines.commit();
+  if (std::any_of(m.laws.begin(), m.laws.end(), [](const LawsOfMu& l) { return !std::isnan(l.g_over_g0); })) {
+    gc::CsvWriter per_g(out_dir + "/laws_of_mu_per_g.csv", {"g_over_g0", "runs", "law", "n", "slope", "slope_se",
+                                                           "intercept", "intercept_se"});
+    std::printf("\nbeta(mu) and log10 lambda(mu) at each g (laws_of_mu_per_g.csv), through the (mu, g) cells' power laws:\n");
+    for (const LawsOfMu& l : m.laws) {
+      if (std::isnan(l.g_over_g0)) continue;
+      for (const auto& [law, f] : {std::pair{"beta_of_mu", l.beta}, std::pair{"log10_lambda_of_mu", l.log10_lambda}}) {
+        per_g << l.g_over_g0 << l.runs << law << f.n << f.slope << f.slope_se << f.intercept << f.intercept_se;
+        per_g.endRow();
+      }
+      std::printf("  g/g0 = %-5g %3d runs, %2d mu: beta = %+.3f (+- %.3f) mu %+.3f (+- %.3f); log10 lambda = %+.3f (+- %.3f) mu %+.3f (+- %.3f)\n",
+                  l.g_over_g0, l.runs, l.mus, l.beta.slope, l.beta.slope_se, l.beta.intercept, l.beta.intercept_se,
+                  l.log10_lambda.slope, l.log10_lambda.slope_se, l.log10_lambda.intercept, l.log10_lambda.intercept_se);
+    }
+    per_g.commit();
+  }
+  return m;
+}
+
+// comparison.csv: our fits beside the published values of data/reference/.
+void writeComparison(const Inputs& in, const FitMap& fitted, const LinesOfMu& m, const std::string& out_dir) {
+  gc::CsvWriter cmp(out_dir + "/comparison.csv", {"quantity", "group", "source", "published_beta",
+                                                  "published_beta_se", "our_beta", "our_beta_se", "difference",
+                                                  "difference_in_sigma", "note"});
+  std::printf("\nbeside the published values (difference in units of the combined standard error):\n");
+  for (const PublishedLaw& p : in.published) {
+    auto it = fitted.find({p.quantity, p.group});
+    if (it == fitted.end()) continue;
+    const PowerLawFit& f = it->second;
+    const double sigma = std::sqrt(f.beta_se * f.beta_se + p.beta_se * p.beta_se);
+    const double diff = f.beta - p.beta;
+    cmp << p.quantity << p.group << p.source << p.beta << p.beta_se << f.beta << f.beta_se << diff
+        << (sigma > 0 ? diff / sigma : 0.0) << (p.subset + "; " + p.note);
+    cmp.endRow();
+    std::printf("  %-23s %-13s ours %+.3f +- %.3f   %-40s %+.3f%s   diff %+.3f = %+.1f sigma\n",
+                p.quantity.c_str(), p.group.c_str(), f.beta, f.beta_se, p.source.c_str(), p.beta,
+                p.beta_se > 0 ? (" +- " + std::to_string(p.beta_se).substr(0, 4)).c_str() : "        ", diff,
+                sigma > 0 ? diff / sigma : 0.0);
+  }
+  // The published lines on the seed's subset (g0), with the every-g lines as extra rows; and the
+  // prefactor lambda itself at the study's smallest and largest mu, from the power law of that mu
+  // at g0, beside each reading of the printed lambda(mu).
+  for (const PublishedLine& p : in.published_lines) {
+    const std::string reading = p.preferred ? "" : "the other reading; ";
+    for (const std::string g : {"1", "all"}) {
+      auto it = m.lines.find({p.law, g});
+      if (it == m.lines.end()) continue;
+      const LineFit& l = it->second;
+      const std::string subset = g == "1" ? "g=1.00" : "all";
+      const std::string note = reading + (g == "1" ? "slope at g0, the seed's subset" : "extra row: slope over every g");
+      std::printf("  %-20s %-7s ours %.3f (+- %.3f) mu %+.3f (+- %.3f)   %s: %.2f mu %+.2f%s\n", p.law.c_str(),
+                  subset.c_str(), l.slope, l.slope_se, l.intercept, l.intercept_se, p.source.c_str(), p.slope,
+                  p.intercept, p.preferred ? "" : " (the other reading)");
+      cmp << p.law << subset << p.source << p.slope << 0.0 << l.slope << l.slope_se << l.slope - p.slope
+          << (l.slope_se > 0 ? (l.slope - p.slope) / l.slope_se : 0.0) << note;
+      cmp.endRow();
+    }
+    if (p.law == "beta_of_mu") continue;
+    const bool ln = p.law == "ln_lambda_of_mu";
+    std::set<double> mus;
+    for (const RunResult& r : in.runs)
+      if (r.g_over_g0 == 1.0) mus.insert(r.mu);
+    if (mus.empty()) continue;
+    for (const double mu : {*mus.begin(), *mus.rbegin()}) {
+      const std::string cell = groupName("mu", mu) + (m.all_at_g0 ? "" : " " + groupName("g", 1.0));
+      const auto it = fitted.find({"h_inf_over_h0", cell});
+      if (it == fitted.end()) continue;
+      const double published_lambda = ln ? std::exp(p.slope * mu + p.intercept) : std::pow(10.0, p.slope * mu + p.intercept);
+      const PowerLawFit& f = it->second;
+      const double diff = f.lambda - published_lambda;
+      std::printf("  lambda at mu = %.2f, g0: ours %.3f +- %.3f, %s reading %.3f: %+.1f sigma\n", mu, f.lambda,
+                  f.lambda_se, ln ? "ln" : "log10", published_lambda, f.lambda_se > 0 ? diff / f.lambda_se : 0.0);
+      cmp << "lambda" << cell << p.source + " (" + (ln ? "ln" : "log10") + " reading of lambda(mu))" << published_lambda
+          << 0.0 << f.lambda << f.lambda_se << diff << (f.lambda_se > 0 ? diff / f.lambda_se : 0.0)
+          << reading + "the prefactor of h_inf/h0 = lambda a^beta at one mu, g0";
+      cmp.endRow();
+    }
+  }
+  cmp.commit();
+}
+
+// timeseries_summary.csv: the free-fall phase, the final inertial number, its plateau
+// (1 < tau < 3) and the kinetic energy's peak (PRE Figs. 3-4) of every run that has a time
+// series. Returns the tau where the time-series plots end: where the slowest run's Ek* is at 1%
+// of its peak (each series is read once, here).
+double writeTimeSeriesSummary(const std::vector<RunResult>& runs, double tolerance, const std::string& out_dir) {
+  gc::CsvWriter tss(out_dir + "/timeseries_summary.csv", {"run", "a", "mu", "g_over_g0", "tau_free_fall",
+                                                          "free_fall_tolerance", "I_final", "I_median_tau1_3",
+                                                          "Ek_star_max", "tau_Ek_star_max"});
+  int with_series = 0;
+  TimeAxisEnd time_axis_end(0.01);
+  for (const RunResult& r : runs) {
+    if (r.timeseries.empty()) continue;
+    const TimeSeries t = readTimeSeries(r.timeseries);
+    time_axis_end.add(t);
+    ++with_series;
+    tss << (r.run.empty() ? r.source : r.run) << r.a << r.mu << r.g_over_g0 << freeFallUntil(t, tolerance)
+        << tolerance;
+    // NaN (undefined, or no such column in an older run) is written as an empty field.
+    const KineticPeak peak = kineticPeak(t);
+    for (double v : {finalInertialNumber(t), inertialNumberBetween(t, 1.0, 3.0), peak.Ek_star, peak.tau}) {
+      if (std::isfinite(v)) tss << v; else tss.empty();
+    }
+    tss.endRow();
+  }
+  tss.commit();
+  std::printf("\n%d runs with time series: free fall and final I in %s/timeseries_summary.csv\n", with_series,
+              out_dir.c_str());
+  return time_axis_end.tau();
+}
+
+// The PNG plots: each quantity against a with its fit (and the published law), h_inf/h0 against
+// g, beta(mu), and the time series up to `end_tau`.
+void drawPlots(const Inputs& in, const FitMap& fitted, const LinesOfMu& m, double end_tau, const std::string& out_dir) {
+  const StudyAxes axes = studyAxesAgainstA(in.runs);
+  for (const Quantity& q : kQuantities) {
+    const auto it = fitted.find({q.name, "all"});
+    if (it == fitted.end()) continue;  // nothing to draw
+    ScalingLines lines;
+    lines.lambda = it->second.lambda;
+    lines.beta = it->second.beta;
+    for (const PublishedLaw& p : in.published)
+      if (p.quantity == q.name && p.group == "all" && p.lambda > 0) {
+        lines.published_lambda = p.lambda;
+        lines.published_beta = p.beta;
+        lines.published_source = p.source;
+        break;
+      }
+    plotScaling(out_dir + "/" + q.name + ".png", out_dir + "/points.csv", q.name, q.label, axes, lines);
+  }
+  plotHeightAgainstGravity(out_dir + "/height_vs_gravity.png", out_dir + "/points.csv");
+  if (!m.laws.empty()) {
+    LineInMu fit, published;
+    if (const auto it = m.lines.find({"beta_of_mu", m.all_at_g0 ? "1" : "all"}); it != m.lines.end())
+      fit = {it->second.slope, it->second.intercept, m.cells ? "fit over every g" : "fit"};
+    for (const PublishedLine& p : in.published_lines)
+      if (p.law == "beta_of_mu") published = {p.slope, p.intercept, p.source};
+    plotBetaOfMu(out_dir + "/beta_of_mu.png", out_dir + "/laws_at_mu.csv", m.cells, fit, published);
+  }
+  plotTimeSeries(out_dir + "/energy.png", in.runs, {"Ep_star", "Ek_star", "Edis_star"},
+                 "Ep*, Ek*, Edis* (of the initial total)", false, false, end_tau);
+  plotTimeSeries(out_dir + "/inertial_number.png", in.runs, {"I"}, "I (gravity article Eq. 7)", true, false, end_tau);
+  plotTimeSeries(out_dir + "/dh_star.png", in.runs, {"dh_star"}, "dh* = 1 - h*", true, true, end_tau);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -157,333 +528,19 @@ int main(int argc, char** argv) {
       return 2;
     }
     // Everything is read and checked before the first file is written.
-    std::vector<RunResult> runs = readSummaries(files);
-    // A run stopped at max_tau before its deposit came to rest has no final deposit: its numbers
-    // are of a flow still going, and are left out of every fit unless asked for.
-    std::vector<RunResult> not_at_rest;
-    if (!include_not_at_rest) {
-      const auto moving = std::stable_partition(runs.begin(), runs.end(), [](const RunResult& r) { return r.at_rest; });
-      not_at_rest.assign(moving, runs.end());
-      runs.erase(moving, runs.end());
-    }
-    addFlankAngles(&runs);
-    const std::vector<PublishedLaw> published = readPublishedScaling(reference_dir + "/published_scaling.csv");
-    const std::vector<PublishedLine> published_lines = readPublishedLines(reference_dir + "/published_linear_laws.csv");
-    std::printf("%zu runs from %zu summary file(s)\n", runs.size() + not_at_rest.size(), files.size());
-    if (!not_at_rest.empty()) {
-      std::printf("left out of the fits: %zu run%s not at rest (stopped at max_tau; --include-not-at-rest keeps them):",
-                  not_at_rest.size(), not_at_rest.size() == 1 ? "" : "s");
-      for (const RunResult& r : not_at_rest)
-        std::printf(" %s", r.run.empty() ? (r.source + ", line " + std::to_string(r.line)).c_str() : r.run.c_str());
-      std::printf("\n");
-    }
-    // The same run listed twice (a summary given twice, or a study summary and its runs' own)
-    // counts twice in every fit and shrinks the standard errors.
-    std::unordered_set<std::string> seen;
-    int duplicated = 0;
-    for (const RunResult& r : runs) {
-      // The run's name, grain kind and the raw bits of its numbers.
-      std::string key = r.run + '|' + r.shape + '|';
-      for (double v : {r.a, r.mu, r.g_over_g0, r.h_inf_over_h0, r.x_star})
-        key.append(reinterpret_cast<const char*>(&v), sizeof v);
-      if (!seen.insert(key).second) ++duplicated;
-    }
-    if (duplicated > 0)
-      std::fprintf(stderr, "warning: %d rows repeat another row exactly (the same run listed twice?); they weigh "
-                           "twice in the fits and shrink the standard errors\n", duplicated);
+    const Inputs in = readInputs(files, reference_dir, include_not_at_rest);
     gc::OutputFolder folder(out_dir, "scaling", gc::FolderUse::Fresh);
-
-    gc::CsvWriter points(out_dir + "/points.csv", {"run", "shape", "a", "mu", "g_over_g0", "h_inf_over_h0",
-                                                   "h_inf_over_x0", "x_star", "at_rest", "x_star_cluster"});
-    for (const RunResult& r : runs) {
-      points << r.run << r.shape << r.a << r.mu << r.g_over_g0 << r.h_inf_over_h0 << r.h_inf_over_x0
-             << r.x_star << (r.at_rest ? 1 : 0);
-      if (std::isnan(r.x_star_cluster)) {
-        points.empty();
-      } else {
-        points << r.x_star_cluster;
-      }
-      points.endRow();
-    }
-    points.commit();
-
-    // Power laws per quantity and group. A study with several packings per column is fitted
-    // through the columns' means, each weighted by its packings' scatter; otherwise
-    // through every run, with the residuals as the error.
-    const bool averaged = hasSeveralPackings(runs);
-    if (averaged) {
-      std::printf("several packings per column: power laws through the columns' means, weighted by the scatter "
-                  "between packings (column_means.csv)\n");
-      gc::CsvWriter cm(out_dir + "/column_means.csv", {"quantity", "source", "column", "shape", "mu", "g_over_g0",
-                                                       "packings", "a", "mean", "sd", "se"});
-      std::vector<const RunResult*> every;
-      for (const RunResult& r : runs) every.push_back(&r);
-      for (const Quantity& q : kQuantities)
-        for (const ColumnMean& m : columnMeans(every, q.field)) {
-          cm << q.name << m.source << m.column << m.shape << m.mu << m.g_over_g0 << m.n << m.a << m.y << m.sd << m.se;
-          cm.endRow();
-        }
-      cm.commit();
-    }
-    const auto by_group = groups(runs);
-    gc::CsvWriter fits(out_dir + "/fits.csv", {"quantity", "group", "n", "a_min", "a_max", "beta", "beta_se",
-                                               "beta_lo95", "beta_hi95", "lambda", "lambda_se", "lambda_lo95",
-                                               "lambda_hi95", "errors"});
-    std::map<std::pair<std::string, std::string>, PowerLawFit> fitted;
-    std::printf("\npower laws y = lambda a^beta (95%% intervals), a in [%g, %g]:\n", a_min, a_max);
-    for (const Quantity& q : kQuantities)
-      for (const auto& [group, grouped] : by_group) {
-        const std::vector<const RunResult*>& members = grouped.members;
-        std::vector<double> a, y, se;
-        std::string errors = "residuals of the runs";
-        if (averaged) {
-          bool scatter = true;
-          for (const ColumnMean& m : columnMeans(members, q.field)) {
-            a.push_back(m.a), y.push_back(m.y), se.push_back(m.se);
-            scatter = scatter && m.n > 1 && m.se > 0;
-          }
-          errors = scatter ? "scatter between packings" : "residuals of the column means";
-          if (!scatter) se.clear();
-        } else {
-          for (const RunResult* r : members)
-            if (!std::isnan(r->*q.field)) a.push_back(r->a), y.push_back(r->*q.field);
-        }
-        if (a.empty()) continue;  // a column none of the summaries has
-        try {
-          const std::string what = q.name + " [" + group + "]";
-          const PowerLawFit f = se.empty() ? fitPowerLaw(a, y, what, a_min, a_max)
-                                           : fitPowerLawWeighted(a, y, se, what, a_min, a_max);
-          fitted[{q.name, group}] = f;
-          fits << q.name << group << f.n << f.a_min << f.a_max << f.beta << f.beta_se << f.beta_lo << f.beta_hi
-               << f.lambda << f.lambda_se << f.lambda_lo << f.lambda_hi << errors;
-          fits.endRow();
-          std::printf("  %-23s %-14s n=%3d  beta = %+.3f +- %.3f [%+.3f, %+.3f]  lambda = %.3f [%.3f, %.3f]\n",
-                      q.name.c_str(), group.c_str(), f.n, f.beta, f.beta_se, f.beta_lo, f.beta_hi, f.lambda,
-                      f.lambda_lo, f.lambda_hi);
-        } catch (const FitError& e) {
-          if (group == "all") std::printf("  %s\n", e.what());
-        }
-      }
-    fits.commit();
-
-    // Two regimes over all runs.
-    gc::CsvWriter regimes(out_dir + "/regimes.csv", {"quantity", "group", "break_a", "break_a_se", "n_lower",
-                                                     "n_upper", "lower_coefficient", "beta", "beta_se", "lambda",
-                                                     "single_law_beta", "single_law_beta_se", "delta_aicc", "break"});
-    std::printf("\ntwo regimes (all runs):\n");
-    for (const auto& [name, kind] : std::vector<std::pair<std::string, LowerRegime>>{
-             {"h_inf_over_h0", LowerRegime::Unity}, {"x_star", LowerRegime::Linear}}) {
-      std::vector<double> a, y;
-      const Quantity& q = *std::find_if(kQuantities.begin(), kQuantities.end(), [&](const Quantity& x) { return x.name == name; });
-      for (const RunResult& r : runs) a.push_back(r.a), y.push_back(r.*q.field);
-      try {
-        const RegimeFit f = fitTwoRegimes(a, y, kind, name);
-        regimes << name << "all" << f.break_a << f.break_a_se << f.n_lower << f.n_upper << f.lower_coefficient
-                << f.beta << f.beta_se << f.lambda << f.single_beta << f.single_beta_se << f.delta_aicc
-                << (f.break_supported ? "yes" : "no");
-        regimes.endRow();
-        if (f.break_supported)
-          std::printf("  %-23s break at a = %.2f +- %.2f (%d below, %d above); above: beta = %+.3f +- %.3f "
-                      "(AICc %.1f below one power law)\n",
-                      name.c_str(), f.break_a, f.break_a_se, f.n_lower, f.n_upper, f.beta, f.beta_se, f.delta_aicc);
-        else
-          std::printf("  %-23s no break: one power law (exponent %+.3f +- %.3f) does as well (AICc of two regimes "
-                      "lower by %.1f, not more than %.0f)\n",
-                      name.c_str(), f.single_beta, f.single_beta_se, f.delta_aicc, gc::analysis::kBreakDeltaAicc);
-      } catch (const FitError& e) {
-        std::printf("  %s\n", e.what());
-      }
-    }
-    regimes.commit();
-
-    // beta(mu) and log10 lambda(mu) from the per-mu fits of h_inf/h0 (gravity article Eqs. 10-11),
-    // and at each g from the fits of the grid's (mu, g) cells.
-    std::vector<PowerLawAtMu> at_mu;
-    for (const auto& [name, grouped] : by_group) {
-      const auto it = fitted.find({"h_inf_over_h0", name});
-      if (std::isnan(grouped.mu) || it == fitted.end()) continue;
-      at_mu.push_back({grouped.mu, grouped.g_over_g0, static_cast<int>(grouped.members.size()), it->second.beta,
-                       it->second.beta_se, it->second.lambda});
-    }
-    const std::vector<LawsOfMu> laws_of_mu = lawsOfMu(at_mu);
-    const bool cells = std::any_of(at_mu.begin(), at_mu.end(), [](const PowerLawAtMu& l) { return !std::isnan(l.g_over_g0); });
-    if (!laws_of_mu.empty()) {
-      // The points the lines go through: the power law of each mu over every g ("all") and of each cell.
-      gc::CsvWriter w(out_dir + "/laws_at_mu.csv", {"mu", "g_over_g0", "runs", "beta", "beta_se", "lambda", "log10_lambda"});
-      for (const PowerLawAtMu& l : at_mu) {
-        w << l.mu;
-        if (std::isnan(l.g_over_g0)) w << "all"; else w << l.g_over_g0;
-        w << l.runs << l.beta << l.beta_se << l.lambda << std::log10(l.lambda);
-        w.endRow();
-      }
-      w.commit();
-    }
-    // The lines over every g (the per-mu laws of all the runs), and at g0 alone: the subset the
-    // gravity article fits them on (its section 4.1, "Reference case: g = g0"). A study whose runs
-    // are all at g0 has no cells, and its every-g lines are the g0 lines.
-    const bool all_at_g0 = std::all_of(runs.begin(), runs.end(), [](const RunResult& r) { return r.g_over_g0 == 1.0; });
-    const LawsOfMu* every_g = nullptr;
-    const LawsOfMu* at_g0 = nullptr;
-    for (const LawsOfMu& l : laws_of_mu) {
-      if (std::isnan(l.g_over_g0)) every_g = &l;
-      if (l.g_over_g0 == 1.0) at_g0 = &l;
-    }
-    if (!at_g0 && all_at_g0) at_g0 = every_g;
-    gc::CsvWriter lines(out_dir + "/linear_laws.csv", {"law", "g_over_g0", "n", "slope", "slope_se", "intercept", "intercept_se"});
-    std::map<std::pair<std::string, std::string>, LineFit> line_fits;  // (law, "all" or "1") -> line
-    auto addLines = [&](const LawsOfMu& l, const std::string& g) {
-      // ln lambda is log10 lambda times ln 10: the same fit in the other logarithm.
-      LineFit ln = l.log10_lambda;
-      for (double* v : {&ln.slope, &ln.slope_se, &ln.intercept, &ln.intercept_se}) *v *= std::log(10.0);
-      for (const auto& [law, f] : {std::pair{"beta_of_mu", l.beta}, std::pair{"log10_lambda_of_mu", l.log10_lambda},
-                                   std::pair{"ln_lambda_of_mu", ln}}) {
-        line_fits[{law, g}] = f;
-        lines << law << g << f.n << f.slope << f.slope_se << f.intercept << f.intercept_se;
-        lines.endRow();
-      }
-    };
-    if (every_g) addLines(*every_g, all_at_g0 ? "1" : "all");
-    if (at_g0 && at_g0 != every_g) addLines(*at_g0, "1");
-    if (!every_g) {
-      const auto mus = std::count_if(at_mu.begin(), at_mu.end(), [](const PowerLawAtMu& l) { return std::isnan(l.g_over_g0); });
-      std::printf("\nbeta(mu), lambda(mu): %td values of mu; need 3 or more\n", mus);
-    }
-    lines.commit();
-    if (std::any_of(laws_of_mu.begin(), laws_of_mu.end(), [](const LawsOfMu& l) { return !std::isnan(l.g_over_g0); })) {
-      gc::CsvWriter per_g(out_dir + "/laws_of_mu_per_g.csv", {"g_over_g0", "runs", "law", "n", "slope", "slope_se",
-                                                             "intercept", "intercept_se"});
-      std::printf("\nbeta(mu) and log10 lambda(mu) at each g (laws_of_mu_per_g.csv), through the (mu, g) cells' power laws:\n");
-      for (const LawsOfMu& l : laws_of_mu) {
-        if (std::isnan(l.g_over_g0)) continue;
-        for (const auto& [law, f] : {std::pair{"beta_of_mu", l.beta}, std::pair{"log10_lambda_of_mu", l.log10_lambda}}) {
-          per_g << l.g_over_g0 << l.runs << law << f.n << f.slope << f.slope_se << f.intercept << f.intercept_se;
-          per_g.endRow();
-        }
-        std::printf("  g/g0 = %-5g %3d runs, %2d mu: beta = %+.3f (+- %.3f) mu %+.3f (+- %.3f); log10 lambda = %+.3f (+- %.3f) mu %+.3f (+- %.3f)\n",
-                    l.g_over_g0, l.runs, l.mus, l.beta.slope, l.beta.slope_se, l.beta.intercept, l.beta.intercept_se,
-                    l.log10_lambda.slope, l.log10_lambda.slope_se, l.log10_lambda.intercept, l.log10_lambda.intercept_se);
-      }
-      per_g.commit();
-    }
-
-    // Beside the published values.
-    gc::CsvWriter cmp(out_dir + "/comparison.csv", {"quantity", "group", "source", "published_beta",
-                                                    "published_beta_se", "our_beta", "our_beta_se", "difference",
-                                                    "difference_in_sigma", "note"});
-    std::printf("\nbeside the published values (difference in units of the combined standard error):\n");
-    for (const PublishedLaw& p : published) {
-      auto it = fitted.find({p.quantity, p.group});
-      if (it == fitted.end()) continue;
-      const PowerLawFit& f = it->second;
-      const double sigma = std::sqrt(f.beta_se * f.beta_se + p.beta_se * p.beta_se);
-      const double diff = f.beta - p.beta;
-      cmp << p.quantity << p.group << p.source << p.beta << p.beta_se << f.beta << f.beta_se << diff
-          << (sigma > 0 ? diff / sigma : 0.0) << (p.subset + "; " + p.note);
-      cmp.endRow();
-      std::printf("  %-23s %-13s ours %+.3f +- %.3f   %-40s %+.3f%s   diff %+.3f = %+.1f sigma\n",
-                  p.quantity.c_str(), p.group.c_str(), f.beta, f.beta_se, p.source.c_str(), p.beta,
-                  p.beta_se > 0 ? (" +- " + std::to_string(p.beta_se).substr(0, 4)).c_str() : "        ", diff,
-                  sigma > 0 ? diff / sigma : 0.0);
-    }
-    // The published lines on the seed's subset (g0), with the every-g lines as extra rows; and the
-    // prefactor lambda itself at the study's smallest and largest mu, from the power law of that mu
-    // at g0, beside each reading of the printed lambda(mu).
-    for (const PublishedLine& p : published_lines) {
-      const std::string reading = p.preferred ? "" : "the other reading; ";
-      for (const std::string g : {"1", "all"}) {
-        auto it = line_fits.find({p.law, g});
-        if (it == line_fits.end()) continue;
-        const LineFit& l = it->second;
-        const std::string subset = g == "1" ? "g=1.00" : "all";
-        const std::string note = reading + (g == "1" ? "slope at g0, the seed's subset" : "extra row: slope over every g");
-        std::printf("  %-20s %-7s ours %.3f (+- %.3f) mu %+.3f (+- %.3f)   %s: %.2f mu %+.2f%s\n", p.law.c_str(),
-                    subset.c_str(), l.slope, l.slope_se, l.intercept, l.intercept_se, p.source.c_str(), p.slope,
-                    p.intercept, p.preferred ? "" : " (the other reading)");
-        cmp << p.law << subset << p.source << p.slope << 0.0 << l.slope << l.slope_se << l.slope - p.slope
-            << (l.slope_se > 0 ? (l.slope - p.slope) / l.slope_se : 0.0) << note;
-        cmp.endRow();
-      }
-      if (p.law == "beta_of_mu") continue;
-      const bool ln = p.law == "ln_lambda_of_mu";
-      std::set<double> mus;
-      for (const RunResult& r : runs)
-        if (r.g_over_g0 == 1.0) mus.insert(r.mu);
-      if (mus.empty()) continue;
-      for (const double mu : {*mus.begin(), *mus.rbegin()}) {
-        const std::string cell = groupName("mu", mu) + (all_at_g0 ? "" : " " + groupName("g", 1.0));
-        const auto it = fitted.find({"h_inf_over_h0", cell});
-        if (it == fitted.end()) continue;
-        const double published_lambda = ln ? std::exp(p.slope * mu + p.intercept) : std::pow(10.0, p.slope * mu + p.intercept);
-        const PowerLawFit& f = it->second;
-        const double diff = f.lambda - published_lambda;
-        std::printf("  lambda at mu = %.2f, g0: ours %.3f +- %.3f, %s reading %.3f: %+.1f sigma\n", mu, f.lambda,
-                    f.lambda_se, ln ? "ln" : "log10", published_lambda, f.lambda_se > 0 ? diff / f.lambda_se : 0.0);
-        cmp << "lambda" << cell << p.source + " (" + (ln ? "ln" : "log10") + " reading of lambda(mu))" << published_lambda
-            << 0.0 << f.lambda << f.lambda_se << diff << (f.lambda_se > 0 ? diff / f.lambda_se : 0.0)
-            << reading + "the prefactor of h_inf/h0 = lambda a^beta at one mu, g0";
-        cmp.endRow();
-      }
-    }
-    cmp.commit();
-
-    // Time series: the free-fall phase, the final inertial number, its plateau (1 < tau < 3) and the
-    // kinetic energy's peak (PRE Figs. 3-4) of every run that has one.
-    gc::CsvWriter tss(out_dir + "/timeseries_summary.csv", {"run", "a", "mu", "g_over_g0", "tau_free_fall",
-                                                            "free_fall_tolerance", "I_final", "I_median_tau1_3",
-                                                            "Ek_star_max", "tau_Ek_star_max"});
-    int with_series = 0;
-    TimeAxisEnd time_axis_end(0.01);  // the time-series plots end where the slowest run's Ek* is at 1% of its peak
-    for (const RunResult& r : runs) {
-      if (r.timeseries.empty()) continue;
-      const TimeSeries t = readTimeSeries(r.timeseries);
-      time_axis_end.add(t);
-      ++with_series;
-      tss << (r.run.empty() ? r.source : r.run) << r.a << r.mu << r.g_over_g0 << freeFallUntil(t, tolerance)
-          << tolerance;
-      // NaN (undefined, or no such column in an older run) is written as an empty field.
-      const KineticPeak peak = kineticPeak(t);
-      for (double v : {finalInertialNumber(t), inertialNumberBetween(t, 1.0, 3.0), peak.Ek_star, peak.tau}) {
-        if (std::isfinite(v)) tss << v; else tss.empty();
-      }
-      tss.endRow();
-    }
-    tss.commit();
-    std::printf("\n%d runs with time series: free fall and final I in %s/timeseries_summary.csv\n", with_series,
-                out_dir.c_str());
-    writeFlankAngles(runs, out_dir);
-
-    if (pictures) {
-      const StudyAxes axes = studyAxesAgainstA(runs);
-      for (const Quantity& q : kQuantities) {
-        const auto it = fitted.find({q.name, "all"});
-        if (it == fitted.end()) continue;  // nothing to draw
-        ScalingLines lines;
-        lines.lambda = it->second.lambda;
-        lines.beta = it->second.beta;
-        for (const PublishedLaw& p : published)
-          if (p.quantity == q.name && p.group == "all" && p.lambda > 0) {
-            lines.published_lambda = p.lambda;
-            lines.published_beta = p.beta;
-            lines.published_source = p.source;
-            break;
-          }
-        plotScaling(out_dir + "/" + q.name + ".png", out_dir + "/points.csv", q.name, q.label, axes, lines);
-      }
-      plotHeightAgainstGravity(out_dir + "/height_vs_gravity.png", out_dir + "/points.csv");
-      if (!laws_of_mu.empty()) {
-        LineInMu fit, published;
-        if (const auto it = line_fits.find({"beta_of_mu", all_at_g0 ? "1" : "all"}); it != line_fits.end())
-          fit = {it->second.slope, it->second.intercept, cells ? "fit over every g" : "fit"};
-        for (const PublishedLine& p : published_lines)
-          if (p.law == "beta_of_mu") published = {p.slope, p.intercept, p.source};
-        plotBetaOfMu(out_dir + "/beta_of_mu.png", out_dir + "/laws_at_mu.csv", cells, fit, published);
-      }
-      const double end_tau = time_axis_end.tau();
-      plotTimeSeries(out_dir + "/energy.png", runs, {"Ep_star", "Ek_star", "Edis_star"},
-                     "Ep*, Ek*, Edis* (of the initial total)", false, false, end_tau);
-      plotTimeSeries(out_dir + "/inertial_number.png", runs, {"I"}, "I (gravity article Eq. 7)", true, false, end_tau);
-      plotTimeSeries(out_dir + "/dh_star.png", runs, {"dh_star"}, "dh* = 1 - h*", true, true, end_tau);
-    }
+    writePoints(in.runs, out_dir);
+    const bool averaged = hasSeveralPackings(in.runs);
+    if (averaged) writeColumnMeans(in.runs, out_dir);
+    const auto by_group = groups(in.runs);
+    const FitMap fitted = fitPowerLaws(by_group, averaged, a_min, a_max, out_dir);
+    fitRegimes(in.runs, out_dir);
+    const LinesOfMu lines_of_mu = fitLinesOfMu(in.runs, by_group, fitted, out_dir);
+    writeComparison(in, fitted, lines_of_mu, out_dir);
+    const double end_tau = writeTimeSeriesSummary(in.runs, tolerance, out_dir);
+    writeFlankAngles(in.runs, out_dir);
+    if (pictures) drawPlots(in, fitted, lines_of_mu, end_tau, out_dir);
     std::printf("tables and plots in %s/\n", out_dir.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
