@@ -19,12 +19,22 @@ class IndexList {
   }
 
   std::size_t size() const { return count_; }
-  std::size_t operator[](std::size_t i) const { return subset_ ? static_cast<std::size_t>(subset_[i]) : i; }
+  std::size_t operator[](std::size_t i) const {
+    return subset_ ? static_cast<std::size_t>(subset_[i]) : first_ + i;
+  }
+  /// Entries begin ... end-1 of this list (a thread's share of a pass).
+  IndexList slice(std::size_t begin, std::size_t end) const {
+    IndexList s = *this;
+    if (subset_) s.subset_ += begin; else s.first_ += begin;
+    s.count_ = end - begin;
+    return s;
+  }
 
  private:
   IndexList(const int* subset, std::size_t count) : subset_(subset), count_(count) {}
   const int* subset_;
   std::size_t count_;
+  std::size_t first_ = 0;  // the first index of a whole range's slice
 };
 
 }  // namespace gc

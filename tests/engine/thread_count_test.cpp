@@ -1,6 +1,7 @@
 // The engine gives the same trajectory, to the last bit, for any thread count: pair
-// forces are computed in parallel into per-pair slots and added to the grains in pair order,
-// which is the order of the serial loop.
+// forces are computed in parallel into per-pair slots and gathered onto the grains in pair order
+// (each thread owning a range of grains), which is the order of the serial loop; walls are
+// shared out between threads by whole grains.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -33,9 +34,9 @@ World mixedBox(int threads) {
   return w;
 }
 
-TEST(ThreadCount, OneTwoAndThreeThreadsGiveTheSameTrajectoryBitForBit) {
+TEST(ThreadCount, OneTwoThreeAndFourThreadsGiveTheSameTrajectoryBitForBit) {
   std::vector<World> worlds;
-  for (int threads : {1, 2, 3}) worlds.push_back(mixedBox(threads));
+  for (int threads : {1, 2, 3, 4}) worlds.push_back(mixedBox(threads));
   int most_contacts = 0;
   for (int step = 0; step < 2500; ++step) {
     for (World& w : worlds) w.step();
