@@ -32,20 +32,19 @@ void Freezer::refresh(const GrainStore& g, const PairList& p) {
       for (int s = g.first_shape[b]; s < g.first_shape[b] + g.shape_count[b]; ++s) awake_shapes_.push_back(s);
     }
   }
-  if (set_changed_ || !pairs_built_ || p.generation() != pair_generation_) {
+  if (set_changed_ || p.generation() != pair_generation_) {
     active_pairs_.clear();
     for (std::size_t k = 0; k < p.size(); ++k)
       if (!frozen_[g.shape_body[p.shape_a[k]]] || !frozen_[g.shape_body[p.shape_b[k]]])
         active_pairs_.push_back(static_cast<int>(k));
     pair_generation_ = p.generation();
-    pairs_built_ = true;
   }
   set_changed_ = false;
 }
 
 const std::vector<int>* Freezer::activePairs(const PairList& p) const {
   if (!frozen()) return nullptr;
-  if (set_changed_ || !pairs_built_ || p.generation() != pair_generation_)
+  if (set_changed_ || p.generation() != pair_generation_)
     throw std::logic_error("Freezer::activePairs: the pair list or the frozen set changed since refresh()");
   return &active_pairs_;
 }

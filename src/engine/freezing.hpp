@@ -77,9 +77,10 @@ class Freezer {
   int frozen_count_ = 0;
   // The lists refresh() keeps, and what they were built from.
   std::vector<int> awake_bodies_, awake_shapes_, active_pairs_;
-  bool set_changed_ = true;            // a grain froze or woke since the lists were built
-  std::uint64_t pair_generation_ = 0;  // PairList::generation() they were built at
-  bool pairs_built_ = false;
+  // A grain froze or woke since the lists were built; true until the first refresh(), which so
+  // builds every list once.
+  bool set_changed_ = true;
+  std::uint64_t pair_generation_ = 0;  // PairList::generation() the pair list was built at
 };
 
 }  // namespace gc

@@ -2,7 +2,7 @@
 // circles inline; a capsule or a polygon out of line, so that the common path stays small), its
 // force handed to an output policy (body_forces.hpp: added to the bodies at once, or kept in the
 // pair's slot when pairs run on several threads). Pairs of two frozen grains are not walked (the
-// freezer's active pairs). Included by world.cpp only, where the contact law is bound.
+// freezer's active pairs): their contact keeps its last force and history. Included by world.cpp only, where the contact law is bound.
 #pragma once
 
 #include <algorithm>
@@ -60,12 +60,10 @@ template <class Law, bool kRotation, class Out>
 template <class Law, bool kRotation, class Out>
 [[gnu::always_inline]] inline bool pairContact(const ContactAssembler<Law, kRotation>& assemble,
                                                const typename Law::Params& gp, const NormalHooke::Params& area,
-                                               const GrainStore& g, PairList& p, const char* frozen,
-                                               const double* motion_m, std::size_t k, int a, int b, const Out& out) {
+                                               const GrainStore& g, PairList& p, const double* motion_m,
+                                               std::size_t k, int a, int b, const Out& out) {
   constexpr int H = Law::kHistory;
   const int sa = p.shape_a[k], sb = p.shape_b[k];
-  // Two frozen grains: their contact keeps its last force and history.
-  if (frozen && frozen[a] && frozen[b]) return false;
   double* history = H ? &p.history[k * H] : nullptr;
   const double ra = g.shape_radius_m[sa], rb = g.shape_radius_m[sb];
   ContactForce f;
@@ -108,15 +106,14 @@ template <class Law, bool kRotation, class Out>
 template <class Law, bool kRotation>
 [[gnu::noinline]] void parallelPairContacts(const ContactAssembler<Law, kRotation>& assemble,
                                             const typename Law::Params& gp, const NormalHooke::Params& area,
-                                            const GrainStore& g, PairList& p, const char* frozen,
-                                            const double* motion_m, IndexList walk, int threads, BodyForces* forces,
+                                            const GrainStore& g, PairList& p, const double* motion_m, IndexList walk, int threads, BodyForces* forces,
                                             char* pushes) {
   const long long n_pairs = static_cast<long long>(walk.size());
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (long long j = 0; j < n_pairs; ++j) {
     const std::size_t k = walk[static_cast<std::size_t>(j)];
     const int a = g.shape_body[p.shape_a[k]], b = g.shape_body[p.shape_b[k]];
-    pushes[k] = pairContact(assemble, gp, area, g, p, frozen, motion_m, k, a, b, KeepInSlot{forces[k]});
+    pushes[k] = pairContact(assemble, gp, area, g, p, motion_m, k, a, b, KeepInSlot{forces[k]});
   }
 }
 

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 
+#include <omp.h>
+
 #include "engine/contact/contact_assembler.hpp"
 #include "engine/contact/contact_law.hpp"
 #include "engine/contact/narrow_phase.hpp"
@@ -112,6 +114,27 @@ void wallPass(const ContactAssembler<Law, kRotation>& assemble, const typename L
         touch(s, g.wallSlot(s, 0), planeCircle(wall, g, s, &cp), cp);
       }
     }
+  }
+}
+
+// The wall pass on several threads, each over a contiguous share of `shapes` cut between grains:
+// a grain's wall forces are then added on one thread in the serial pass's order (walls in turn,
+// its shapes in turn), and each shape's wall slots are written by one thread only.
+template <class Law, bool kRotation>
+[[gnu::noinline]] void parallelWallPass(const ContactAssembler<Law, kRotation>& assemble, const typename Law::Params& wp,
+                                        const NormalHooke::Params& area_wall, double dt_s, GrainStore& g,
+                                        WallSet& walls, IndexList shapes, const double* motion_m, int threads) {
+#pragma omp parallel num_threads(threads)
+  {
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num()), nt = static_cast<std::size_t>(omp_get_num_threads());
+    // Where thread i's share begins: at its even share of the entries, moved on to a grain's first shape.
+    auto shareBegin = [&](std::size_t i) {
+      i = shapes.size() * i / nt;
+      while (i > 0 && i < shapes.size() && g.shape_body[shapes[i]] == g.shape_body[shapes[i - 1]]) ++i;
+      return i;
+    };
+    wallPass<Law, kRotation>(assemble, wp, area_wall, dt_s, g, walls, shapes.slice(shareBegin(t), shareBegin(t + 1)),
+                             motion_m);
   }
 }
 

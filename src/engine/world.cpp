@@ -8,8 +8,6 @@
 #include <stdexcept>
 #include <thread>
 
-#include <omp.h>
-
 #include "engine/contact/contact_law.hpp"
 #include "engine/elastic_energy.hpp"
 #include "engine/index_list.hpp"
@@ -147,7 +145,6 @@ void World::forceKernel() {
   }
   if (kRotation) std::fill(g.torque_N_m.begin(), g.torque_N_m.end(), 0.0);
   const ContactAssembler<Law, kRotation> assemble(g, settings_.dt_s);
-  const char* frozen = freezer_.frozen();
   const double* motion_m = motion_.moved_m();  // read by capsule pairs only
 
   // Grain pairs, each through the narrow phase of its kind (pairContact): every pair, or those with
@@ -160,7 +157,7 @@ void World::forceKernel() {
     for (std::size_t j = 0; j < walk.size(); ++j) {
       const std::size_t k = walk[j];
       const int a = g.shape_body[p.shape_a[k]], b = g.shape_body[p.shape_b[k]];
-      pass::pairContact(assemble, gp, area_grain_, g, p, frozen, motion_m, k, a, b, AddToBodies<kRotation>{g, a, b});
+      pass::pairContact(assemble, gp, area_grain_, g, p, motion_m, k, a, b, AddToBodies<kRotation>{g, a, b});
     }
   } else {
     // The pairs in parallel, each into its own slot; then their forces added to the bodies in
@@ -168,31 +165,20 @@ void World::forceKernel() {
     // the same sums for any number of threads.
     pair_forces_.resize(p.size());
     pair_pushes_.resize(p.size());
-    pass::parallelPairContacts(assemble, gp, area_grain_, g, p, frozen, motion_m, walk, threads, pair_forces_.data(),
+    pass::parallelPairContacts(assemble, gp, area_grain_, g, p, motion_m, walk, threads, pair_forces_.data(),
                                pair_pushes_.data());
     pass::parallelGather<kRotation>(g, p, walk, threads, pair_forces_.data(), pair_pushes_.data());
   }
 
-  // Walls: every end of every shape not frozen (wall_pass.hpp). On several threads each takes a
-  // contiguous share of the shapes, cut between bodies: a body's wall forces are added in the
-  // serial pass's order (walls in turn, its shapes in turn) on one thread.
+  // Walls: every end of every shape not frozen (wall_pass.hpp), shared out by whole grains on
+  // several threads.
   const typename Law::Params wp = Law::params(wall_pair_, settings_.contact);
   const IndexList shapes = IndexList::of(freezer_.awakeShapes(), g.shapeCount());
   if (threads <= 1) {
     pass::wallPass<Law, kRotation>(assemble, wp, area_wall_, settings_.dt_s, g, walls_, shapes, motion_m);
   } else {
-#pragma omp parallel num_threads(threads)
-    {
-      const std::size_t t = static_cast<std::size_t>(omp_get_thread_num()), nt = static_cast<std::size_t>(omp_get_num_threads());
-      auto cut = [&](std::size_t i) {  // the first entry at or after i that starts a body
-        i = shapes.size() * i / nt;
-        while (i > 0 && i < shapes.size() && g.shape_body[shapes[i]] == g.shape_body[shapes[i - 1]]) ++i;
-        return i;
-      };
-      const std::size_t begin = cut(t), end = cut(t + 1);
-      pass::wallPass<Law, kRotation>(assemble, wp, area_wall_, settings_.dt_s, g, walls_, shapes.slice(begin, end),
-                                     motion_m);
-    }
+    pass::parallelWallPass<Law, kRotation>(assemble, wp, area_wall_, settings_.dt_s, g, walls_, shapes, motion_m,
+                                           threads);
   }
 }
 
