@@ -44,7 +44,7 @@ target_link_libraries(gc_column PUBLIC gc_scene gc_output Threads::Threads)
 add_library(gc_experiments
   experiments/study/study.cpp experiments/study/study_grid.cpp
   experiments/study/study_tasks.cpp experiments/study/file_lock.cpp
-  experiments/accuracy/restitution_probe.cpp experiments/accuracy/energy_drift_probe.cpp
+  experiments/accuracy/restitution_probe.cpp experiments/accuracy/energy_drift_probe.cpp experiments/accuracy/accuracy_study.cpp
   experiments/shallow_water/shallow_water.cpp experiments/shallow_water/dam_break_solutions.cpp
   experiments/shallow_water/swe_scene.cpp experiments/shallow_water/swe_run.cpp
   experiments/liggghts/liggghts_deck.cpp experiments/liggghts/liggghts_dump.cpp experiments/liggghts/liggghts_replay.cpp
