@@ -175,8 +175,18 @@ int main(int argc, char** argv) {
     const std::string deck = gc::liggghtsCollapseDeck(scene, packing, spec, "grains.data");
     const std::string deck_path = theirs_dir + "/in.collapse", log = "log.collapse";
     const bool same_deck = fileText(deck_path) == deck;
+    const std::string dump_path = theirs_dir + "/collapse.dump";
     const std::optional<gc::LiggghtsLoopTime> earlier = gc::readLiggghtsLoopTime(theirs_dir + "/" + log);
-    const bool reuse = same_deck && earlier && std::filesystem::exists(theirs_dir + "/collapse.dump");
+    // An earlier run is reused only when its dump reaches the run's last frame (an interrupted
+    // LIGGGHTS logs a loop time for every planned step all the same).
+    auto dumpFinished = [&]() {
+      try {
+        return spec.finishedAt(gc::readLiggghtsDump(dump_path).back().step);
+      } catch (const std::runtime_error&) {
+        return false;  // a frame cut short by the interruption
+      }
+    };
+    const bool reuse = same_deck && earlier && std::filesystem::exists(dump_path) && dumpFinished();
     std::optional<gc::LiggghtsLoopTime> cost = earlier;
     if (!reuse) {
       removeEarlierOutput(theirs_dir, {"collapse.dump", "log.collapse", "screen.txt"});
@@ -197,8 +207,11 @@ int main(int argc, char** argv) {
     } else {
       std::printf("measuring the LIGGGHTS run already in %s (same deck)\n", theirs_dir.c_str());
     }
-    const gc::LiggghtsMeasurement m =
-        gc::measureLiggghtsFrames(scene, packing, s.time_step, gc::readLiggghtsDump(theirs_dir + "/collapse.dump"));
+    const std::vector<gc::LiggghtsFrame> frames = gc::readLiggghtsDump(dump_path);
+    if (frames.empty() || !spec.finishedAt(frames.back().step))
+      throw std::runtime_error(dump_path + " ends at step " + std::to_string(frames.empty() ? 0 : frames.back().step) +
+                               " of the " + std::to_string(spec.steps()) + " the deck runs: LIGGGHTS stopped early");
+    const gc::LiggghtsMeasurement m = gc::measureLiggghtsFrames(scene, packing, s.time_step, frames);
 
     gc::CodeRun a{"this_tool", ours.samples, s};
     gc::CodeRun b{"liggghts", m.samples, m.summary};

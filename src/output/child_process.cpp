@@ -5,7 +5,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdlib>
+#include <ctime>
+#include <iterator>
+#include <mutex>
 #include <sstream>
 
 #include "output/new_file.hpp"
@@ -13,6 +17,66 @@
 extern char** environ;
 
 namespace gc {
+
+namespace {
+
+// While children run, SIGTERM, SIGINT and SIGHUP sent to this program are passed on to them (a
+// LIGGGHTS left running after its parent was stopped holds a core for hours, and its half-written
+// dump would later pass for a finished run), then raised again here once they have exited, so that
+// the handler this program had before (a collapse's checkpoint, or the default) acts on it.
+constexpr int kForwarded[] = {SIGTERM, SIGINT, SIGHUP};
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void recordSignal(int sig) { g_signal = sig; }
+
+class ForwardSignals {
+ public:
+  ForwardSignals() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (users_++ > 0) return;
+    g_signal = 0;
+    struct sigaction a {};
+    a.sa_handler = recordSignal;
+    sigemptyset(&a.sa_mask);
+    for (std::size_t i = 0; i < std::size(kForwarded); ++i) sigaction(kForwarded[i], &a, &before_[i]);
+  }
+  ~ForwardSignals() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (--users_ > 0) return;
+    for (std::size_t i = 0; i < std::size(kForwarded); ++i) sigaction(kForwarded[i], &before_[i], nullptr);
+    if (g_signal != 0) std::raise(g_signal);
+  }
+  ForwardSignals(const ForwardSignals&) = delete;
+  ForwardSignals& operator=(const ForwardSignals&) = delete;
+
+ private:
+  static std::mutex mutex_;
+  static int users_;
+  static struct sigaction before_[std::size(kForwarded)];
+};
+std::mutex ForwardSignals::mutex_;
+int ForwardSignals::users_ = 0;
+struct sigaction ForwardSignals::before_[std::size(kForwarded)];
+
+// Waits for `pid`, passing a recorded signal on to it once; polled every 20 ms, since a signal
+// interrupts the wait of one thread only.
+int waitForwarding(pid_t pid) {
+  std::sig_atomic_t passed = 0;
+  for (;;) {
+    int status = 0;
+    const pid_t r = waitpid(pid, &status, WNOHANG);
+    if (r == pid) return status;
+    if (r < 0) return -1;
+    const std::sig_atomic_t sig = g_signal;
+    if (sig != 0 && sig != passed) {
+      ::kill(pid, sig);
+      passed = sig;
+    }
+    const timespec pause{0, 20 * 1000 * 1000};
+    nanosleep(&pause, nullptr);
+  }
+}
+
+}  // namespace
 
 int runChildProcess(const ChildProcess& p) {
   if (p.argv.empty()) return -1;
@@ -39,14 +103,14 @@ int runChildProcess(const ChildProcess& p) {
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
+  const ForwardSignals forward;  // before the child starts: a signal then reaches it
   const int started = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   ::close(out_fd);
   ::close(err_fd);
   if (started != 0) return -1;
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const int status = waitForwarding(pid);
+  return status >= 0 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 std::string findOnPath(const std::string& program) {

@@ -15,6 +15,8 @@ struct ChildProcess {
 };
 
 /// Runs it and waits; its exit status, or -1 when it could not start or was killed by a signal.
+/// SIGTERM, SIGINT or SIGHUP received meanwhile is passed on to the child and, once it has exited,
+/// raised again in this program.
 int runChildProcess(const ChildProcess& p);
 
 /// The path of `program` on PATH, or "" when it is not there.

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <charconv>
+#include <csignal>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -219,6 +220,73 @@ TEST(LiggghtsReplay, TheKeptRunMeasuredByThisToolsCodeAgreesWithThisToolsRun) {
   const long long every = readLiggghtsDump(kKept + "/collapse.dump")[1].step;
   EXPECT_GE(t->steps, m.summary.steps);
   EXPECT_LT(t->steps - m.summary.steps, every);
+}
+
+// The first `frames` frames of the kept dump, as an interrupted LIGGGHTS leaves its dump.
+std::string keptDumpCutAfter(int frames) {
+  std::istringstream in(test::readFile(kKept + "/collapse.dump"));
+  std::string out, line;
+  int seen = 0;
+  while (std::getline(in, line)) {
+    if (line == "ITEM: TIMESTEP" && ++seen > frames) break;
+    out += line + "\n";
+  }
+  return out;
+}
+
+TEST(LiggghtsDump, AnInterruptedRunIsToldFromAFinishedOneByItsLastFrame) {
+  // The kept deck runs 19255 steps with a frame every 642: its last frame is at 18618.
+  const std::string deck = test::readFile(kKept + "/in.collapse");
+  ASSERT_TRUE(has(deck, "run            19255\n"));
+  ASSERT_TRUE(has(deck, "custom 642 collapse.dump"));
+  const LiggghtsRunSpec spec{1e-6, 19255 * 1e-6, 642};
+  EXPECT_EQ(spec.steps(), 19255);
+  const std::vector<LiggghtsFrame> kept = readLiggghtsDump(kKept + "/collapse.dump");
+  EXPECT_EQ(kept.back().step, 18618);
+  EXPECT_TRUE(spec.finishedAt(kept.back().step));
+  // One frame fewer (LIGGGHTS stopped by a signal between two frames) is not finished.
+  const std::string cut = test::writeFile(test::tempDir() + "/collapse.dump", keptDumpCutAfter(29));
+  EXPECT_EQ(readLiggghtsDump(cut).back().step, 17976);
+  EXPECT_FALSE(spec.finishedAt(readLiggghtsDump(cut).back().step));
+}
+
+TEST(LiggghtsCompare, AnInterruptedLiggghtsRunInTheFolderIsNotMeasuredAsIfItHadFinished) {
+  // A LIGGGHTS stopped by SIGTERM logs "Loop time ... for <every planned step>" beside a dump that
+  // ends early; such a run of the same deck must be run again, not measured.
+  const std::string dir = test::tempDir();
+  const std::vector<std::string> args = {kScene, "--out", dir + "/cmp", "--packing", kKept + "/packing.csv",
+                                         "--liggghts", "no-such-liggghts", "--quiet"};
+  const test::ProgramResult first = test::runProgram("scenarios/liggghts_compare", args, 120, dir + "/log1.txt");
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const std::string deck = test::readFile(dir + "/cmp/liggghts/in.collapse");
+  const std::size_t at = deck.find("\nrun ");
+  ASSERT_NE(at, std::string::npos);
+  const long long steps = std::stoll(deck.substr(at + 5));
+  test::writeFile(dir + "/cmp/liggghts/collapse.dump", keptDumpCutAfter(1));  // the frame at step 0 only
+  test::writeFile(dir + "/cmp/liggghts/log.collapse", "Loop time of 1.5 on 1 procs for " + std::to_string(steps) +
+                                                         " steps with 100 atoms\n");
+  const test::ProgramResult again = test::runProgram("scenarios/liggghts_compare", args, 120, dir + "/log2.txt");
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_FALSE(has(again.output, "measuring the LIGGGHTS run already")) << again.output;
+  test::expectMentions(again.output, {"is not installed"});
+  EXPECT_FALSE(std::filesystem::exists(dir + "/cmp/comparison_summary.csv"));
+}
+
+TEST(LiggghtsCompare, StoppedBySigtermItStopsTheLiggghtsItStarted) {
+  // A stand-in for LIGGGHTS that records its pid in the folder it runs in and sleeps a minute.
+  const std::string dir = test::tempDir();
+  const std::string fake = test::writeFile(dir + "/fake_liggghts", "#!/bin/sh\necho $$ > fake.pid\nexec sleep 60\n");
+  std::filesystem::permissions(fake, std::filesystem::perms::owner_all);
+  const test::ProgramResult r = test::runProgram(
+      "scenarios/liggghts_compare", {kScene, "--out", dir + "/cmp", "--packing", kKept + "/packing.csv", "--liggghts", fake, "--quiet"},
+      10, dir + "/log.txt", SIGTERM);
+  const std::string pid_text = test::readFile(dir + "/cmp/liggghts/fake.pid");
+  ASSERT_FALSE(pid_text.empty()) << "the stand-in had not started within 10 s: " << r.output;
+  const pid_t pid = static_cast<pid_t>(std::stol(pid_text));
+  // It was stopped with its parent (not left running for its minute).
+  bool running = ::kill(pid, 0) == 0;
+  if (running) ::kill(pid, SIGKILL);
+  EXPECT_FALSE(running) << "the LIGGGHTS stand-in " << pid << " outlived liggghts_compare";
 }
 
 TEST(LiggghtsCompare, WithoutLiggghtsWritesTheDeckAndSaysHowToRunIt) {

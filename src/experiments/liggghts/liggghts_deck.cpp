@@ -129,7 +129,7 @@ std::string liggghtsCollapseDeck(const ColumnScene& scene, const Packing& packin
                                  const std::string& data_file) {
   checkLiggghtsCanRun(scene);
   const double r = largestRadius_m(packing);
-  const long long steps = std::llround(run.duration_s / run.dt_s);
+  const long long steps = run.steps();
   auto n = [](double v) { return shortestNumber(v); };
   std::ostringstream s;
   s << "# LIGGGHTS 3.8 deck written by liggghts_compare for " << liggghtsCommentText(scene.engine.file) << ": the collapse of its packing\n"

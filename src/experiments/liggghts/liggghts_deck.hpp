@@ -15,6 +15,7 @@
 // there at t = 0, the grains start at rest with no contact history.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,12 @@ struct LiggghtsRunSpec {
   double dt_s = 0;            // this tool's time step for the run
   double duration_s = 0;      // simulated time after the release
   long long dump_every = 0;   // steps between the frames of collapse.dump
+  /// The steps of the deck's `run` command.
+  long long steps() const { return std::llround(duration_s / dt_s); }
+  /// True when `last_frame_step`, the step of a dump's last frame, is the run's last frame: a
+  /// LIGGGHTS stopped by a signal writes a forced restart and a loop-time line that names every
+  /// planned step, so the log cannot tell a finished run from an interrupted one; the dump can.
+  bool finishedAt(long long last_frame_step) const { return last_frame_step + dump_every > steps(); }
 };
 
 /// Throws SceneError naming the scene file and the key when the scene asks for something LIGGGHTS's
