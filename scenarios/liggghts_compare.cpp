@@ -105,6 +105,106 @@ void runProbes(const gc::ColumnScene& scene, const std::string& out_dir, const s
   std::printf("files: %s/probes.csv\n", out_dir.c_str());
 }
 
+// The column: the scene's packing file, or one prepared now; saved as out_dir/packing.csv, the
+// packing both codes start from.
+gc::Packing columnPacking(const gc::ColumnScene& scene, const std::string& out_dir) {
+  gc::Packing packing;
+  if (!scene.column.packing_file.empty()) {
+    packing = gc::loadPacking(scene.column.packing_file, scene.column, scene.engine.allow_initial_overlap);
+  } else {
+    gc::PreparationReport prep;
+    packing = gc::prepareColumn(scene, &prep);
+    std::printf("prepared %zu grains: settled after %.3f s simulated in %.1f s\n", packing.grains.size(),
+                prep.settle_time_s, prep.wall_s);
+  }
+  gc::savePacking(packing, out_dir + "/packing.csv");
+  std::printf("column: %zu grains, x0 = %.5g m, h0 = %.5g m, a = %.3f\n", packing.grains.size(), packing.half_width_m,
+              packing.height_m(), packing.aspectRatio());
+  return packing;
+}
+
+// LIGGGHTS on the deck of this packing and step, in theirs_dir: a finished run of the same deck
+// already there (LIGGGHTS run by hand, or an earlier call) is measured, not repeated. Returns its
+// frames and loop time, or nothing when LIGGGHTS is not installed (the deck is then written and the
+// way to run it printed).
+struct LiggghtsResult {
+  std::vector<gc::LiggghtsFrame> frames;
+  gc::LiggghtsLoopTime cost;
+};
+std::optional<LiggghtsResult> liggghtsRun(const gc::ColumnScene& scene, const gc::Packing& packing,
+                                          const gc::LiggghtsRunSpec& spec, const std::string& theirs_dir,
+                                          const std::string& program) {
+  const std::string deck = gc::liggghtsCollapseDeck(scene, packing, spec, "grains.data");
+  const std::string deck_path = theirs_dir + "/in.collapse", log = "log.collapse";
+  const bool same_deck = fileText(deck_path) == deck;
+  const std::string dump_path = theirs_dir + "/collapse.dump";
+  const std::optional<gc::LiggghtsLoopTime> earlier = gc::readLiggghtsLoopTime(theirs_dir + "/" + log);
+  // An earlier run is reused only when its dump reaches the run's last frame (an interrupted
+  // LIGGGHTS logs a loop time for every planned step all the same).
+  auto dumpFinished = [&]() {
+    try {
+      return spec.finishedAt(gc::readLiggghtsDump(dump_path).back().step);
+    } catch (const std::runtime_error&) {
+      return false;  // a frame cut short by the interruption
+    }
+  };
+  const bool reuse = same_deck && earlier && std::filesystem::exists(dump_path) && dumpFinished();
+  std::optional<gc::LiggghtsLoopTime> cost = earlier;
+  if (!reuse) {
+    removeEarlierOutput(theirs_dir, {"collapse.dump", "log.collapse", "screen.txt"});
+    gc::writeFileAtomically(theirs_dir + "/grains.data", gc::liggghtsDataFile(scene, packing));
+    gc::writeFileAtomically(deck_path, deck);
+    const std::string found = gc::findOnPath(program);
+    if (found.empty()) {
+      std::printf("LIGGGHTS (%s) is not installed: wrote %s and grains.data. Install it (apt-get install "
+                  "liggghts, about 1.3 GB), or run it elsewhere:\n  cd %s && liggghts -in in.collapse -log "
+                  "log.collapse\nthen run this command again: it measures that run.\n",
+                  program.c_str(), deck_path.c_str(), theirs_dir.c_str());
+      return std::nullopt;
+    }
+    std::printf("running %s -in in.collapse in %s (%.3f s simulated, %lld steps)\n", found.c_str(),
+                theirs_dir.c_str(), spec.duration_s, spec.steps());
+    cost = gc::runLiggghts(found, theirs_dir, "in.collapse", log);
+    for (const char* f : {"collapse.dump", "log.collapse"}) gc::recordCreated(theirs_dir + "/" + f);
+  } else {
+    std::printf("measuring the LIGGGHTS run already in %s (same deck)\n", theirs_dir.c_str());
+  }
+  LiggghtsResult r{gc::readLiggghtsDump(dump_path), *cost};
+  if (!spec.finishedAt(r.frames.back().step))
+    throw std::runtime_error(dump_path + " ends at step " + std::to_string(r.frames.back().step) + " of the " +
+                             std::to_string(spec.steps()) + " the deck runs: LIGGGHTS stopped early");
+  return r;
+}
+
+// The comparison's files (comparison_timeseries.csv, comparison_summary.csv, comparison.png) and
+// its table on the terminal.
+void reportComparison(const gc::ColumnScene& scene, const std::string& scene_file, const std::string& out_dir,
+                      const gc::CodeRun& a, const gc::CodeRun& b, double h0, double x0, double t_unit) {
+  const gc::CurveGap gap = gc::largestCurveGap(a, b, h0, x0);
+  gc::writeComparisonTimeSeries(out_dir + "/comparison_timeseries.csv", a, b, h0, x0);
+  // The height has settled once it stays within the rest test's top tolerance ([run] rest_top_tolerance_d).
+  const double settle_tol = scene.run.rest_top_tolerance_d * scene.column.diameter_m;
+  gc::writeComparisonSummary(out_dir + "/comparison_summary.csv", a, b, gap, settle_tol, t_unit);
+  if (scene.run.pictures)
+    gc::plotComparison(out_dir + "/comparison.png", out_dir + "/comparison_timeseries.csv", a, b,
+                       scene_file + ": this tool and LIGGGHTS from one packing");
+  std::printf("%-10s %10s %8s %10s %8s %14s %14s\n", "code", "h_inf/h0", "x*", "t_rest_s", "at_rest",
+              "tau_h_settled", "us/grain-step");
+  for (const gc::CodeRun* r : {&a, &b})
+    std::printf("%-10s %10.4f %8.4f %10.3f %8d %14.2f %14.3f\n", r->code.c_str(), r->summary.h_inf_over_h0,
+                r->summary.x_star, r->summary.t_rest_s, r->summary.at_rest ? 1 : 0,
+                gc::heightSettledTime_s(r->samples, settle_tol) / t_unit, r->summary.us_per_grain_step);
+  const double t_common = std::min(a.samples.back().t_s, b.samples.back().t_s);
+  for (const gc::CodeRun* r : {&a, &b}) {
+    const gc::CollapseSample& at = gc::sampleAt(r->samples, t_common);
+    std::printf("%-10s at t = %.3f s: h/h0 = %.4f, x* = %.4f\n", r->code.c_str(), t_common, at.h_m / h0,
+                (at.x_front_m - x0) / x0);
+  }
+  std::printf("largest gap: |dh*| = %.4f at tau = %.2f, |dx*| = %.4f at tau = %.2f\n", gap.h_star, gap.tau_h,
+              gap.x_star, gap.tau_x);
+  std::printf("files: %s/comparison_summary.csv, comparison_timeseries.csv, comparison.png\n", out_dir.c_str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -146,19 +246,8 @@ int main(int argc, char** argv) {
     const gc::OutputFolder ours_folder(ours_dir, "collapse", gc::FolderUse::Fresh);
     gc::makeFolder(theirs_dir);
 
-    gc::Packing packing;
-    if (!scene.column.packing_file.empty()) {
-      packing = gc::loadPacking(scene.column.packing_file, scene.column, scene.engine.allow_initial_overlap);
-    } else {
-      gc::PreparationReport prep;
-      packing = gc::prepareColumn(scene, &prep);
-      std::printf("prepared %zu grains: settled after %.3f s simulated in %.1f s\n", packing.grains.size(),
-                  prep.settle_time_s, prep.wall_s);
-    }
-    gc::savePacking(packing, out_dir + "/packing.csv");
+    const gc::Packing packing = columnPacking(scene, out_dir);
     const double h0 = packing.height_m(), x0 = packing.half_width_m;
-    std::printf("column: %zu grains, x0 = %.5g m, h0 = %.5g m, a = %.3f\n", packing.grains.size(), x0, h0,
-                packing.aspectRatio());
 
     // This tool.
     gc::SampleRecord ours;
@@ -167,79 +256,18 @@ int main(int argc, char** argv) {
     std::printf("this tool: h_inf/h0 = %.4f, x* = %.4f, at rest from %.3f s; %lld steps of %.3g s, %.3f us per "
                 "grain-step\n", s.h_inf_over_h0, s.x_star, s.t_rest_s, s.steps, s.dt_s, s.us_per_grain_step);
 
-    // LIGGGHTS: the deck for this packing and this dt; a run of the same deck already in the
-    // folder (LIGGGHTS run by hand, or an earlier call) is measured, not repeated.
+    // LIGGGHTS, at this tool's step for duration_factor times its simulated time.
     const double t_unit = std::sqrt(2 * h0 / scene.engine.world.gravity_m_s2);
-    gc::LiggghtsRunSpec spec{s.dt_s, duration_factor * s.t_end_s,
-                             std::max(1LL, std::llround(dump_interval_tau * t_unit / s.dt_s))};
-    const std::string deck = gc::liggghtsCollapseDeck(scene, packing, spec, "grains.data");
-    const std::string deck_path = theirs_dir + "/in.collapse", log = "log.collapse";
-    const bool same_deck = fileText(deck_path) == deck;
-    const std::string dump_path = theirs_dir + "/collapse.dump";
-    const std::optional<gc::LiggghtsLoopTime> earlier = gc::readLiggghtsLoopTime(theirs_dir + "/" + log);
-    // An earlier run is reused only when its dump reaches the run's last frame (an interrupted
-    // LIGGGHTS logs a loop time for every planned step all the same).
-    auto dumpFinished = [&]() {
-      try {
-        return spec.finishedAt(gc::readLiggghtsDump(dump_path).back().step);
-      } catch (const std::runtime_error&) {
-        return false;  // a frame cut short by the interruption
-      }
-    };
-    const bool reuse = same_deck && earlier && std::filesystem::exists(dump_path) && dumpFinished();
-    std::optional<gc::LiggghtsLoopTime> cost = earlier;
-    if (!reuse) {
-      removeEarlierOutput(theirs_dir, {"collapse.dump", "log.collapse", "screen.txt"});
-      gc::writeFileAtomically(theirs_dir + "/grains.data", gc::liggghtsDataFile(scene, packing));
-      gc::writeFileAtomically(deck_path, deck);
-      const std::string found = gc::findOnPath(program);
-      if (found.empty()) {
-        std::printf("LIGGGHTS (%s) is not installed: wrote %s and grains.data. Install it (apt-get install "
-                    "liggghts, about 1.3 GB), or run it elsewhere:\n  cd %s && liggghts -in in.collapse -log "
-                    "log.collapse\nthen run this command again: it measures that run.\n",
-                    program.c_str(), deck_path.c_str(), theirs_dir.c_str());
-        return;
-      }
-      std::printf("running %s -in in.collapse in %s (%.3f s simulated, %lld steps)\n", found.c_str(),
-                  theirs_dir.c_str(), spec.duration_s, std::llround(spec.duration_s / spec.dt_s));
-      cost = gc::runLiggghts(found, theirs_dir, "in.collapse", log);
-      for (const char* f : {"collapse.dump", "log.collapse"}) gc::recordCreated(theirs_dir + "/" + f);
-    } else {
-      std::printf("measuring the LIGGGHTS run already in %s (same deck)\n", theirs_dir.c_str());
-    }
-    const std::vector<gc::LiggghtsFrame> frames = gc::readLiggghtsDump(dump_path);
-    if (frames.empty() || !spec.finishedAt(frames.back().step))
-      throw std::runtime_error(dump_path + " ends at step " + std::to_string(frames.empty() ? 0 : frames.back().step) +
-                               " of the " + std::to_string(spec.steps()) + " the deck runs: LIGGGHTS stopped early");
-    const gc::LiggghtsMeasurement m = gc::measureLiggghtsFrames(scene, packing, s.time_step, frames);
-
+    const gc::LiggghtsRunSpec spec{s.dt_s, duration_factor * s.t_end_s,
+                                   std::max(1LL, std::llround(dump_interval_tau * t_unit / s.dt_s))};
+    const std::optional<LiggghtsResult> theirs = liggghtsRun(scene, packing, spec, theirs_dir, program);
+    if (!theirs) return;
+    const gc::LiggghtsMeasurement m = gc::measureLiggghtsFrames(scene, packing, s.time_step, theirs->frames);
     gc::CodeRun a{"this_tool", ours.samples, s};
     gc::CodeRun b{"liggghts", m.samples, m.summary};
-    b.summary.wall_s = cost->seconds;
-    b.summary.us_per_grain_step = cost->usPerGrainStep();
-    b.summary.steps = cost->steps;
-    const gc::CurveGap gap = gc::largestCurveGap(a, b, h0, x0);
-    gc::writeComparisonTimeSeries(out_dir + "/comparison_timeseries.csv", a, b, h0, x0);
-    // The height has settled once it stays within the rest test's top tolerance ([run] rest_top_tolerance_d).
-    const double settle_tol = scene.run.rest_top_tolerance_d * scene.column.diameter_m;
-    gc::writeComparisonSummary(out_dir + "/comparison_summary.csv", a, b, gap, settle_tol, t_unit);
-    if (scene.run.pictures)
-      gc::plotComparison(out_dir + "/comparison.png", out_dir + "/comparison_timeseries.csv", a, b,
-                         scene_file + ": this tool and LIGGGHTS from one packing");
-    std::printf("%-10s %10s %8s %10s %8s %14s %14s\n", "code", "h_inf/h0", "x*", "t_rest_s", "at_rest",
-                "tau_h_settled", "us/grain-step");
-    for (const gc::CodeRun* r : {&a, &b})
-      std::printf("%-10s %10.4f %8.4f %10.3f %8d %14.2f %14.3f\n", r->code.c_str(), r->summary.h_inf_over_h0,
-                  r->summary.x_star, r->summary.t_rest_s, r->summary.at_rest ? 1 : 0,
-                  gc::heightSettledTime_s(r->samples, settle_tol) / t_unit, r->summary.us_per_grain_step);
-    const double t_common = std::min(a.samples.back().t_s, b.samples.back().t_s);
-    for (const gc::CodeRun* r : {&a, &b}) {
-      const gc::CollapseSample& at = gc::sampleAt(r->samples, t_common);
-      std::printf("%-10s at t = %.3f s: h/h0 = %.4f, x* = %.4f\n", r->code.c_str(), t_common, at.h_m / h0,
-                  (at.x_front_m - x0) / x0);
-    }
-    std::printf("largest gap: |dh*| = %.4f at tau = %.2f, |dx*| = %.4f at tau = %.2f\n", gap.h_star, gap.tau_h,
-                gap.x_star, gap.tau_x);
-    std::printf("files: %s/comparison_summary.csv, comparison_timeseries.csv, comparison.png\n", out_dir.c_str());
+    b.summary.wall_s = theirs->cost.seconds;
+    b.summary.us_per_grain_step = theirs->cost.usPerGrainStep();
+    b.summary.steps = theirs->cost.steps;
+    reportComparison(scene, scene_file, out_dir, a, b, h0, x0, t_unit);
   });
 }
