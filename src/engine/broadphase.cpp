@@ -95,6 +95,9 @@ void Broadphase::update(const GrainStore& grains, PairList& pairs, const std::ve
     }
   }
   any_moved_ |= reinserted > 0;
+  ++counts_.updates;
+  counts_.proxies_moved += static_cast<long long>(walk.size());
+  counts_.reinserted += reinserted;
 
   // New pairs join the list in shape order, not in the order the tree reports them: the tree's
   // layout depends on its history, the set of overlapping fat boxes does not. The list's order
@@ -109,6 +112,7 @@ void Broadphase::update(const GrainStore& grains, PairList& pairs, const std::ve
 
   // Only a re-inserted proxy changes its fat AABB, so only its pairs can have separated.
   if (!any_moved_) return;
+  ++counts_.prunes;
   for (std::size_t k = 0; k < pairs.size();) {
     const int a = pairs.shape_a[k], b = pairs.shape_b[k];
     if ((moved_[a] || moved_[b]) && !tree_.TestOverlap(proxy_[a], proxy_[b])) {

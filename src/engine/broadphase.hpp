@@ -19,6 +19,16 @@
 
 namespace gc {
 
+/// What the broadphase has done since it was made: how often Box2D's tree was really touched. A
+/// proxy re-enters the tree only when its shape leaves its fat box (the skin Box2D puts around
+/// it, b2_aabbMargin), so most steps re-insert few proxies and skip the prune of separated pairs.
+struct BroadphaseCounts {
+  long long updates = 0;      // calls of update (one per step)
+  long long proxies_moved = 0;  // proxies whose box was checked (the awake shapes), summed over updates
+  long long reinserted = 0;   // proxies re-inserted into the tree (their fat box changed)
+  long long prunes = 0;       // updates that walked the pair list for separated pairs
+};
+
 class Broadphase {
  public:
   explicit Broadphase(LengthScale scale) : scale_(scale) {}
@@ -32,6 +42,8 @@ class Broadphase {
   /// of one body) and prunes pairs whose fat AABBs separated. Only the shapes in `moving` (the
   /// shapes of grains not frozen, ascending) are moved when it is not null: the others stayed put.
   void update(const GrainStore& grains, PairList& pairs, const std::vector<int>* moving = nullptr);
+
+  const BroadphaseCounts& counts() const { return counts_; }
 
   /// Checkpoints (world_state.cpp): every proxy's fat AABB and displacement hint, between steps.
   void save(StateWriter& w) const;
@@ -51,6 +63,7 @@ class Broadphase {
   bool any_moved_ = false;
   std::vector<float> last_x_, last_y_;  // Box2D units, for the displacement hint
   std::vector<std::pair<int, int>> found_;  // scratch: the pairs UpdatePairs reports
+  BroadphaseCounts counts_;
 };
 
 }  // namespace gc

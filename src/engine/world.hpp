@@ -97,6 +97,8 @@ class World {
   int frozenCount() const { return freezer_.frozenCount(); }
   /// The frozen grains and the lists of what is awake that the step walks (freezing.hpp).
   const Freezer& freezer() const { return freezer_; }
+  /// How often the broadphase touched Box2D's tree (broadphase.hpp): benchmarks report it.
+  const BroadphaseCounts& broadphaseCounts() const { return broadphase_->counts(); }
 
   // Energies, SI. Potential energy is m g y of the centre of mass (y = 0 at the origin).
   double translationalKineticEnergy_J() const;

@@ -55,16 +55,30 @@ void perGrain(benchmark::State& state, int grains) {
       static_cast<double>(grains), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+// How often the timed steps touched Box2D's tree (broadphase.hpp): proxies re-inserted per step
+// (of the grains' shapes, one per circle) and the fraction of steps that walked the pair list for
+// separated pairs. Counts, not times: the same on a busy machine.
+void treeCounters(benchmark::State& state, const World& w, const BroadphaseCounts& before) {
+  const BroadphaseCounts& now = w.broadphaseCounts();
+  const double steps = static_cast<double>(now.updates - before.updates);
+  state.counters["reinserted_per_step"] = static_cast<double>(now.reinserted - before.reinserted) / steps;
+  state.counters["prunes_per_step"] = static_cast<double>(now.prunes - before.prunes) / steps;
+}
+
 void BM_StepResting(benchmark::State& state) {
   auto w = settledWorld(static_cast<int>(state.range(0)), false);
+  const BroadphaseCounts before = w->broadphaseCounts();
   for (auto _ : state) w->step();
   perGrain(state, static_cast<int>(state.range(0)));
+  treeCounters(state, *w, before);
 }
 
 void BM_StepJustReleased(benchmark::State& state) {
   auto w = settledWorld(static_cast<int>(state.range(0)), true, static_cast<int>(state.range(1)));
+  const BroadphaseCounts before = w->broadphaseCounts();
   for (auto _ : state) w->step();
   perGrain(state, static_cast<int>(state.range(0)));
+  treeCounters(state, *w, before);
 }
 
 void BM_Broadphase(benchmark::State& state) {

@@ -48,6 +48,36 @@ TEST(Broadphase, FindsEveryTouchingPairAsGrainsMove) {
   EXPECT_LT(most_pairs, 2000u);
 }
 
+TEST(Broadphase, AProxyReentersTheTreeOnlyWhenItLeavesItsFatBox) {
+  // Box2D 2.4.1 fattens a re-inserted box by b2_aabbMargin (0.1 length units, here 0.1 d) and,
+  // ahead of the motion, by b2_aabbMultiplier = 4 times the last displacement: a grain moving
+  // 0.01 d per step leaves its fat box about every (0.1 + 0.04) / 0.01 = 14 steps (the first box,
+  // made at rest, after about 10), so 140 steps re-insert it 9 to 10 times (9 measured); a grain at
+  // rest never.
+  const double d = 1e-3;
+  GrainStore g;
+  g.addGrain(circleGrain(d), {1, 1}, 0, 0, 0);
+  g.addGrain(circleGrain(d), {1, 1}, 5 * d, 0, 0);
+  Broadphase bp(LengthScale{d});
+  PairList pairs;
+  bp.addShapes(g);
+  bp.update(g, pairs);
+  EXPECT_EQ(bp.counts().updates, 1);
+  EXPECT_EQ(bp.counts().reinserted, 0);
+  for (int step = 0; step < 140; ++step) {
+    g.x_m[1] += 0.01 * d;
+    g.updateShapePositions();
+    bp.update(g, pairs);
+  }
+  const BroadphaseCounts& c = bp.counts();
+  EXPECT_EQ(c.updates, 141);
+  EXPECT_EQ(c.proxies_moved, 2 * 141);
+  EXPECT_GE(c.reinserted, 9);
+  EXPECT_LE(c.reinserted, 11);
+  // The pair list is walked at the first update (its proxies new) and after each re-insertion.
+  EXPECT_EQ(c.prunes, c.reinserted + 1);
+}
+
 TEST(PairList, RemovesByMovingTheLastPairAndKeepsHistoryAligned) {
   PairList p;
   p.setHistorySize(2);  // tangential and rolling springs
