@@ -24,4 +24,8 @@ PairMaterial combine(const Material& a, const Material& b) {
   return p;
 }
 
+ScenePairs scenePairs(const Material& grain, const Material& wall) {
+  return {combine(grain, grain), combine(grain, wall)};
+}
+
 }  // namespace gc

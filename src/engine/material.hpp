@@ -31,6 +31,15 @@ struct PairMaterial {
 /// (the wall, when `b` is a wall material): a wall section of a scene states what grains feel there.
 PairMaterial combine(const Material& a, const Material& b);
 
+/// The pair constants of a scene's two kinds of contact, from its grain and wall materials: the
+/// world's contacts and the time step's contact times both take them from here, so that the two
+/// cannot mix a pair differently.
+struct ScenePairs {
+  PairMaterial grain_grain;  // combine(grain, grain)
+  PairMaterial grain_wall;   // combine(grain, wall): the wall's restitution and friction
+};
+ScenePairs scenePairs(const Material& grain, const Material& wall);
+
 /// beta of the LIGGGHTS damping coefficient for restitution e.
 double dampingBeta(double restitution);
 

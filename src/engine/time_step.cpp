@@ -20,15 +20,16 @@ TimeStep chooseTimeStep(const TimeStepRequest& r) {
   const double m = massProperties(smallest, r.grain.density_kg_m3, r.mass_model).mass_kg;
   const double radius = 0.5 * r.smallest_diameter_m;
   const double v = std::max(r.impact_speed_m_s, 1e-3);
-  const double tc_grain = contactTime_s(r.contact, combine(r.grain, r.grain), 0.5 * m, 0.5 * radius, v);
-  const double tc_wall = contactTime_s(r.contact, combine(r.grain, r.wall), m, radius, v);
+  const ScenePairs pairs = scenePairs(r.grain, r.wall);  // as the world mixes them
+  const double tc_grain = contactTime_s(r.contact, pairs.grain_grain, 0.5 * m, 0.5 * radius, v);
+  const double tc_wall = contactTime_s(r.contact, pairs.grain_wall, m, radius, v);
   TimeStep t;
   t.contact_time_s = std::min(tc_grain, tc_wall);
   if (r.polygons) {
     // The area law's stiffest contact (a face pressed flat, polygon_contact.hpp) is the Hooke
     // spring of the pair, whatever the scene's normal slot: its half period.
-    const double tp_grain = NormalHooke::contactTime_s(combine(r.grain, r.grain), r.contact, 0.5 * m, 0.5 * radius, v);
-    const double tp_wall = NormalHooke::contactTime_s(combine(r.grain, r.wall), r.contact, m, radius, v);
+    const double tp_grain = NormalHooke::contactTime_s(pairs.grain_grain, r.contact, 0.5 * m, 0.5 * radius, v);
+    const double tp_wall = NormalHooke::contactTime_s(pairs.grain_wall, r.contact, m, radius, v);
     t.contact_time_s = std::min({t.contact_time_s, tp_grain, tp_wall});
   }
   t.rayleigh_time_s =

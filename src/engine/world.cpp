@@ -19,10 +19,9 @@ namespace gc {
 
 World::World(const WorldSettings& settings)
     : settings_(settings),
-      grain_pair_(combine(settings.grain, settings.grain)),
-      wall_pair_(combine(settings.grain, settings.wall)),
-      area_grain_(NormalHooke::params(grain_pair_, settings.contact)),
-      area_wall_(NormalHooke::params(wall_pair_, settings.contact)),
+      pair_materials_(scenePairs(settings.grain, settings.wall)),
+      area_grain_(NormalHooke::params(pair_materials_.grain_grain, settings.contact)),
+      area_wall_(NormalHooke::params(pair_materials_.grain_wall, settings.contact)),
       broadphase_(std::make_unique<Broadphase>(LengthScale{settings.length_unit_m})),
       freezer_(settings.freeze) {
   if (settings_.threads <= 0) settings_.threads = std::max(1u, std::thread::hardware_concurrency());
@@ -149,7 +148,7 @@ void World::forceKernel() {
 
   // Grain pairs, each through the narrow phase of its kind (pairContact): every pair, or those with
   // an awake grain when grains freeze.
-  const typename Law::Params gp = Law::params(grain_pair_, settings_.contact);
+  const typename Law::Params gp = Law::params(pair_materials_.grain_grain, settings_.contact);
   PairList& p = pairs_;
   const IndexList walk = IndexList::of(freezer_.activePairs(p), p.size());
   const int threads = settings_.threads;
@@ -172,7 +171,7 @@ void World::forceKernel() {
 
   // Walls: every end of every shape not frozen (wall_pass.hpp), shared out by whole grains on
   // several threads.
-  const typename Law::Params wp = Law::params(wall_pair_, settings_.contact);
+  const typename Law::Params wp = Law::params(pair_materials_.grain_wall, settings_.contact);
   const IndexList shapes = IndexList::of(freezer_.awakeShapes(), g.shapeCount());
   if (threads <= 1) {
     pass::wallPass<Law, kRotation>(assemble, wp, area_wall_, settings_.dt_s, g, walls_, shapes, motion_m);
@@ -184,8 +183,8 @@ void World::forceKernel() {
 
 template <class Law>
 double World::elasticEnergyOf() const {
-  return pass::elasticEnergy<Law>(grains_, pairs_, walls_, Law::params(grain_pair_, settings_.contact),
-                                  Law::params(wall_pair_, settings_.contact), area_grain_, area_wall_);
+  return pass::elasticEnergy<Law>(grains_, pairs_, walls_, Law::params(pair_materials_.grain_grain, settings_.contact),
+                                  Law::params(pair_materials_.grain_wall, settings_.contact), area_grain_, area_wall_);
 }
 
 double World::elasticEnergy_J() const {

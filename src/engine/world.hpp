@@ -133,7 +133,7 @@ class World {
   double elasticEnergyOf() const;
 
   WorldSettings settings_;
-  PairMaterial grain_pair_, wall_pair_;
+  ScenePairs pair_materials_;  // grain-grain and grain-wall constants, mixed once (material.hpp)
   // The area law of polygon contacts takes its stiffness from the Hooke slot's (polygon_contact.hpp).
   NormalHooke::Params area_grain_, area_wall_;
   GrainStore grains_;
