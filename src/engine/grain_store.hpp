@@ -60,32 +60,7 @@ struct GrainStore {
   /// The radius of the circle of shape s's solid area: the size the area law's stiffness and the
   /// numerical guard give a polygon.
   double areaRadius_m(std::size_t s) const { return std::sqrt(shape_area_m2[s] / kPi); }
-  /// The highest point of shape s: a circle's or capsule end's top, a polygon's highest vertex.
-  double shapeTop_m(std::size_t s) const {
-    if (!isPolygon(s)) {
-      double top = endY(s, 0);
-      for (int e = 1; e < endCount(s); ++e) top = std::max(top, endY(s, e));
-      return top + shape_radius_m[s];
-    }
-    double top = -1e300;
-    for (int i = shape_poly_first[s]; i < shape_poly_first[s] + shape_poly_count[s]; ++i) top = std::max(top, poly_y_m[i]);
-    return top;
-  }
-  /// The leftmost and rightmost x of shape s.
-  void shapeXRange(std::size_t s, double* lo_m, double* hi_m) const {
-    if (!isPolygon(s)) {
-      const double reach = std::fabs(shape_hx_m[s]) + shape_radius_m[s];
-      *lo_m = shape_x_m[s] - reach;
-      *hi_m = shape_x_m[s] + reach;
-      return;
-    }
-    *lo_m = 1e300;
-    *hi_m = -1e300;
-    for (int i = shape_poly_first[s]; i < shape_poly_first[s] + shape_poly_count[s]; ++i) {
-      *lo_m = std::min(*lo_m, poly_x_m[i]);
-      *hi_m = std::max(*hi_m, poly_x_m[i]);
-    }
-  }
+  // A shape's top, x-extent and depth behind a wall: shape_geometry.hpp.
   /// Shape s (a polygon) in the world.
   ConvexPolygon worldPolygon(std::size_t s) const {
     ConvexPolygon p;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "engine/shape_geometry.hpp"
+
 namespace gc {
 
 namespace {
@@ -72,11 +74,7 @@ void checkWorld(const World& w, const GuardLimits& l) {
     }
   }
   const PairList& p = w.pairs();
-  // A polygon's size is the radius of the circle of its area (its bounding radius would let a
-  // rectangle sink by half its length); its overlap with a grain is the area law's depth S / L.
-  auto size = [&](std::size_t s) {
-    return g.isPolygon(s) ? g.areaRadius_m(s) : g.shape_radius_m[s];
-  };
+  auto size = [&](std::size_t s) { return overlapRadius_m(g, s); };
   for (std::size_t k = 0; k < p.size(); ++k) {
     const double r = std::min(size(p.shape_a[k]), size(p.shape_b[k]));
     if (p.overlap_m[k] > l.max_overlap_fraction * r) {
@@ -90,15 +88,7 @@ void checkWorld(const World& w, const GuardLimits& l) {
     if (!wall.active) continue;
     for (std::size_t s = 0; s < g.shapeCount(); ++s) {
       const double r = size(s);
-      double overlap = 0;
-      if (g.isPolygon(s)) {
-        // The depth of its deepest vertex behind the wall.
-        for (int v = g.shape_poly_first[s]; v < g.shape_poly_first[s] + g.shape_poly_count[s]; ++v)
-          overlap = std::max(overlap, wall.offset_m - (wall.nx * g.poly_x_m[v] + wall.ny * g.poly_y_m[v]));
-      } else {
-        overlap = wallOverlap(wall, g, s, 0);
-        if (g.isCapsule(s)) overlap = std::max(overlap, wallOverlap(wall, g, s, 1));
-      }
+      const double overlap = wallDepth_m(wall, g, s);
       if (overlap > l.max_overlap_fraction * r) {
         std::ostringstream m;
         m << "it overlaps the wall '" << wall.name << "' by " << overlap / r << " of its radius (bound "

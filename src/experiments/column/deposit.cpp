@@ -6,22 +6,19 @@
 #include <numeric>
 
 #include "engine/geometry/segment_distance.hpp"
+#include "engine/shape_geometry.hpp"
 
 namespace gc {
 
 double topNearAxis(const World& w, double axis_m, double half_band_m) {
   const GrainStore& g = w.grains();
   double top = 0;
-  // Every end of every shape (a circle's centre, a capsule's core ends): the top of a capsule is
-  // at one of its ends. A polygon near the axis by its centre counts with its highest vertex.
-  for (std::size_t s = 0; s < g.shapeCount(); ++s) {
-    if (g.isPolygon(s)) {
-      if (std::fabs(g.shape_x_m[s] - axis_m) < half_band_m) top = std::max(top, g.shapeTop_m(s));
-      continue;
-    }
-    for (int e = 0; e < g.endCount(s); ++e)
-      if (std::fabs(g.endX(s, e) - axis_m) < half_band_m) top = std::max(top, g.endY(s, e) + g.shape_radius_m[s]);
-  }
+  // Every top point of every shape (shape_geometry.hpp: a capsule's two ends, a polygon's centre
+  // with its highest vertex) within the band.
+  for (std::size_t s = 0; s < g.shapeCount(); ++s)
+    forEachTopPoint(g, s, [&](double x_m, double top_m) {
+      if (std::fabs(x_m - axis_m) < half_band_m) top = std::max(top, top_m);
+    });
   return top;
 }
 
@@ -89,7 +86,7 @@ Extent extentOf(const World& w, const std::vector<int>& bodies) {
   for (int b : bodies)
     for (int s = g.first_shape[b]; s < g.first_shape[b] + g.shape_count[b]; ++s) {
       double lo = 0, hi = 0;
-      g.shapeXRange(s, &lo, &hi);
+      shapeXRange(g, s, &lo, &hi);
       f.left_m = std::min(f.left_m, lo);
       f.right_m = std::max(f.right_m, hi);
     }

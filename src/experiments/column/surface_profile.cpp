@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/shape_geometry.hpp"
+
 namespace gc {
 
 SurfaceProfile surfaceProfile(const World& w, const std::vector<int>& bodies, double bin_m) {
@@ -20,18 +22,16 @@ SurfaceProfile surfaceProfile(const World& w, const std::vector<int>& bodies, do
     }
     for (int b : bodies)
       for (int s = g.first_shape[b]; s < g.first_shape[b] + g.shape_count[b]; ++s)
-        for (int e = 0; e < g.endCount(s); ++e) {
-          // A polygon in the bin of its centre, with its highest vertex.
-          const bool polygon = g.isPolygon(s);
-          const int i = bin(polygon ? g.shape_x_m[s] : g.endX(s, e));
+        // Each top point in its bin (shape_geometry.hpp: a polygon in the bin of its centre).
+        forEachTopPoint(g, s, [&](double x_m, double top_m) {
+          const int i = bin(x_m);
           if (pass == 0) {
             lo = std::min(lo, i);
             hi = std::max(hi, i);
           } else {
-            double& top = p.top_m[i - lo];
-            top = std::max(top, polygon ? g.shapeTop_m(s) : g.endY(s, e) + g.shape_radius_m[s]);
+            p.top_m[i - lo] = std::max(p.top_m[i - lo], top_m);
           }
-        }
+        });
   }
   return p;
 }

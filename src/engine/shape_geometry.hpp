@@ -1,0 +1,77 @@
+// What the measurements and the guard ask of one shape's geometry, answered here for each kind of
+// shape the grain store holds (a circle, a capsule, a convex polygon) and nowhere else: its top
+// points, its x-extent, how deep it is behind a wall, and the radius its overlaps are measured
+// against. A new kind of shape answers these here; the deposit, the surface profile and the
+// numerical guard ask only these functions.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "engine/grain_store.hpp"
+#include "engine/walls.hpp"
+
+namespace gc {
+
+/// The points a shape's top is made of, each as (x, top): a circle's centre with its top; a
+/// capsule's two core ends, each with the top of its cap (the top of a capsule is at one of its
+/// ends); a polygon's centre with its highest vertex. The deposit's height near the axis and the
+/// surface profile bin these by x.
+template <class F>
+void forEachTopPoint(const GrainStore& g, std::size_t s, F&& f) {
+  if (g.isPolygon(s)) {
+    double top = -1e300;
+    for (int i = g.shape_poly_first[s]; i < g.shape_poly_first[s] + g.shape_poly_count[s]; ++i)
+      top = std::max(top, g.poly_y_m[i]);
+    f(g.shape_x_m[s], top);
+    return;
+  }
+  for (int e = 0; e < g.endCount(s); ++e) f(g.endX(s, e), g.endY(s, e) + g.shape_radius_m[s]);
+}
+
+/// The highest point of shape s.
+inline double shapeTop_m(const GrainStore& g, std::size_t s) {
+  double top = -1e300;
+  forEachTopPoint(g, s, [&](double, double y_m) { top = std::max(top, y_m); });
+  return top;
+}
+
+/// The leftmost and rightmost x of shape s.
+inline void shapeXRange(const GrainStore& g, std::size_t s, double* lo_m, double* hi_m) {
+  if (!g.isPolygon(s)) {
+    const double reach = std::fabs(g.shape_hx_m[s]) + g.shape_radius_m[s];
+    *lo_m = g.shape_x_m[s] - reach;
+    *hi_m = g.shape_x_m[s] + reach;
+    return;
+  }
+  *lo_m = 1e300;
+  *hi_m = -1e300;
+  for (int i = g.shape_poly_first[s]; i < g.shape_poly_first[s] + g.shape_poly_count[s]; ++i) {
+    *lo_m = std::min(*lo_m, g.poly_x_m[i]);
+    *hi_m = std::max(*hi_m, g.poly_x_m[i]);
+  }
+}
+
+/// How deep shape s is behind wall w (> 0 when they touch): a circle's or a capsule end's overlap,
+/// the depth of a polygon's deepest vertex.
+inline double wallDepth_m(const Wall& w, const GrainStore& g, std::size_t s) {
+  if (g.isPolygon(s)) {
+    double depth = 0;
+    for (int v = g.shape_poly_first[s]; v < g.shape_poly_first[s] + g.shape_poly_count[s]; ++v)
+      depth = std::max(depth, w.offset_m - (w.nx * g.poly_x_m[v] + w.ny * g.poly_y_m[v]));
+    return depth;
+  }
+  double depth = wallOverlap(w, g, s, 0);
+  if (g.isCapsule(s)) depth = std::max(depth, wallOverlap(w, g, s, 1));
+  return depth;
+}
+
+/// The radius an overlap of shape s is measured against: its radius, but for a polygon the radius
+/// of the circle of its area (its bounding radius would let a rectangle sink by half its length;
+/// its overlap is the area law's depth S / L).
+inline double overlapRadius_m(const GrainStore& g, std::size_t s) {
+  return g.isPolygon(s) ? g.areaRadius_m(s) : g.shape_radius_m[s];
+}
+
+}  // namespace gc
