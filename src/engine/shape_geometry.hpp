@@ -1,8 +1,8 @@
-// What the measurements and the guard ask of one shape's geometry, answered here for each kind of
-// shape the grain store holds (a circle, a capsule, a convex polygon) and nowhere else: its top
-// points, its x-extent, how deep it is behind a wall, and the radius its overlaps are measured
-// against. A new kind of shape answers these here; the deposit, the surface profile and the
-// numerical guard ask only these functions.
+// What the measurements, the guard and the pictures ask of one shape's geometry, answered here for
+// each kind of shape the grain store holds (a circle, a capsule, a convex polygon) and nowhere else:
+// its top points, its x-extent, how deep it is behind a wall, the radius its overlaps are measured
+// against, and its outline. A new kind of shape answers these here; the deposit, the surface
+// profile, the numerical guard and the grain outlines ask only these functions.
 #pragma once
 
 #include <algorithm>
@@ -72,6 +72,25 @@ inline double wallDepth_m(const Wall& w, const GrainStore& g, std::size_t s) {
 /// its overlap is the area law's depth S / L).
 inline double overlapRadius_m(const GrainStore& g, std::size_t s) {
   return g.isPolygon(s) ? g.areaRadius_m(s) : g.shape_radius_m[s];
+}
+
+/// The outline of shape s for pictures, as circles (circle(x_m, y_m, radius_m): a circle; a capsule
+/// as overlapping circles along its core, a quarter radius apart) or as a polygon
+/// (polygon(x_m, y_m, count): its world vertices, counter-clockwise).
+template <class Circle, class Polygon>
+void forEachOutlinePart(const GrainStore& g, std::size_t s, Circle&& circle, Polygon&& polygon) {
+  if (g.isPolygon(s)) {
+    const int first = g.shape_poly_first[s];
+    polygon(&g.poly_x_m[first], &g.poly_y_m[first], g.shape_poly_count[s]);
+    return;
+  }
+  const double r = g.shape_radius_m[s];
+  const double h = g.shape_half_length_m[s];
+  const int steps = h > 0 ? static_cast<int>(std::ceil(8 * h / r)) : 0;
+  for (int k = 0; k <= steps; ++k) {
+    const double f = steps > 0 ? 2.0 * k / steps - 1 : 0.0;
+    circle(g.shape_x_m[s] + f * g.shape_hx_m[s], g.shape_y_m[s] + f * g.shape_hy_m[s], r);
+  }
 }
 
 }  // namespace gc

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "engine/shape_geometry.hpp"
+
 namespace gc {
 
 GrainOutlines grainOutlines(const World& world) {
@@ -10,28 +12,18 @@ GrainOutlines grainOutlines(const World& world) {
   out.circles.reserve(gs.shapeCount());
   for (std::size_t i = 0; i < gs.bodyCount(); ++i) {
     const double v = std::hypot(gs.vx_m_s[i], gs.vy_m_s[i]);
-    for (int s = gs.first_shape[i]; s < gs.first_shape[i] + gs.shape_count[i]; ++s) {
-      if (gs.isPolygon(s)) {
-        PolygonSample p;
-        p.speed_m_s = v;
-        p.grain = static_cast<int>(i);
-        for (int k = gs.shape_poly_first[s]; k < gs.shape_poly_first[s] + gs.shape_poly_count[s]; ++k) {
-          p.x_m.push_back(gs.poly_x_m[k]);
-          p.y_m.push_back(gs.poly_y_m[k]);
-        }
-        out.polygons.push_back(std::move(p));
-        continue;
-      }
-      // A capsule is drawn as overlapping circles along its core, a quarter radius apart.
-      const double r = gs.shape_radius_m[s];
-      const double h = gs.shape_half_length_m[s];
-      const int steps = h > 0 ? static_cast<int>(std::ceil(8 * h / r)) : 0;
-      for (int k = 0; k <= steps; ++k) {
-        const double f = steps > 0 ? 2.0 * k / steps - 1 : 0.0;
-        out.circles.push_back({gs.shape_x_m[s] + f * gs.shape_hx_m[s], gs.shape_y_m[s] + f * gs.shape_hy_m[s], r, v,
-                               static_cast<int>(i)});
-      }
-    }
+    for (int s = gs.first_shape[i]; s < gs.first_shape[i] + gs.shape_count[i]; ++s)
+      forEachOutlinePart(
+          gs, s,
+          [&](double x_m, double y_m, double r_m) { out.circles.push_back({x_m, y_m, r_m, v, static_cast<int>(i)}); },
+          [&](const double* x_m, const double* y_m, int count) {
+            PolygonSample p;
+            p.speed_m_s = v;
+            p.grain = static_cast<int>(i);
+            p.x_m.assign(x_m, x_m + count);
+            p.y_m.assign(y_m, y_m + count);
+            out.polygons.push_back(std::move(p));
+          });
   }
   return out;
 }
