@@ -22,6 +22,8 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "experiments/column/collapse_run.hpp"
 #include "experiments/column/observers/sample_record.hpp"
@@ -139,16 +141,18 @@ std::optional<LiggghtsResult> liggghtsRun(const gc::ColumnScene& scene, const gc
   const bool same_deck = fileText(deck_path) == deck;
   const std::string dump_path = theirs_dir + "/collapse.dump";
   const std::optional<gc::LiggghtsLoopTime> earlier = gc::readLiggghtsLoopTime(theirs_dir + "/" + log);
-  // An earlier run is reused only when its dump reaches the run's last frame (an interrupted
-  // LIGGGHTS logs a loop time for every planned step all the same).
-  auto dumpFinished = [&]() {
+  // An earlier run of the same deck is reused only when its dump reaches the run's last frame (an
+  // interrupted LIGGGHTS logs a loop time for every planned step all the same); the frames read
+  // to tell are the ones measured.
+  std::vector<gc::LiggghtsFrame> earlier_frames;
+  if (same_deck && earlier && std::filesystem::exists(dump_path)) {
     try {
-      return spec.finishedAt(gc::readLiggghtsDump(dump_path).back().step);
+      earlier_frames = gc::readLiggghtsDump(dump_path);
     } catch (const std::runtime_error&) {
-      return false;  // a frame cut short by the interruption
+      // a frame cut short by the interruption: run it again
     }
-  };
-  const bool reuse = same_deck && earlier && std::filesystem::exists(dump_path) && dumpFinished();
+  }
+  const bool reuse = !earlier_frames.empty() && spec.finishedAt(earlier_frames.back().step);
   std::optional<gc::LiggghtsLoopTime> cost = earlier;
   if (!reuse) {
     removeEarlierOutput(theirs_dir, {"collapse.dump", "log.collapse", "screen.txt"});
@@ -169,7 +173,7 @@ std::optional<LiggghtsResult> liggghtsRun(const gc::ColumnScene& scene, const gc
   } else {
     std::printf("measuring the LIGGGHTS run already in %s (same deck)\n", theirs_dir.c_str());
   }
-  LiggghtsResult r{gc::readLiggghtsDump(dump_path), *cost};
+  LiggghtsResult r{reuse ? std::move(earlier_frames) : gc::readLiggghtsDump(dump_path), *cost};
   if (!spec.finishedAt(r.frames.back().step))
     throw std::runtime_error(dump_path + " ends at step " + std::to_string(r.frames.back().step) + " of the " +
                              std::to_string(spec.steps()) + " the deck runs: LIGGGHTS stopped early");
