@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdlib>
 #include <ctime>
@@ -57,10 +58,12 @@ std::mutex ForwardSignals::mutex_;
 int ForwardSignals::users_ = 0;
 struct sigaction ForwardSignals::before_[std::size(kForwarded)];
 
-// Waits for `pid`, passing a recorded signal on to it once; polled every 20 ms, since a signal
-// interrupts the wait of one thread only.
+// Waits for `pid`, passing a recorded signal on to it once; polled, since a signal interrupts the
+// wait of one thread only, every 1 ms at first and then at doubling intervals up to 20 ms, so that
+// a short child (a gnuplot picture) is not waited for much longer than it runs.
 int waitForwarding(pid_t pid) {
   std::sig_atomic_t passed = 0;
+  long pause_ns = 1000 * 1000;
   for (;;) {
     int status = 0;
     const pid_t r = waitpid(pid, &status, WNOHANG);
@@ -71,8 +74,9 @@ int waitForwarding(pid_t pid) {
       ::kill(pid, sig);
       passed = sig;
     }
-    const timespec pause{0, 20 * 1000 * 1000};
+    const timespec pause{0, pause_ns};
     nanosleep(&pause, nullptr);
+    pause_ns = std::min(2 * pause_ns, 20L * 1000 * 1000);
   }
 }
 
