@@ -4,7 +4,7 @@
 # The DEM engine: grains, shapes, broadphase, contact laws, walls, integrator, time step, freezing,
 # guard, world. It knows nothing of columns, studies, scene files or output files.
 add_library(gc_engine
-  engine/material.cpp engine/shapes.cpp engine/grain_store.cpp engine/pair_list.cpp engine/broadphase.cpp
+  engine/material.cpp engine/shapes.cpp engine/rounded_polygon.cpp engine/grain_store.cpp engine/pair_list.cpp engine/broadphase.cpp
   engine/walls.cpp engine/integrator.cpp engine/time_step.cpp engine/world.cpp engine/world_measures.cpp engine/guard.cpp
   engine/freezing.cpp engine/motion_bound.cpp engine/world_state.cpp engine/grain_kind.cpp engine/contact/contact_model.cpp engine/contact/normal_hertz.cpp engine/contact/capsule_contact.cpp
 )

@@ -7,6 +7,7 @@
 #include "engine/contact/contact_law.hpp"
 #include "engine/contact/narrow_phase.hpp"
 #include "engine/contact/polygon_contact.hpp"
+#include "engine/contact/rounded_polygon_contact.hpp"
 #include "engine/grain_store.hpp"
 #include "engine/pair_list.hpp"
 #include "engine/walls.hpp"
@@ -30,8 +31,11 @@ double elasticEnergy(const GrainStore& g, const PairList& pairs, const WallSet& 
     } else if (pairs.kind[k] == PairKind::WithCapsule) {
       double separation_m = 0;  // not needed here
       e += Assembler::template energy<false>(gp, g, a, b, ra, rb, capsulePair(g, sa, sb, &separation_m));
-    } else {
+    } else if (pairs.kind[k] == PairKind::WithPolygon) {
       e += polygonEnergy_J(g, area_grain, sa, sb, nullptr);
+    } else {
+      e += Assembler::template energy<false>(gp, g, a, b, g.contactRadius_m(sa), g.contactRadius_m(sb),
+                                             roundedContact(g, sa, sb));
     }
   }
   for (const Wall& w : walls.walls) {
@@ -45,7 +49,7 @@ double elasticEnergy(const GrainStore& g, const PairList& pairs, const WallSet& 
       for (int end = 0; end < g.endCount(s); ++end) {
         SingleContact cp;
         if (planeContact(w, g, s, end, &cp))
-          e += Assembler::template energy<true>(wp, g, g.shape_body[s], -1, g.shape_radius_m[s], 0.0, cp);
+          e += Assembler::template energy<true>(wp, g, g.shape_body[s], -1, g.contactRadius_m(s), 0.0, cp);
       }
     }
   }

@@ -11,8 +11,9 @@ namespace gc {
 namespace {
 
 const char* kForms = "a grain kind is \"circle\", N<k> (k = 1 ... 64, N1 being the circle), capsule<e> "
-                     "(e a number in [1, 64], e.g. capsule5 or capsule2.5), polygon<k> (k = 3 ... 8) or "
-                     "rectangle<e> (e a number in (1, 64])";
+                     "(e a number in [1, 64], e.g. capsule5 or capsule2.5), polygon<k> (k = 3 ... 8), "
+                     "rectangle<e> (e a number in (1, 64]) or rounded<k>r<f> (k = 3 ... 8, f a number in "
+                     "(0, 0.5), e.g. rounded4r0.1)";
 
 // The shortest text that reads back to the same double (std::to_chars without a precision).
 std::string shortest(double v) {
@@ -64,6 +65,19 @@ GrainKind GrainKind::rectangle(double e) {
   return g;
 }
 
+GrainKind GrainKind::roundedPolygon(int sides, double f) {
+  if (sides < 3 || sides > 8 || !(f > 0 && f < 0.5))
+    throw std::invalid_argument("rounded" + std::to_string(sides) + "r" + shortest(f) + ": " + kForms);
+  GrainKind g;
+  g.family_ = GrainFamily::RoundedPolygon;
+  g.sides_ = sides;
+  g.rounding_ = f;
+  // The bounding circle: the core's circumradius plus the rounding (rounded_polygon.cpp).
+  const RoundedPolygon p = regularRoundedPolygon(sides, f, 1.0);
+  g.length_ = 2 * (std::hypot(p.core.v[0].x, p.core.v[0].y) + p.radius_m);
+  return g;
+}
+
 namespace {
 
 // A number as name() writes it: digits and at most one decimal point, nothing else (no sign,
@@ -107,6 +121,13 @@ GrainKind GrainKind::parse(const std::string& name) {
     if (!(v > 1 && v <= kMaxElongation)) refuse(name);
     return rectangle(v);
   }
+  if (name.compare(0, 7, "rounded") == 0) {
+    // rounded<k>r<f>: one digit of sides, "r", a number.
+    if (name.size() < 10 || name[7] < '3' || name[7] > '8' || name[8] != 'r' || !readNumber(name.substr(9), &v) ||
+        !(v > 0 && v < 0.5))
+      refuse(name);
+    return roundedPolygon(name[7] - '0', v);
+  }
   if (name.compare(0, 7, "polygon") == 0 && name.size() == 8 && digits(name.substr(7))) {
     const int k = name[7] - '0';
     if (k < 3 || k > 8) refuse(name);
@@ -121,6 +142,7 @@ std::string GrainKind::name() const {
     case GrainFamily::Capsule: return "capsule" + shortest(length_);
     case GrainFamily::Polygon: return "polygon" + std::to_string(sides_);
     case GrainFamily::Rectangle: return "rectangle" + shortest(length_);
+    case GrainFamily::RoundedPolygon: return "rounded" + std::to_string(sides_) + "r" + shortest(rounding_);
     case GrainFamily::Circle: break;
   }
   return "circle";
@@ -134,14 +156,14 @@ double GrainKind::boundingInDiameters() const {
 
 GrainKind GrainKind::gluedOfSameLength() const {
   // A regular polygon is as long as its circumscribed circle, a little more than a circle of its area.
-  if (family_ == GrainFamily::Polygon) return circle();
+  if (family_ == GrainFamily::Polygon || family_ == GrainFamily::RoundedPolygon) return circle();
   return glued(static_cast<int>(std::lround(length_)));
 }
 
 double GrainKind::planeArea_m2(double d) const {
   // Two caps and the core; a rectangle has the capsule's area by construction, a polygon the circle's.
   if (family_ == GrainFamily::Capsule || family_ == GrainFamily::Rectangle) return (kPi / 4 + length_ - 1) * d * d;
-  if (family_ == GrainFamily::Polygon) return kPi / 4 * d * d;
+  if (family_ == GrainFamily::Polygon || family_ == GrainFamily::RoundedPolygon) return kPi / 4 * d * d;
   return spheres_ * kPi / 4 * d * d;
 }
 
@@ -151,6 +173,7 @@ GrainShape GrainKind::shape(double d) const {
     case GrainFamily::Capsule: return capsuleGrain(length_, d);
     case GrainFamily::Polygon: return regularPolygonGrain(sides_, d);
     case GrainFamily::Rectangle: return rectangleGrain(length_, d);
+    case GrainFamily::RoundedPolygon: return roundedPolygonGrain(sides_, rounding_, d);
     case GrainFamily::Circle: break;
   }
   return circleGrain(d);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "engine/index_list.hpp"
 #include "engine/units.hpp"
@@ -24,7 +25,8 @@ int GrainStore::addGrain(const GrainShape& shape, const MassProperties& mass, do
   inv_mass_1_kg.push_back(1.0 / mass.mass_kg);
   inv_inertia_1_kg_m2.push_back(1.0 / mass.inertia_kg_m2);
   first_shape.push_back(static_cast<int>(shapeCount()));
-  shape_count.push_back(static_cast<int>(shape.circles.size() + shape.capsules.size() + shape.polygons.size()));
+  shape_count.push_back(
+      static_cast<int>(shape.circles.size() + shape.capsules.size() + shape.polygons.size() + shape.rounded.size()));
   const double c = std::cos(angle), s = std::sin(angle);
   double reach = 0;
   auto addPart = [&](double lx, double ly, double radius, double half_length, double axis) {
@@ -42,24 +44,27 @@ int GrainStore::addGrain(const GrainShape& shape, const MassProperties& mass, do
     shape_hy_m.push_back(half_length * std::sin(angle + axis));
     shape_poly_first.push_back(-1);
     shape_poly_count.push_back(0);
+    shape_rounding_m.push_back(0);
+    shape_family.push_back(half_length > 0 ? ShapeFamily::Capsule : ShapeFamily::Circle);
     shape_area_m2.push_back(kPi * radius * radius + 4 * half_length * radius);
     shape_longest_edge_m.push_back(0);
     reach = std::max(reach, std::hypot(lx, ly) + half_length + radius);
     if (lx != 0 || ly != 0) has_offset_shapes = true;
-    if (half_length > 0) has_capsules = true;
+    if (half_length > 0) {
+      has_capsules = true;
+      wall_ends = std::max<std::size_t>(wall_ends, 2);
+    }
   };
-  for (const Circle& circle : shape.circles) addPart(circle.x_m, circle.y_m, circle.radius_m, 0.0, 0.0);
-  for (const Capsule& cap : shape.capsules)
-    addPart(cap.x_m, cap.y_m, cap.radius_m, cap.half_length_m, cap.axis_rad);
-  for (const ConvexPolygon& poly : shape.polygons) {
-    // Centred on its centroid, with its bounding circle as radius; the vertices kept in the body frame.
+  // A polygon's or a rounded polygon's core: centred on its centroid, the vertices kept in the body frame.
+  auto addVertices = [&](const ConvexPolygon& poly, double rounding_m, ShapeFamily family) {
     const Vec2 centre = polygonCentroid(poly);
     double radius = 0;
     for (int i = 0; i < poly.count; ++i) radius = std::max(radius, std::hypot(poly.v[i].x - centre.x, poly.v[i].y - centre.y));
-    addPart(centre.x, centre.y, radius, 0.0, 0.0);
+    addPart(centre.x, centre.y, radius + rounding_m, 0.0, 0.0);
+    shape_family.back() = family;
+    shape_rounding_m.back() = rounding_m;
     shape_poly_first.back() = static_cast<int>(poly_lx_m.size());
     shape_poly_count.back() = poly.count;
-    shape_area_m2.back() = polygonArea_m2(poly);
     shape_longest_edge_m.back() = polygonLongestEdge_m(poly);
     for (int i = 0; i < poly.count; ++i) {
       poly_lx_m.push_back(poly.v[i].x);
@@ -67,14 +72,31 @@ int GrainStore::addGrain(const GrainShape& shape, const MassProperties& mass, do
       poly_x_m.push_back(x + c * poly.v[i].x - s * poly.v[i].y);
       poly_y_m.push_back(y + s * poly.v[i].x + c * poly.v[i].y);
     }
+  };
+  for (const Circle& circle : shape.circles) addPart(circle.x_m, circle.y_m, circle.radius_m, 0.0, 0.0);
+  for (const Capsule& cap : shape.capsules)
+    addPart(cap.x_m, cap.y_m, cap.radius_m, cap.half_length_m, cap.axis_rad);
+  for (const ConvexPolygon& poly : shape.polygons) {
+    addVertices(poly, 0.0, ShapeFamily::Polygon);
+    shape_area_m2.back() = polygonArea_m2(poly);
     has_polygons = true;
   }
+  for (const RoundedPolygon& rp : shape.rounded) {
+    addVertices(rp.core, rp.radius_m, ShapeFamily::RoundedPolygon);
+    shape_area_m2.back() = roundedPolygonArea_m2(rp);
+    wall_ends = std::max<std::size_t>(wall_ends, static_cast<std::size_t>(rp.core.count));
+    has_rounded = true;
+  }
+  // The area law of sharp polygons and the Hertz contacts of rounded ones have no contact between
+  // them (a scene holds one kind of grain).
+  if (has_polygons && has_rounded)
+    throw std::invalid_argument("sharp and rounded polygons cannot share a world: their contact laws do not meet");
   reach_m.push_back(reach);
   return id;
 }
 
 void GrainStore::updateShapePositions(const std::vector<int>* bodies) {
-  if (!has_offset_shapes && !has_capsules && !has_polygons) {
+  if (!has_offset_shapes && !has_capsules && !has_polygons && !has_rounded) {
     // One centred circle per body: shape i belongs to body i.
     if (!bodies) {
       shape_x_m = x_m;
@@ -103,7 +125,7 @@ void GrainStore::updateShapePositions(const std::vector<int>* bodies) {
       }
     }
   }
-  if (!has_polygons) return;
+  if (!has_polygons && !has_rounded) return;
   // Polygon vertices, in a pass of their own so that grains without polygons pay nothing for them.
   for (std::size_t j = 0; j < walk.size(); ++j) {
     const std::size_t b = walk[j];

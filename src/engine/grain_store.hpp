@@ -15,6 +15,14 @@
 
 namespace gc {
 
+/// The family of one shape of the store: what its contacts and its geometry are computed as.
+enum class ShapeFamily : unsigned char {
+  Circle,          // a disk of shape_radius_m
+  Capsule,         // core segment centre +- (shape_hx_m, shape_hy_m) swept by shape_radius_m
+  Polygon,         // a sharp convex polygon (the area law, polygon_contact.hpp)
+  RoundedPolygon,  // a convex core polygon swept by shape_rounding_m (rounded_polygon.hpp)
+};
+
 struct GrainStore {
   // Bodies (one per grain), SI units.
   std::vector<double> x_m, y_m, angle_rad;
@@ -33,11 +41,15 @@ struct GrainStore {
   std::vector<double> shape_x_m, shape_y_m;
   std::vector<double> shape_hx_m, shape_hy_m;
 
-  // Polygons: shape s's vertices are poly_*[shape_poly_first[s] ...] (shape_poly_count[s] of them,
+  std::vector<ShapeFamily> shape_family;
+
+  // Polygons and rounded polygons' cores: shape s's vertices are poly_*[shape_poly_first[s] ...] (shape_poly_count[s] of them,
   // counter-clockwise), in the body frame (poly_lx/ly) and in the world (poly_x/y, refreshed with
   // the shape positions); shape_poly_first is -1 for circles and capsules. A polygon's
-  // shape_radius_m is its circumscribed radius about its centre (its bounding circle).
+  // shape_radius_m is its circumscribed radius about its centre (its bounding circle); a rounded
+  // polygon's, its core's circumradius plus its rounding radius shape_rounding_m (0 for the others).
   std::vector<int> shape_poly_first, shape_poly_count;
+  std::vector<double> shape_rounding_m;
   std::vector<double> poly_lx_m, poly_ly_m, poly_x_m, poly_y_m;
   // The solid area of every shape in the plane (pi r^2, a capsule's pi r^2 + 4 h r, a polygon's),
   // and a polygon's longest edge (0 for circles and capsules): constants the area law, the guard,
@@ -50,13 +62,19 @@ struct GrainStore {
   bool has_capsules = false;
   /// True when some shape is a polygon (the area law, polygon_contact.hpp).
   bool has_polygons = false;
+  /// True when some shape is a rounded polygon.
+  bool has_rounded = false;
 
   /// Normal forces make torques (rotation must be integrated whatever the contact law): some
   /// shape is off its body's centre or is not a circle.
-  bool normalForcesMakeTorque() const { return has_offset_shapes || has_capsules || has_polygons; }
+  bool normalForcesMakeTorque() const { return has_offset_shapes || has_capsules || has_polygons || has_rounded; }
 
-  bool isCapsule(std::size_t shape) const { return shape_half_length_m[shape] > 0; }
-  bool isPolygon(std::size_t shape) const { return shape_poly_first[shape] >= 0; }
+  bool isCapsule(std::size_t shape) const { return shape_family[shape] == ShapeFamily::Capsule; }
+  bool isPolygon(std::size_t shape) const { return shape_family[shape] == ShapeFamily::Polygon; }
+  bool isRounded(std::size_t shape) const { return shape_family[shape] == ShapeFamily::RoundedPolygon; }
+  /// The radius of curvature of shape s where it touches (the Hertz radius): a circle's or a
+  /// capsule's radius, a rounded polygon's rounding radius.
+  double contactRadius_m(std::size_t s) const { return isRounded(s) ? shape_rounding_m[s] : shape_radius_m[s]; }
   /// The radius of the circle of shape s's solid area: the size the area law's stiffness and the
   /// numerical guard give a polygon.
   double areaRadius_m(std::size_t s) const { return std::sqrt(shape_area_m2[s] / kPi); }
@@ -68,13 +86,21 @@ struct GrainStore {
     return p;
   }
 
-  /// The points a plane touches a shape at: a circle's centre, or a capsule's two core ends
-  /// (e = 0, 1). Wall contact slots are numbered wallSlot(s, e).
-  int endCount(std::size_t s) const { return isCapsule(s) ? 2 : 1; }
-  double endX(std::size_t s, int e) const { return shape_x_m[s] + (e == 0 ? -shape_hx_m[s] : shape_hx_m[s]); }
-  double endY(std::size_t s, int e) const { return shape_y_m[s] + (e == 0 ? -shape_hy_m[s] : shape_hy_m[s]); }
-  std::size_t wallSlot(std::size_t s, int e) const { return has_capsules ? 2 * s + e : s; }
-  std::size_t wallSlotCount() const { return has_capsules ? 2 * shapeCount() : shapeCount(); }
+  /// The points a plane touches a shape at, each a disk of contactRadius_m: a circle's centre, a
+  /// capsule's two core ends (e = 0, 1), a rounded polygon's core vertices. Wall contact slots are
+  /// numbered wallSlot(s, e): wall_ends slots per shape, the most ends any shape has.
+  int endCount(std::size_t s) const { return isCapsule(s) ? 2 : isRounded(s) ? shape_poly_count[s] : 1; }
+  double endX(std::size_t s, int e) const {
+    if (isRounded(s)) return poly_x_m[shape_poly_first[s] + e];
+    return shape_x_m[s] + (e == 0 ? -shape_hx_m[s] : shape_hx_m[s]);
+  }
+  double endY(std::size_t s, int e) const {
+    if (isRounded(s)) return poly_y_m[shape_poly_first[s] + e];
+    return shape_y_m[s] + (e == 0 ? -shape_hy_m[s] : shape_hy_m[s]);
+  }
+  std::size_t wallSlot(std::size_t s, int e) const { return wall_ends * s + e; }
+  std::size_t wallSlotCount() const { return wall_ends * shapeCount(); }
+  std::size_t wall_ends = 1;
 
   std::size_t bodyCount() const { return x_m.size(); }
   std::size_t shapeCount() const { return shape_body.size(); }

@@ -13,6 +13,7 @@
 #include "engine/contact/contact_law.hpp"
 #include "engine/contact/narrow_phase.hpp"
 #include "engine/contact/polygon_contact.hpp"
+#include "engine/contact/rounded_polygon_contact.hpp"
 #include "engine/grain_store.hpp"
 #include "engine/index_list.hpp"
 #include "engine/pair_list.hpp"
@@ -52,6 +53,19 @@ template <class Law, bool kRotation, class Out>
   return {r.fn_N, r.ft_N};
 }
 
+// A pair with a rounded polygon: the nearest core segments as capsules, out of line as the others.
+template <class Law, bool kRotation, class Out>
+[[gnu::noinline]] ContactForce roundedPairForce(const ContactAssembler<Law, kRotation>& assemble,
+                                                const typename Law::Params& gp, const GrainStore& g, int sa, int sb,
+                                                double* history, double* overlap, const Out& out) {
+  const ContactPoints cp = roundedContact(g, sa, sb);
+  *overlap = 0;
+  if (cp.count == 0) return {};
+  for (int i = 0; i < cp.count; ++i) *overlap = std::max(*overlap, cp.point[i].overlap_m);
+  return assemble.template apply<false>(gp, g.shape_body[sa], g.shape_body[sb], g.contactRadius_m(sa),
+                                        g.contactRadius_m(sb), cp, history, out);
+}
+
 // Grain pair k through the narrow phase of its kind: its forces go to `out` (body_forces.hpp) and
 // it returns whether it pushes. It touches only pair k's own slots (history, overlap, fn, ft), so
 // pairs can be computed on several threads at once. A free function, not a lambda of the kernel:
@@ -87,8 +101,15 @@ template <class Law, bool kRotation, class Out>
       f = capsulePairForce<Law, kRotation>(assemble, gp, g, sa, sb, touched, history, &overlap, &separation_m, out);
     // A small margin for the rounding of the shape positions (ulps of the coordinates).
     p.apart_m[k] = separation_m - moved_m - 1e-9 * (ra + rb);
-  } else {
+  } else if (p.kind[k] == PairKind::WithPolygon) {
     f = polygonPairForce<Law, kRotation>(assemble, gp, area, g, sa, sb, history, &overlap, out);
+  } else {
+    // Bounding circles apart: not touching, without the segments.
+    const double dx = g.shape_x_m[sb] - g.shape_x_m[sa], dy = g.shape_y_m[sb] - g.shape_y_m[sa];
+    const double reach = g.shape_radius_m[sa] + std::hypot(g.shape_hx_m[sa], g.shape_hy_m[sa]) + g.shape_radius_m[sb] +
+                         std::hypot(g.shape_hx_m[sb], g.shape_hy_m[sb]);
+    if (dx * dx + dy * dy < reach * reach)
+      f = roundedPairForce<Law, kRotation>(assemble, gp, g, sa, sb, history, &overlap, out);
   }
   if (overlap == 0) {
     // Not touching (fat AABBs still overlap): forget the history of this contact, once.

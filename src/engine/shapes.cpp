@@ -43,7 +43,22 @@ GrainShape rectangleGrain(double elongation, double diameter_m) {
   return s;
 }
 
+GrainShape roundedPolygonGrain(int sides, double rounding, double diameter_m) {
+  GrainShape s;
+  s.rounded.push_back(regularRoundedPolygon(sides, rounding, diameter_m));
+  return s;
+}
+
 namespace {
+
+// A prism of thickness t over an area A of polar moment J: t = 2 d_A / 3 in the sphere model, so
+// that the grain has the mass of the sphere of its area, t = d_A in the disk model.
+void addPrism(MassProperties* p, double area_m2, double polar_m4, double rho, MassModel model) {
+  const double dA = 2 * std::sqrt(area_m2 / kPi);
+  const double t = model == MassModel::Sphere ? 2.0 * dA / 3.0 : dA;
+  p->mass_kg += rho * t * area_m2;
+  p->inertia_kg_m2 += rho * t * polar_m4;
+}
 
 MassProperties capsuleMass(const Capsule& c, double rho, MassModel model) {
   const double r = c.radius_m, lc = 2 * c.half_length_m;
@@ -85,13 +100,10 @@ MassProperties massProperties(const GrainShape& shape, double density_kg_m3, Mas
     p.mass_kg += m;
     p.inertia_kg_m2 += i + m * (c.x_m * c.x_m + c.y_m * c.y_m);
   }
-  for (const ConvexPolygon& poly : shape.polygons) {
-    const double area = polygonArea_m2(poly);
-    const double dA = 2 * std::sqrt(area / kPi);
-    const double t = model == MassModel::Sphere ? 2.0 * dA / 3.0 : dA;
-    p.mass_kg += density_kg_m3 * t * area;
-    p.inertia_kg_m2 += density_kg_m3 * t * polygonPolarMoment_m4(poly);
-  }
+  for (const ConvexPolygon& poly : shape.polygons)
+    addPrism(&p, polygonArea_m2(poly), polygonPolarMoment_m4(poly), density_kg_m3, model);
+  for (const RoundedPolygon& rp : shape.rounded)
+    addPrism(&p, roundedPolygonArea_m2(rp), roundedPolygonPolarMoment_m4(rp), density_kg_m3, model);
   return p;
 }
 
@@ -99,6 +111,7 @@ double planeArea_m2(const GrainShape& shape) {
   double a = 0;
   for (const Circle& c : shape.circles) a += kPi * c.radius_m * c.radius_m;
   for (const ConvexPolygon& poly : shape.polygons) a += polygonArea_m2(poly);
+  for (const RoundedPolygon& rp : shape.rounded) a += roundedPolygonArea_m2(rp);
   for (const Capsule& c : shape.capsules)
     a += kPi * c.radius_m * c.radius_m + 4 * c.half_length_m * c.radius_m;
   return a;

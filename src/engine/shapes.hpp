@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/geometry/convex_polygon.hpp"
+#include "engine/rounded_polygon.hpp"
 
 namespace gc {
 
@@ -35,12 +36,14 @@ struct Capsule {
   double radius_m = 0;
 };
 
-/// A rigid grain: circles, capsules and convex polygons (vertices in the body frame, counter-
-/// clockwise, 3-8 of them) on one body. Parts of one grain never interact.
+/// A rigid grain: circles, capsules, convex polygons (vertices in the body frame, counter-
+/// clockwise, 3-8 of them) and rounded polygons (rounded_polygon.hpp) on one body. Parts of one
+/// grain never interact.
 struct GrainShape {
   std::vector<Circle> circles;
   std::vector<Capsule> capsules;
   std::vector<ConvexPolygon> polygons;
+  std::vector<RoundedPolygon> rounded;
 };
 
 GrainShape circleGrain(double diameter_m);
@@ -61,6 +64,9 @@ GrainShape capsuleGrain(double elongation, double diameter_m);
 /// sized to compare with circles and capsules.
 GrainShape regularPolygonGrain(int sides, double diameter_m);
 GrainShape rectangleGrain(double elongation, double diameter_m);
+/// The regular rounded polygon of k sides and rounding radius f d with the circle's area
+/// (rounded_polygon.hpp).
+GrainShape roundedPolygonGrain(int sides, double rounding, double diameter_m);
 
 /// Mass and moment of inertia of a grain of density rho: the sum over its parts with the
 /// parallel-axis term m_i |r_i|^2 (parts are assumed not to overlap). A circle is a sphere (or a

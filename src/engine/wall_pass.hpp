@@ -1,5 +1,5 @@
-// The wall pass of a step: every end of every shape (a circle's centre, a capsule's two core ends)
-// against every active wall, each end with its own contact slot (walls.hpp), a polygon through the
+// The wall pass of a step: every end of every shape (a circle's centre, a capsule's two core ends,
+// a rounded polygon's core vertices) against every active wall, each end with its own contact slot (walls.hpp), a polygon through the
 // area law against the half-plane. Walls are not in the broadphase: a shape is tested against a
 // wall analytically, and an inactive wall costs nothing. Frozen grains' shapes are not walked
 // (the list of awake shapes: freezing.hpp). Included by world.cpp only.
@@ -63,7 +63,7 @@ void wallPass(const ContactAssembler<Law, kRotation>& assemble, const typename L
     // One end per shape and slot = shape for circles; two ends (slots 2s, 2s + 1) for capsules.
     // Always inlined: g++ compiled it out of line, and its call for every shape end and wall was
     // 11% of a settled N3 column's instructions (callgrind).
-    auto touch = [&](std::size_t s, std::size_t slot, bool hit, const SingleContact& cp) __attribute__((always_inline)) {
+    auto touch = [&](std::size_t s, std::size_t slot, bool hit, const SingleContact& cp, double radius_m) __attribute__((always_inline)) {
       if (!hit) {
         if (overlap_out[slot] != 0) {
           overlap_out[slot] = 0;
@@ -72,18 +72,18 @@ void wallPass(const ContactAssembler<Law, kRotation>& assemble, const typename L
         return;
       }
       const int body = g.shape_body[s];
-      const ContactForce f = assemble.template apply<true>(wp, body, -1, g.shape_radius_m[s], 0.0, cp,
+      const ContactForce f = assemble.template apply<true>(wp, body, -1, radius_m, 0.0, cp,
                                                            H ? history + slot * H : nullptr,
                                                            AddToBodies<kRotation, true>{g, body, -1});
       overlap_out[slot] = cp.point[0].overlap_m;
       fn_out[slot] = f.fn_N;
       ft_out[slot] = f.ft_N;
     };
-    if (!g.has_capsules && !g.has_polygons) {
+    if (!g.has_capsules && !g.has_polygons && !g.has_rounded) {
       for (std::size_t j = 0; j < shapes.size(); ++j) {
         const std::size_t s = shapes[j];
         SingleContact cp;
-        touch(s, s, planeCircle(wall, g, s, &cp), cp);
+        touch(s, s, planeCircle(wall, g, s, &cp), cp, g.shape_radius_m[s]);
       }
       continue;
     }
@@ -93,25 +93,35 @@ void wallPass(const ContactAssembler<Law, kRotation>& assemble, const typename L
         polygonWallContact<Law, kRotation>(g, area_wall, wp, dt_s, s, wall, history, overlap_out, fn_out, ft_out);
         continue;
       }
+      if (g.has_rounded && g.isRounded(s)) {
+        // Each core vertex a disk of the rounding radius, slots wallSlot(s, v); none reaches the
+        // wall when the bounding circle does not.
+        const bool near = planeOverlap(wall, g.shape_x_m[s], g.shape_y_m[s], g.shape_radius_m[s]) > 0;
+        for (int v = 0; v < g.endCount(s); ++v) {
+          SingleContact cp;
+          touch(s, g.wallSlot(s, v), near && planeContact(wall, g, s, v, &cp), cp, g.shape_rounding_m[s]);
+        }
+        continue;
+      }
       if (g.isCapsule(s)) {
         // A capsule whose grain has moved less than its ends' gap to the wall when last found
         // apart is still apart (motion_bound.hpp): both slots hold overlap 0 and no history.
         const double moved_m = motion_m[g.shape_body[s]];
         if (moved_m < apart_out[s]) continue;
-        // Both core ends (slots 2s, 2s + 1: grain_store.hpp's endX/endY and wallSlot), written
+        // Both core ends (slots wallSlot(s, 0) and (s, 1): grain_store.hpp's endX/endY), written
         // out: the loop over endCount(s) ends cost a settled capsule column 13% of its step
         // (callgrind, shape_cost_bench's column).
         const double x = g.shape_x_m[s], y = g.shape_y_m[s], hx = g.shape_hx_m[s], hy = g.shape_hy_m[s];
         const double r = g.shape_radius_m[s];
         const double o0 = planeOverlap(wall, x - hx, y - hy, r), o1 = planeOverlap(wall, x + hx, y + hy, r);
         SingleContact cp;
-        touch(s, 2 * s, planeAt(wall, x - hx, y - hy, r, &cp), cp);
-        touch(s, 2 * s + 1, planeAt(wall, x + hx, y + hy, r, &cp), cp);
+        touch(s, g.wallSlot(s, 0), planeAt(wall, x - hx, y - hy, r, &cp), cp, r);
+        touch(s, g.wallSlot(s, 1), planeAt(wall, x + hx, y + hy, r, &cp), cp, r);
         // The gap of the nearer end (-overlap), with the pairs' margin for rounding.
         apart_out[s] = o0 <= 0 && o1 <= 0 ? -std::max(o0, o1) - moved_m - 1e-9 * r : 0.0;
       } else {
         SingleContact cp;
-        touch(s, g.wallSlot(s, 0), planeCircle(wall, g, s, &cp), cp);
+        touch(s, g.wallSlot(s, 0), planeCircle(wall, g, s, &cp), cp, g.shape_radius_m[s]);
       }
     }
   }

@@ -26,7 +26,7 @@ Wall verticalWall(double x_m, bool grains_on_positive_side, std::string name) {
 }
 
 double wallOverlap(const Wall& w, const GrainStore& g, std::size_t s, int e) {
-  return planeOverlap(w, g.endX(s, e), g.endY(s, e), g.shape_radius_m[s]);
+  return planeOverlap(w, g.endX(s, e), g.endY(s, e), g.contactRadius_m(s));
 }
 
 int WallSet::add(const Wall& w) {

@@ -26,7 +26,16 @@ Material readMaterial(TableReader t, const Material& base) {
 }  // namespace
 
 GrainKind readGrainKind(TableReader& t) {
-  const std::string shape = t.choice("shape", "circle", {"circle", "glued", "capsule", "polygon", "rectangle"});
+  const std::string shape =
+      t.choice("shape", "circle", {"circle", "glued", "capsule", "polygon", "rectangle", "rounded_polygon"});
+  if (shape == "rounded_polygon") {
+    if (t.has("spheres") || t.has("elongation"))
+      throw SceneError(t.name(t.has("spheres") ? "spheres" : "elongation") +
+                       " does not apply to shape = \"rounded_polygon\" (sides and rounding do)");
+    const int sides = static_cast<int>(t.integer("sides", 4, 3, 8));
+    return GrainKind::roundedPolygon(sides, t.number("rounding", 0.1, {0, 0.5, true, true}));
+  }
+  if (t.has("rounding")) throw SceneError(t.name("rounding") + " needs shape = \"rounded_polygon\"");
   if (shape == "polygon") {
     if (t.has("spheres") || t.has("elongation"))
       throw SceneError(t.name(t.has("spheres") ? "spheres" : "elongation") + " does not apply to shape = \"polygon\" (sides does)");
@@ -37,7 +46,7 @@ GrainKind readGrainKind(TableReader& t) {
       throw SceneError(t.name(t.has("spheres") ? "spheres" : "sides") + " does not apply to shape = \"rectangle\" (elongation does)");
     return GrainKind::rectangle(t.number("elongation", 3.0, {1, GrainKind::kMaxElongation, true, false}));
   }
-  if (t.has("sides")) throw SceneError(t.name("sides") + " needs shape = \"polygon\"");
+  if (t.has("sides")) throw SceneError(t.name("sides") + " needs shape = \"polygon\" or \"rounded_polygon\"");
   if (shape == "glued") {
     return GrainKind::glued(static_cast<int>(t.integer("spheres", 3, 2, GrainKind::kMaxSpheres)));
   }

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "engine/contact/capsule_contact.hpp"
+#include "support/expect_still.hpp"
 #include "support/test_world.hpp"
 #include "engine/units.hpp"
 
@@ -122,22 +123,7 @@ World restingWorld(double friction) {
 }
 
 // Lets the world settle, then checks every body stays put over `steps` more steps.
-void expectStill(World& w, int steps) {
-  for (int s = 0; s < 20000; ++s) w.step();
-  const GrainStore& g = w.grains();
-  const std::vector<double> x = g.x_m, y = g.y_m, a = g.angle_rad;
-  double worst_omega = 0;
-  for (int s = 0; s < steps; ++s) {
-    w.step();
-    for (double o : g.omega_rad_s) worst_omega = std::max(worst_omega, std::fabs(o));
-  }
-  for (std::size_t i = 0; i < g.bodyCount(); ++i) {
-    EXPECT_LT(std::fabs(g.x_m[i] - x[i]), 1e-6 * d) << "grain " << i << " drifted";
-    EXPECT_LT(std::fabs(g.y_m[i] - y[i]), 1e-6 * d) << "grain " << i;
-    EXPECT_LT(std::fabs(g.angle_rad[i] - a[i]), 1e-6) << "grain " << i << " turned";
-  }
-  EXPECT_LT(worst_omega, 1e-4) << "spin";
-}
+void expectStill(World& w, int steps) { test::expectStill(w, 20000, steps, d); }
 
 TEST(CapsuleRest, ACapsuleAndAnN5GrainOnTheFloorStayPut) {
   World w = restingWorld(0.5);

@@ -18,11 +18,18 @@ enum class PairKind : unsigned char {
   CircleCircle = 0,
   WithCapsule = 1,  // circle-capsule or capsule-capsule
   WithPolygon = 2,  // a polygon and any shape: the area law (polygon_contact.hpp)
+  WithRounded = 3,  // a rounded polygon and a circle, capsule or rounded polygon (rounded_polygon_contact.hpp)
 };
 
+/// The pair's kind from the two shapes' families, one entry per pair of families (as Box2D's
+/// registry of collide functions): the more general family of the two decides.
 inline PairKind pairKind(const GrainStore& g, int sa, int sb) {
-  if (g.isPolygon(sa) || g.isPolygon(sb)) return PairKind::WithPolygon;
-  return g.isCapsule(sa) || g.isCapsule(sb) ? PairKind::WithCapsule : PairKind::CircleCircle;
+  constexpr PairKind C = PairKind::CircleCircle, K = PairKind::WithCapsule, P = PairKind::WithPolygon,
+                     R = PairKind::WithRounded;
+  // Rows and columns: Circle, Capsule, Polygon, RoundedPolygon (grain_store.hpp). A polygon never
+  // meets a rounded polygon (GrainStore::addGrain refuses the mixture).
+  static constexpr PairKind kTable[4][4] = {{C, K, P, R}, {K, K, P, R}, {P, P, P, P}, {R, R, P, R}};
+  return kTable[static_cast<int>(g.shape_family[sa])][static_cast<int>(g.shape_family[sb])];
 }
 
 /// Two circles: one point on the line of centres, or false when they do not touch.
@@ -80,9 +87,10 @@ inline bool planeCircle(const Wall& w, const GrainStore& g, std::size_t s, Singl
   return planeAt(w, g.shape_x_m[s], g.shape_y_m[s], g.shape_radius_m[s], out);
 }
 
-/// End e of shape s (a circle's centre, a capsule's core ends: grain_store.hpp) against a wall.
+/// End e of shape s (a circle's centre, a capsule's core ends, a rounded polygon's core vertices:
+/// grain_store.hpp) against a wall.
 inline bool planeContact(const Wall& w, const GrainStore& g, std::size_t s, int e, SingleContact* out) {
-  return planeAt(w, g.endX(s, e), g.endY(s, e), g.shape_radius_m[s], out);
+  return planeAt(w, g.endX(s, e), g.endY(s, e), g.contactRadius_m(s), out);
 }
 
 }  // namespace gc

@@ -17,11 +17,17 @@ namespace gc {
 double Packing::height_m() const {
   double top = 0;
   for (const PackedGrain& g : grains) {
-    if (g.kind.isPolygon()) {
-      // The highest vertex of the polygon turned by its angle.
-      for (const ConvexPolygon& poly : g.kind.shape(g.diameter_m).polygons) {
+    if (g.kind.isPolygon() || g.kind.family() == GrainFamily::RoundedPolygon) {
+      // The highest vertex of the polygon (or of the rounded polygon's core, plus its rounding)
+      // turned by its angle.
+      const GrainShape shape = g.kind.shape(g.diameter_m);
+      for (const ConvexPolygon& poly : shape.polygons) {
         const ConvexPolygon at = placed(poly, {g.x_m, g.y_m}, g.angle_rad);
         for (int i = 0; i < at.count; ++i) top = std::max(top, at.v[i].y);
+      }
+      for (const RoundedPolygon& rp : shape.rounded) {
+        const ConvexPolygon at = placed(rp.core, {g.x_m, g.y_m}, g.angle_rad);
+        for (int i = 0; i < at.count; ++i) top = std::max(top, at.v[i].y + rp.radius_m);
       }
       continue;
     }

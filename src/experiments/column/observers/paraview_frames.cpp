@@ -24,7 +24,7 @@ VtpData grainPoints(const World& world) {
     // The axis direction in (-pi, pi]: a grain that has turned many times reads as its direction.
     axis.values.push_back(std::remainder(g.angle_rad[b] + g.shape_axis_rad[s], 2 * kPi));
     grain.values.push_back(b);
-    kind.values.push_back(g.isCapsule(s) ? 2 : g.shape_count[b] > 1 ? 1 : 0);
+    kind.values.push_back(g.isRounded(s) ? 3 : g.isCapsule(s) ? 2 : g.shape_count[b] > 1 ? 1 : 0);
     velocity.values.push_back(g.vx_m_s[b]);
     velocity.values.push_back(g.vy_m_s[b]);
     omega.values.push_back(g.omega_rad_s[b]);

@@ -3,7 +3,8 @@
 // besides (named step_<step>, at the first sample past each multiple), collected in paraview/collapse.pvd (a time series; the grains are
 // part 0, the contacts part 1). Grains are points, one per shape (circle or capsule core centre),
 // with radius_m, half_length_m, axis_rad (a capsule's core direction), grain, kind (0 circle,
-// 1 sphere of a glued grain, 2 capsule), velocity_m_s, omega_rad_s, speed_m_s; contacts are lines
+// 1 sphere of a glued grain, 2 capsule, 3 rounded polygon: radius_m its bounding radius; polygons
+// read as 0), velocity_m_s, omega_rad_s, speed_m_s; contacts are lines
 // between the shapes (or from a shape to the wall) with fn_N, ft_N, overlap_m and normal.
 #pragma once
 
