@@ -58,8 +58,13 @@ template <class Law, bool kRotation, class Out>
 [[gnu::noinline]] ContactForce roundedPairForce(const ContactAssembler<Law, kRotation>& assemble,
                                                 const typename Law::Params& gp, const GrainStore& g, int sa, int sb,
                                                 double* history, double* overlap, const Out& out) {
-  const ContactPoints cp = roundedContact(g, sa, sb);
   *overlap = 0;
+  // Bounding circles apart: not touching, without the segments.
+  const double dx = g.shape_x_m[sb] - g.shape_x_m[sa], dy = g.shape_y_m[sb] - g.shape_y_m[sa];
+  const double reach = g.shape_radius_m[sa] + std::hypot(g.shape_hx_m[sa], g.shape_hy_m[sa]) + g.shape_radius_m[sb] +
+                       std::hypot(g.shape_hx_m[sb], g.shape_hy_m[sb]);
+  if (dx * dx + dy * dy >= reach * reach) return {};
+  const ContactPoints cp = roundedContact(g, sa, sb);
   if (cp.count == 0) return {};
   for (int i = 0; i < cp.count; ++i) *overlap = std::max(*overlap, cp.point[i].overlap_m);
   return assemble.template apply<false>(gp, g.shape_body[sa], g.shape_body[sb], g.contactRadius_m(sa),
@@ -104,12 +109,7 @@ template <class Law, bool kRotation, class Out>
   } else if (p.kind[k] == PairKind::WithPolygon) {
     f = polygonPairForce<Law, kRotation>(assemble, gp, area, g, sa, sb, history, &overlap, out);
   } else {
-    // Bounding circles apart: not touching, without the segments.
-    const double dx = g.shape_x_m[sb] - g.shape_x_m[sa], dy = g.shape_y_m[sb] - g.shape_y_m[sa];
-    const double reach = g.shape_radius_m[sa] + std::hypot(g.shape_hx_m[sa], g.shape_hy_m[sa]) + g.shape_radius_m[sb] +
-                         std::hypot(g.shape_hx_m[sb], g.shape_hy_m[sb]);
-    if (dx * dx + dy * dy < reach * reach)
-      f = roundedPairForce<Law, kRotation>(assemble, gp, g, sa, sb, history, &overlap, out);
+    f = roundedPairForce<Law, kRotation>(assemble, gp, g, sa, sb, history, &overlap, out);
   }
   if (overlap == 0) {
     // Not touching (fat AABBs still overlap): forget the history of this contact, once.

@@ -47,6 +47,35 @@ template <class Law, bool kRotation>
   ft_out[slot] = r.ft_N;
 }
 
+// A rounded polygon against a wall: each core vertex a disk of the rounding radius, in slots
+// wallSlot(s, v); none reaches the wall when the bounding circle does not. Out of line, as the
+// polygons', so that the loop of circles and capsules stays as small as it was.
+template <class Law, bool kRotation>
+[[gnu::noinline]] void roundedWallContact(const ContactAssembler<Law, kRotation>& assemble, const typename Law::Params& wp,
+                                          GrainStore& g, std::size_t s, const Wall& wall, double* history,
+                                          double* overlap_out, double* fn_out, double* ft_out) {
+  constexpr int H = Law::kHistory;
+  const bool near = planeOverlap(wall, g.shape_x_m[s], g.shape_y_m[s], g.shape_radius_m[s]) > 0;
+  const int body = g.shape_body[s];
+  for (int v = 0; v < g.endCount(s); ++v) {
+    const std::size_t slot = g.wallSlot(s, v);
+    SingleContact cp;
+    if (!(near && planeContact(wall, g, s, v, &cp))) {
+      if (overlap_out[slot] != 0) {
+        overlap_out[slot] = 0;
+        for (int h = 0; h < H; ++h) history[slot * H + h] = 0;
+      }
+      continue;
+    }
+    const ContactForce f = assemble.template apply<true>(wp, body, -1, g.shape_rounding_m[s], 0.0, cp,
+                                                         H ? history + slot * H : nullptr,
+                                                         AddToBodies<kRotation, true>{g, body, -1});
+    overlap_out[slot] = cp.point[0].overlap_m;
+    fn_out[slot] = f.fn_N;
+    ft_out[slot] = f.ft_N;
+  }
+}
+
 template <class Law, bool kRotation>
 void wallPass(const ContactAssembler<Law, kRotation>& assemble, const typename Law::Params& wp,
               const NormalHooke::Params& area_wall, double dt_s, GrainStore& g, WallSet& walls, IndexList shapes,
@@ -87,23 +116,22 @@ void wallPass(const ContactAssembler<Law, kRotation>& assemble, const typename L
       }
       continue;
     }
+    // Read once: the loop writes forces through g, so the compiler would load them for every shape.
+    const bool has_polygons = g.has_polygons, has_rounded = g.has_rounded;
+    const std::size_t ends = g.wall_ends;  // wallSlot(s, e) = ends s + e
     for (std::size_t j = 0; j < shapes.size(); ++j) {
       const std::size_t s = shapes[j];
-      if (g.has_polygons && g.isPolygon(s)) {
-        polygonWallContact<Law, kRotation>(g, area_wall, wp, dt_s, s, wall, history, overlap_out, fn_out, ft_out);
+      // Shapes with vertices (polygons, rounded polygons) have shape_poly_first >= 0; a capsule has a
+      // core (shape_half_length_m > 0): the tests GrainStore::isPolygon and isCapsule answer, on
+      // arrays this loop reads anyway.
+      if ((has_polygons || has_rounded) && g.shape_poly_first[s] >= 0) {
+        if (g.isPolygon(s))
+          polygonWallContact<Law, kRotation>(g, area_wall, wp, dt_s, s, wall, history, overlap_out, fn_out, ft_out);
+        else
+          roundedWallContact<Law, kRotation>(assemble, wp, g, s, wall, history, overlap_out, fn_out, ft_out);
         continue;
       }
-      if (g.has_rounded && g.isRounded(s)) {
-        // Each core vertex a disk of the rounding radius, slots wallSlot(s, v); none reaches the
-        // wall when the bounding circle does not.
-        const bool near = planeOverlap(wall, g.shape_x_m[s], g.shape_y_m[s], g.shape_radius_m[s]) > 0;
-        for (int v = 0; v < g.endCount(s); ++v) {
-          SingleContact cp;
-          touch(s, g.wallSlot(s, v), near && planeContact(wall, g, s, v, &cp), cp, g.shape_rounding_m[s]);
-        }
-        continue;
-      }
-      if (g.isCapsule(s)) {
+      if (g.shape_half_length_m[s] > 0) {
         // A capsule whose grain has moved less than its ends' gap to the wall when last found
         // apart is still apart (motion_bound.hpp): both slots hold overlap 0 and no history.
         const double moved_m = motion_m[g.shape_body[s]];
@@ -115,13 +143,13 @@ void wallPass(const ContactAssembler<Law, kRotation>& assemble, const typename L
         const double r = g.shape_radius_m[s];
         const double o0 = planeOverlap(wall, x - hx, y - hy, r), o1 = planeOverlap(wall, x + hx, y + hy, r);
         SingleContact cp;
-        touch(s, g.wallSlot(s, 0), planeAt(wall, x - hx, y - hy, r, &cp), cp, r);
-        touch(s, g.wallSlot(s, 1), planeAt(wall, x + hx, y + hy, r, &cp), cp, r);
+        touch(s, ends * s, planeAt(wall, x - hx, y - hy, r, &cp), cp, r);
+        touch(s, ends * s + 1, planeAt(wall, x + hx, y + hy, r, &cp), cp, r);
         // The gap of the nearer end (-overlap), with the pairs' margin for rounding.
         apart_out[s] = o0 <= 0 && o1 <= 0 ? -std::max(o0, o1) - moved_m - 1e-9 * r : 0.0;
       } else {
         SingleContact cp;
-        touch(s, g.wallSlot(s, 0), planeCircle(wall, g, s, &cp), cp, g.shape_radius_m[s]);
+        touch(s, ends * s, planeCircle(wall, g, s, &cp), cp, g.shape_radius_m[s]);
       }
     }
   }
