@@ -34,7 +34,7 @@ double elasticEnergy(const GrainStore& g, const PairList& pairs, const WallSet& 
     } else if (pairs.kind[k] == PairKind::WithPolygon) {
       e += polygonEnergy_J(g, area_grain, sa, sb, nullptr);
     } else {
-      e += Assembler::template energy<false>(gp, g, a, b, g.contactRadius_m(sa), g.contactRadius_m(sb),
+      e += Assembler::template energy<false>(gp, g, a, b, contactRadius_m(g, sa), contactRadius_m(g, sb),
                                              roundedContact(g, sa, sb));
     }
   }
@@ -46,10 +46,10 @@ double elasticEnergy(const GrainStore& g, const PairList& pairs, const WallSet& 
           e += polygonEnergy_J(g, area_wall, s, s, &w);
         continue;
       }
-      for (int end = 0; end < g.endCount(s); ++end) {
+      for (int end = 0; end < endCount(g, s); ++end) {
         SingleContact cp;
         if (planeContact(w, g, s, end, &cp))
-          e += Assembler::template energy<true>(wp, g, g.shape_body[s], -1, g.contactRadius_m(s), 0.0, cp);
+          e += Assembler::template energy<true>(wp, g, g.shape_body[s], -1, contactRadius_m(g, s), 0.0, cp);
       }
     }
   }

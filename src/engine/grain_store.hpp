@@ -10,18 +10,11 @@
 #include <cstddef>
 #include <vector>
 
+#include "engine/families/shape_family.hpp"
 #include "engine/shapes.hpp"
 #include "engine/units.hpp"
 
 namespace gc {
-
-/// The family of one shape of the store: what its contacts and its geometry are computed as.
-enum class ShapeFamily : unsigned char {
-  Circle,          // a disk of shape_radius_m
-  Capsule,         // core segment centre +- (shape_hx_m, shape_hy_m) swept by shape_radius_m
-  Polygon,         // a sharp convex polygon (the area law, polygon_contact.hpp)
-  RoundedPolygon,  // a convex core polygon swept by shape_rounding_m (rounded_polygon.hpp)
-};
 
 struct GrainStore {
   // Bodies (one per grain), SI units.
@@ -41,7 +34,7 @@ struct GrainStore {
   std::vector<double> shape_x_m, shape_y_m;
   std::vector<double> shape_hx_m, shape_hy_m;
 
-  std::vector<ShapeFamily> shape_family;
+  std::vector<ShapeFamily> shape_family;  // families/shape_family.hpp
 
   // Polygons and rounded polygons' cores: shape s's vertices are poly_*[shape_poly_first[s] ...] (shape_poly_count[s] of them,
   // counter-clockwise), in the body frame (poly_lx/ly) and in the world (poly_x/y, refreshed with
@@ -72,9 +65,7 @@ struct GrainStore {
   bool isCapsule(std::size_t shape) const { return shape_family[shape] == ShapeFamily::Capsule; }
   bool isPolygon(std::size_t shape) const { return shape_family[shape] == ShapeFamily::Polygon; }
   bool isRounded(std::size_t shape) const { return shape_family[shape] == ShapeFamily::RoundedPolygon; }
-  /// The radius of curvature of shape s where it touches (the Hertz radius): a circle's or a
-  /// capsule's radius, a rounded polygon's rounding radius.
-  double contactRadius_m(std::size_t s) const { return isRounded(s) ? shape_rounding_m[s] : shape_radius_m[s]; }
+
   /// The radius of the circle of shape s's solid area: the size the area law's stiffness and the
   /// numerical guard give a polygon.
   double areaRadius_m(std::size_t s) const { return std::sqrt(shape_area_m2[s] / kPi); }
@@ -86,18 +77,9 @@ struct GrainStore {
     return p;
   }
 
-  /// The points a plane touches a shape at, each a disk of contactRadius_m: a circle's centre, a
-  /// capsule's two core ends (e = 0, 1), a rounded polygon's core vertices. Wall contact slots are
-  /// numbered wallSlot(s, e): wall_ends slots per shape, the most ends any shape has.
-  int endCount(std::size_t s) const { return isCapsule(s) ? 2 : isRounded(s) ? shape_poly_count[s] : 1; }
-  double endX(std::size_t s, int e) const {
-    if (isRounded(s)) return poly_x_m[shape_poly_first[s] + e];
-    return shape_x_m[s] + (e == 0 ? -shape_hx_m[s] : shape_hx_m[s]);
-  }
-  double endY(std::size_t s, int e) const {
-    if (isRounded(s)) return poly_y_m[shape_poly_first[s] + e];
-    return shape_y_m[s] + (e == 0 ? -shape_hy_m[s] : shape_hy_m[s]);
-  }
+  /// Wall contact slots: wall_ends per shape, the most ends any shape has (shape_geometry.hpp's
+  /// endCount: 1 for a circle, 2 for a capsule, a rounded polygon's corners), slot e of shape s at
+  /// wallSlot(s, e).
   std::size_t wallSlot(std::size_t s, int e) const { return wall_ends * s + e; }
   std::size_t wallSlotCount() const { return wall_ends * shapeCount(); }
   std::size_t wall_ends = 1;

@@ -67,8 +67,8 @@ template <class Law, bool kRotation, class Out>
   const ContactPoints cp = roundedContact(g, sa, sb);
   if (cp.count == 0) return {};
   for (int i = 0; i < cp.count; ++i) *overlap = std::max(*overlap, cp.point[i].overlap_m);
-  return assemble.template apply<false>(gp, g.shape_body[sa], g.shape_body[sb], g.contactRadius_m(sa),
-                                        g.contactRadius_m(sb), cp, history, out);
+  return assemble.template apply<false>(gp, g.shape_body[sa], g.shape_body[sb], contactRadius_m(g, sa),
+                                        contactRadius_m(g, sb), cp, history, out);
 }
 
 // Grain pair k through the narrow phase of its kind: its forces go to `out` (body_forces.hpp) and

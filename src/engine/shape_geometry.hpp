@@ -1,34 +1,49 @@
-// What the measurements, the guard and the pictures ask of one shape's geometry, answered here for
-// each kind of shape the grain store holds (a circle, a capsule, a convex polygon, a rounded
-// polygon) and nowhere else:
-// its top points, its x-extent, how deep it is behind a wall, the radius its overlaps are measured
-// against, and its outline. A new kind of shape answers these here; the deposit, the surface
-// profile, the numerical guard and the grain outlines ask only these functions.
+// What the measurements, the guard, the wall contacts and the pictures ask of one shape's
+// geometry, each question answered by the unit of the shape's family (families/: a circle, a
+// capsule, a convex polygon, a rounded polygon) through the registry visitFamily. The deposit, the
+// surface profile, the numerical guard, the contact lists and the grain outlines ask only these
+// functions; a new family answers them in its own unit.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 
+#include "engine/families/families.hpp"
 #include "engine/grain_store.hpp"
 #include "engine/walls.hpp"
 
 namespace gc {
 
-/// The points a shape's top is made of, each as (x, top): a circle's centre with its top; a
+/// The points a plane touches shape s at, each a disk of contactRadius_m: a circle's centre, a
+/// capsule's two core ends (e = 0, 1), a rounded polygon's core vertices (a polygon's centre, which
+/// meets walls through the area law). Wall contact slots are numbered GrainStore::wallSlot(s, e).
+inline int endCount(const GrainStore& g, std::size_t s) {
+  return visitFamily(g.shape_family[s], [&](auto f) { return decltype(f)::endCount(g, s); });
+}
+inline Vec2 endPoint(const GrainStore& g, std::size_t s, int e) {
+  return visitFamily(g.shape_family[s], [&](auto f) { return decltype(f)::end(g, s, e); });
+}
+
+/// The radius of curvature of shape s where it touches (the Hertz radius): a circle's or a
+/// capsule's radius, a rounded polygon's rounding radius.
+inline double contactRadius_m(const GrainStore& g, std::size_t s) {
+  return visitFamily(g.shape_family[s], [&](auto f) { return decltype(f)::contactRadius_m(g, s); });
+}
+
+/// A segment swept by a radius that holds shape s (a circle's or a polygon's bounding circle, a
+/// capsule itself).
+inline BoundingCapsule boundingCapsule(const GrainStore& g, std::size_t s) {
+  return visitFamily(g.shape_family[s], [&](auto f) { return decltype(f)::bounds(g, s); });
+}
+
+/// The points a shape's top is made of, each as f(x, top): a circle's centre with its top; a
 /// capsule's two core ends, each with the top of its cap (the top of a capsule is at one of its
 /// ends); a polygon's centre with its highest vertex; a rounded polygon's core vertices, each with
 /// the top of its corner. The deposit's height near the axis and the surface profile bin these by x.
 template <class F>
-void forEachTopPoint(const GrainStore& g, std::size_t s, F&& f) {
-  if (g.isPolygon(s)) {
-    double top = -1e300;
-    for (int i = g.shape_poly_first[s]; i < g.shape_poly_first[s] + g.shape_poly_count[s]; ++i)
-      top = std::max(top, g.poly_y_m[i]);
-    f(g.shape_x_m[s], top);
-    return;
-  }
-  for (int e = 0; e < g.endCount(s); ++e) f(g.endX(s, e), g.endY(s, e) + g.contactRadius_m(s));
+void forEachTopPoint(const GrainStore& g, std::size_t s, F&& fn) {
+  visitFamily(g.shape_family[s], [&](auto f) { decltype(f)::topPoints(g, s, fn); });
 }
 
 /// The highest point of shape s.
@@ -40,70 +55,28 @@ inline double shapeTop_m(const GrainStore& g, std::size_t s) {
 
 /// The leftmost and rightmost x of shape s.
 inline void shapeXRange(const GrainStore& g, std::size_t s, double* lo_m, double* hi_m) {
-  if (!g.isPolygon(s) && !g.isRounded(s)) {
-    const double reach = std::fabs(g.shape_hx_m[s]) + g.shape_radius_m[s];
-    *lo_m = g.shape_x_m[s] - reach;
-    *hi_m = g.shape_x_m[s] + reach;
-    return;
-  }
-  *lo_m = 1e300;
-  *hi_m = -1e300;
-  const double r = g.shape_rounding_m[s];  // 0 for a sharp polygon
-  for (int i = g.shape_poly_first[s]; i < g.shape_poly_first[s] + g.shape_poly_count[s]; ++i) {
-    *lo_m = std::min(*lo_m, g.poly_x_m[i] - r);
-    *hi_m = std::max(*hi_m, g.poly_x_m[i] + r);
-  }
+  visitFamily(g.shape_family[s], [&](auto f) { decltype(f)::xRange(g, s, lo_m, hi_m); });
 }
 
 /// How deep shape s is behind wall w (> 0 when they touch): a circle's, a capsule end's or a rounded
 /// polygon corner's overlap, the depth of a polygon's deepest vertex.
 inline double wallDepth_m(const Wall& w, const GrainStore& g, std::size_t s) {
-  if (g.isPolygon(s)) {
-    double depth = 0;
-    for (int v = g.shape_poly_first[s]; v < g.shape_poly_first[s] + g.shape_poly_count[s]; ++v)
-      depth = std::max(depth, w.offset_m - (w.nx * g.poly_x_m[v] + w.ny * g.poly_y_m[v]));
-    return depth;
-  }
-  double depth = wallOverlap(w, g, s, 0);
-  for (int e = 1; e < g.endCount(s); ++e) depth = std::max(depth, wallOverlap(w, g, s, e));
-  return depth;
+  return visitFamily(g.shape_family[s], [&](auto f) { return decltype(f)::wallDepth_m(w, g, s); });
 }
 
-/// The radius an overlap of shape s is measured against: its radius, but for a polygon the radius
-/// of the circle of its area (its bounding radius would let a rectangle sink by half its length;
-/// its overlap is the area law's depth S / L); a rounded polygon's, its rounding radius (its corners
-/// and faces touch as disks of that radius).
+/// The radius an overlap of shape s is measured against: its contact radius, but for a polygon the
+/// radius of the circle of its area (polygon_family.hpp).
 inline double overlapRadius_m(const GrainStore& g, std::size_t s) {
-  return g.isPolygon(s) ? g.areaRadius_m(s) : g.contactRadius_m(s);
+  return visitFamily(g.shape_family[s], [&](auto f) { return decltype(f)::overlapRadius_m(g, s); });
 }
 
 /// The outline of shape s for pictures, as circles (circle(x_m, y_m, radius_m): a circle; a capsule
 /// as overlapping circles along its core, a quarter radius apart) or as a polygon
 /// (polygon(x_m, y_m, count): its world vertices, counter-clockwise); a rounded polygon as its core
-/// polygon and circles of its rounding radius along every edge, as a capsule's.
+/// polygon and circles of its rounding radius along every edge.
 template <class Circle, class Polygon>
 void forEachOutlinePart(const GrainStore& g, std::size_t s, Circle&& circle, Polygon&& polygon) {
-  if (g.isPolygon(s) || g.isRounded(s)) {
-    const int first = g.shape_poly_first[s], n = g.shape_poly_count[s];
-    polygon(&g.poly_x_m[first], &g.poly_y_m[first], n);
-    if (!g.isRounded(s)) return;
-    const double r = g.shape_rounding_m[s];
-    for (int i = 0; i < n; ++i) {
-      const int j = first + (i + 1) % n;
-      const double x0 = g.poly_x_m[first + i], y0 = g.poly_y_m[first + i];
-      const double ex = g.poly_x_m[j] - x0, ey = g.poly_y_m[j] - y0;
-      const int steps = static_cast<int>(std::ceil(4 * std::hypot(ex, ey) / r));
-      for (int k = 0; k < steps; ++k) circle(x0 + ex * k / steps, y0 + ey * k / steps, r);
-    }
-    return;
-  }
-  const double r = g.shape_radius_m[s];
-  const double h = g.shape_half_length_m[s];
-  const int steps = h > 0 ? static_cast<int>(std::ceil(8 * h / r)) : 0;
-  for (int k = 0; k <= steps; ++k) {
-    const double f = steps > 0 ? 2.0 * k / steps - 1 : 0.0;
-    circle(g.shape_x_m[s] + f * g.shape_hx_m[s], g.shape_y_m[s] + f * g.shape_hy_m[s], r);
-  }
+  visitFamily(g.shape_family[s], [&](auto f) { decltype(f)::outline(g, s, circle, polygon); });
 }
 
 }  // namespace gc

@@ -57,7 +57,7 @@ template <class Law, bool kRotation>
   constexpr int H = Law::kHistory;
   const bool near = planeOverlap(wall, g.shape_x_m[s], g.shape_y_m[s], g.shape_radius_m[s]) > 0;
   const int body = g.shape_body[s];
-  for (int v = 0; v < g.endCount(s); ++v) {
+  for (int v = 0; v < endCount(g, s); ++v) {
     const std::size_t slot = g.wallSlot(s, v);
     SingleContact cp;
     if (!(near && planeContact(wall, g, s, v, &cp))) {
@@ -136,7 +136,7 @@ void wallPass(const ContactAssembler<Law, kRotation>& assemble, const typename L
         // apart is still apart (motion_bound.hpp): both slots hold overlap 0 and no history.
         const double moved_m = motion_m[g.shape_body[s]];
         if (moved_m < apart_out[s]) continue;
-        // Both core ends (slots wallSlot(s, 0) and (s, 1): grain_store.hpp's endX/endY), written
+        // Both core ends (slots wallSlot(s, 0) and (s, 1): capsule_family.hpp's end), written
         // out: the loop over endCount(s) ends cost a settled capsule column 13% of its step
         // (callgrind, shape_cost_bench's column).
         const double x = g.shape_x_m[s], y = g.shape_y_m[s], hx = g.shape_hx_m[s], hy = g.shape_hy_m[s];

@@ -1,6 +1,7 @@
 #include "engine/walls.hpp"
 
 #include "engine/grain_store.hpp"
+#include "engine/shape_geometry.hpp"
 
 #include <algorithm>
 #include <utility>
@@ -26,7 +27,8 @@ Wall verticalWall(double x_m, bool grains_on_positive_side, std::string name) {
 }
 
 double wallOverlap(const Wall& w, const GrainStore& g, std::size_t s, int e) {
-  return planeOverlap(w, g.endX(s, e), g.endY(s, e), g.contactRadius_m(s));
+  const Vec2 p = endPoint(g, s, e);
+  return planeOverlap(w, p.x, p.y, contactRadius_m(g, s));
 }
 
 int WallSet::add(const Wall& w) {

@@ -2,6 +2,8 @@
 // energies and the touching contacts of the last force evaluation.
 #include "engine/world.hpp"
 
+#include "engine/shape_geometry.hpp"
+
 namespace gc {
 
 double World::translationalKineticEnergy_J() const {
@@ -48,7 +50,7 @@ std::vector<ContactRecord> World::contacts() const {
     const Wall& w = walls_.walls[wi];
     if (!w.active) continue;
     for (std::size_t s = 0; s < g.shapeCount(); ++s)
-      for (int end = 0; end < g.endCount(s); ++end) {
+      for (int end = 0; end < endCount(g, s); ++end) {
         const std::size_t slot = g.wallSlot(s, end);
         if (walls_.overlap_m[wi][slot] <= 0) continue;
         ContactRecord r;
@@ -57,9 +59,10 @@ std::vector<ContactRecord> World::contacts() const {
         r.overlap_m = walls_.overlap_m[wi][slot];
         r.fn_N = walls_.fn_N[wi][slot];
         r.ft_N = walls_.ft_N[wi][slot];
-        const double dist = w.nx * g.endX(s, end) + w.ny * g.endY(s, end) - w.offset_m;
-        r.ax_m = g.endX(s, end);
-        r.ay_m = g.endY(s, end);
+        const Vec2 p = endPoint(g, s, end);
+        const double dist = w.nx * p.x + w.ny * p.y - w.offset_m;
+        r.ax_m = p.x;
+        r.ay_m = p.y;
         r.bx_m = r.ax_m - w.nx * dist;
         r.by_m = r.ay_m - w.ny * dist;
         out.push_back(r);

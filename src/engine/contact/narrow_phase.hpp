@@ -10,6 +10,7 @@
 #include "engine/contact/capsule_contact.hpp"
 #include "engine/contact/contact_points.hpp"
 #include "engine/grain_store.hpp"
+#include "engine/shape_geometry.hpp"
 #include "engine/walls.hpp"
 
 namespace gc {
@@ -90,7 +91,8 @@ inline bool planeCircle(const Wall& w, const GrainStore& g, std::size_t s, Singl
 /// End e of shape s (a circle's centre, a capsule's core ends, a rounded polygon's core vertices:
 /// grain_store.hpp) against a wall.
 inline bool planeContact(const Wall& w, const GrainStore& g, std::size_t s, int e, SingleContact* out) {
-  return planeAt(w, g.endX(s, e), g.endY(s, e), g.contactRadius_m(s), out);
+  const Vec2 p = endPoint(g, s, e);
+  return planeAt(w, p.x, p.y, contactRadius_m(g, s), out);
 }
 
 }  // namespace gc

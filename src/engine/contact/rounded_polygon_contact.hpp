@@ -22,6 +22,7 @@
 #include "engine/contact/capsule_contact.hpp"
 #include "engine/contact/contact_points.hpp"
 #include "engine/grain_store.hpp"
+#include "engine/shape_geometry.hpp"
 
 namespace gc {
 
@@ -94,7 +95,7 @@ inline ContactPoints roundedContact(const GrainStore& g, std::size_t sa, std::si
   using rounded_detail::CoreSegment;
   CoreSegment a[ConvexPolygon::kMaxVertices], b[ConvexPolygon::kMaxVertices];
   const int na = rounded_detail::coreSegments(g, sa, a), nb = rounded_detail::coreSegments(g, sb, b);
-  const double ra = g.contactRadius_m(sa), rb = g.contactRadius_m(sb), rsum = ra + rb;
+  const double ra = contactRadius_m(g, sa), rb = contactRadius_m(g, sb), rsum = ra + rb;
   // Pairs whose distances differ by less than this are equally near (rounding of the coordinates).
   const double tie_m = 1e-9 * rsum;
   int best_i = -1, best_j = -1;

@@ -72,9 +72,9 @@ constexpr double kOut = std::numeric_limits<double>::quiet_NaN();
 constexpr double kForever = 1e300;
 
 bool withinGap(const GrainStore& g, int a, int b, double gap_m) {
-  const double reach = g.shape_radius_m[a] + g.shape_radius_m[b] + gap_m;
-  const SegmentClosest c = closestPoints({g.endX(a, 0), g.endY(a, 0)}, {g.endX(a, 1), g.endY(a, 1)},
-                                         {g.endX(b, 0), g.endY(b, 0)}, {g.endX(b, 1), g.endY(b, 1)});
+  const BoundingCapsule ca = boundingCapsule(g, a), cb = boundingCapsule(g, b);
+  const double reach = ca.radius_m + cb.radius_m + gap_m;
+  const SegmentClosest c = closestPoints(ca.p, ca.q, cb.p, cb.q);
   return c.distance2 < reach * reach;
 }
 

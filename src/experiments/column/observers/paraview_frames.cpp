@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "engine/families/families.hpp"
 #include "engine/units.hpp"
 #include "output/new_file.hpp"
 #include "output/output_schema.hpp"
@@ -24,7 +25,9 @@ VtpData grainPoints(const World& world) {
     // The axis direction in (-pi, pi]: a grain that has turned many times reads as its direction.
     axis.values.push_back(std::remainder(g.angle_rad[b] + g.shape_axis_rad[s], 2 * kPi));
     grain.values.push_back(b);
-    kind.values.push_back(g.isRounded(s) ? 3 : g.isCapsule(s) ? 2 : g.shape_count[b] > 1 ? 1 : 0);
+    // The family's code, and 1 for a circle of a glued grain.
+    const int code = visitFamily(g.shape_family[s], [](auto f) { return decltype(f)::kParaviewKind; });
+    kind.values.push_back(code == 0 && g.shape_count[b] > 1 ? 1 : code);
     velocity.values.push_back(g.vx_m_s[b]);
     velocity.values.push_back(g.vy_m_s[b]);
     omega.values.push_back(g.omega_rad_s[b]);
