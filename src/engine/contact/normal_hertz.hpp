@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "engine/contact/contact_input.hpp"
 #include "engine/contact/contact_model.hpp"
@@ -33,12 +34,17 @@ struct NormalHertz {
 
   struct Params {
     double Ystar_Pa, Gstar_Pa, beta;
-    bool clamp;
+    // The least normal force: 0 with `clamp`, -infinity without (std::max(fn, -inf) is fn, to the
+    // bit). A number, not a flag: a flag's branch in the force kept a loop of contacts from being
+    // vectorised by GCC 12 ("no vectype" for the flag, docs/performance.md).
+    double fn_floor_N;
     double st_over_sn_sqrt;  // sqrt(St / Sn) = sqrt(4 G* / Y*): saves a square root per contact
   };
 
   static Params params(const PairMaterial& m, const ContactModel& model) {
-    return {m.Ystar_Pa, m.Gstar_Pa, m.beta, model.clamp_normal_force, std::sqrt(4 * m.Gstar_Pa / m.Ystar_Pa)};
+    return {m.Ystar_Pa, m.Gstar_Pa, m.beta,
+            model.clamp_normal_force ? 0.0 : -std::numeric_limits<double>::infinity(),
+            std::sqrt(4 * m.Gstar_Pa / m.Ystar_Pa)};
   }
 
   [[gnu::always_inline]] static NormalOutput force(const Params& p, const ContactInput& c) {
@@ -48,8 +54,7 @@ struct NormalHertz {
     const double st = 8.0 * p.Gstar_Pa * sqrt_rd;
     const double kn = (4.0 / 3.0) * p.Ystar_Pa * sqrt_rd;
     const double gamma_n = -k * p.beta * std::sqrt(sn * c.mstar_kg);
-    double fn = kn * c.overlap_m + gamma_n * c.approach_m_s;
-    if (p.clamp) fn = std::max(fn, 0.0);
+    const double fn = std::max(kn * c.overlap_m + gamma_n * c.approach_m_s, p.fn_floor_N);
     return {fn, sn, st, gamma_n * p.st_over_sn_sqrt};
   }
 
