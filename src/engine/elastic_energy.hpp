@@ -7,7 +7,7 @@
 #include "engine/contact/contact_law.hpp"
 #include "engine/contact/narrow_phase.hpp"
 #include "engine/contact/polygon_contact.hpp"
-#include "engine/contact/rounded_polygon_contact.hpp"
+#include "engine/contact/segment_core_contact.hpp"
 #include "engine/grain_store.hpp"
 #include "engine/pair_list.hpp"
 #include "engine/walls.hpp"
@@ -35,7 +35,7 @@ double elasticEnergy(const GrainStore& g, const PairList& pairs, const WallSet& 
       e += polygonEnergy_J(g, area_grain, sa, sb, nullptr);
     } else {
       e += Assembler::template energy<false>(gp, g, a, b, contactRadius_m(g, sa), contactRadius_m(g, sb),
-                                             roundedContact(g, sa, sb));
+                                             segmentCoreContact(g, sa, sb));
     }
   }
   for (const Wall& w : walls.walls) {

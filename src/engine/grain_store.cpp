@@ -85,18 +85,18 @@ int GrainStore::addGrain(const GrainShape& shape, const MassProperties& mass, do
     addVertices(rp.core, rp.radius_m, ShapeFamily::RoundedPolygon);
     shape_area_m2.back() = roundedPolygonArea_m2(rp);
     wall_ends = std::max<std::size_t>(wall_ends, static_cast<std::size_t>(rp.core.count));
-    has_rounded = true;
+    has_segment_cores = true;
   }
   // The area law of sharp polygons and the Hertz contacts of rounded ones have no contact between
   // them (a scene holds one kind of grain).
-  if (has_polygons && has_rounded)
+  if (has_polygons && has_segment_cores)
     throw std::invalid_argument("sharp and rounded polygons cannot share a world: their contact laws do not meet");
   reach_m.push_back(reach);
   return id;
 }
 
 void GrainStore::updateShapePositions(const std::vector<int>* bodies) {
-  if (!has_offset_shapes && !has_capsules && !has_polygons && !has_rounded) {
+  if (!has_offset_shapes && !has_capsules && !has_polygons && !has_segment_cores) {
     // One centred circle per body: shape i belongs to body i.
     if (!bodies) {
       shape_x_m = x_m;
@@ -125,7 +125,7 @@ void GrainStore::updateShapePositions(const std::vector<int>* bodies) {
       }
     }
   }
-  if (!has_polygons && !has_rounded) return;
+  if (!has_polygons && !has_segment_cores) return;
   // Polygon vertices, in a pass of their own so that grains without polygons pay nothing for them.
   for (std::size_t j = 0; j < walk.size(); ++j) {
     const std::size_t b = walk[j];

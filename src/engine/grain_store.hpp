@@ -55,12 +55,12 @@ struct GrainStore {
   bool has_capsules = false;
   /// True when some shape is a polygon (the area law, polygon_contact.hpp).
   bool has_polygons = false;
-  /// True when some shape is a rounded polygon.
-  bool has_rounded = false;
+  /// True when some shape touches as a core of segments (a rounded polygon: ContactKind::Segments).
+  bool has_segment_cores = false;
 
   /// Normal forces make torques (rotation must be integrated whatever the contact law): some
   /// shape is off its body's centre or is not a circle.
-  bool normalForcesMakeTorque() const { return has_offset_shapes || has_capsules || has_polygons || has_rounded; }
+  bool normalForcesMakeTorque() const { return has_offset_shapes || has_capsules || has_polygons || has_segment_cores; }
 
   bool isCapsule(std::size_t shape) const { return shape_family[shape] == ShapeFamily::Capsule; }
   bool isPolygon(std::size_t shape) const { return shape_family[shape] == ShapeFamily::Polygon; }

@@ -13,7 +13,7 @@
 #include "engine/contact/contact_law.hpp"
 #include "engine/contact/narrow_phase.hpp"
 #include "engine/contact/polygon_contact.hpp"
-#include "engine/contact/rounded_polygon_contact.hpp"
+#include "engine/contact/segment_core_contact.hpp"
 #include "engine/grain_store.hpp"
 #include "engine/index_list.hpp"
 #include "engine/pair_list.hpp"
@@ -53,9 +53,10 @@ template <class Law, bool kRotation, class Out>
   return {r.fn_N, r.ft_N};
 }
 
-// A pair with a rounded polygon: the nearest core segments as capsules, out of line as the others.
+// A pair with a core of segments (a rounded polygon): the nearest core segments as capsules, out of
+// line as the others.
 template <class Law, bool kRotation, class Out>
-[[gnu::noinline]] ContactForce roundedPairForce(const ContactAssembler<Law, kRotation>& assemble,
+[[gnu::noinline]] ContactForce segmentPairForce(const ContactAssembler<Law, kRotation>& assemble,
                                                 const typename Law::Params& gp, const GrainStore& g, int sa, int sb,
                                                 double* history, double* overlap, const Out& out) {
   *overlap = 0;
@@ -64,7 +65,7 @@ template <class Law, bool kRotation, class Out>
   const double reach = g.shape_radius_m[sa] + std::hypot(g.shape_hx_m[sa], g.shape_hy_m[sa]) + g.shape_radius_m[sb] +
                        std::hypot(g.shape_hx_m[sb], g.shape_hy_m[sb]);
   if (dx * dx + dy * dy >= reach * reach) return {};
-  const ContactPoints cp = roundedContact(g, sa, sb);
+  const ContactPoints cp = segmentCoreContact(g, sa, sb);
   if (cp.count == 0) return {};
   for (int i = 0; i < cp.count; ++i) *overlap = std::max(*overlap, cp.point[i].overlap_m);
   return assemble.template apply<false>(gp, g.shape_body[sa], g.shape_body[sb], contactRadius_m(g, sa),
@@ -109,7 +110,7 @@ template <class Law, bool kRotation, class Out>
   } else if (p.kind[k] == PairKind::WithPolygon) {
     f = polygonPairForce<Law, kRotation>(assemble, gp, area, g, sa, sb, history, &overlap, out);
   } else {
-    f = roundedPairForce<Law, kRotation>(assemble, gp, g, sa, sb, history, &overlap, out);
+    f = segmentPairForce<Law, kRotation>(assemble, gp, g, sa, sb, history, &overlap, out);
   }
   if (overlap == 0) {
     // Not touching (fat AABBs still overlap): forget the history of this contact, once.

@@ -1,13 +1,14 @@
 // A rounded polygon: a convex core polygon swept by a disk of radius r (the Minkowski sum of the
 // core and the disk), a grain with flat faces and round corners. A capsule is the two-vertex case
 // and a circle the one-vertex case. Its contacts are Hertz contacts of the disk at the nearest
-// point of the core (rounded_polygon_contact.hpp): a corner touches as a circle of radius r, a
+// point of the core (segment_core_contact.hpp): a corner touches as a circle of radius r, a
 // face lying on a face as a capsule lying on a capsule, so the scene's contact law acts on it
 // unchanged, with the radius of curvature r.
 //
 // This file holds what the rest of the engine asks of the shape itself: its construction, its
 // area and its mass. Its geometry in a world (top, extent, wall depth, outline) is answered by
-// shape_geometry.hpp from the core's world vertices, its contacts by rounded_polygon_contact.hpp.
+// shape_geometry.hpp from the core's world vertices, its contacts by segment_core_contact.hpp
+// (its family, rounded_polygon_family.hpp, touches as a core of segments).
 #pragma once
 
 #include "engine/geometry/convex_polygon.hpp"

@@ -31,6 +31,17 @@ inline double contactRadius_m(const GrainStore& g, std::size_t s) {
   return visitFamily(g.shape_family[s], [&](auto f) { return decltype(f)::contactRadius_m(g, s); });
 }
 
+/// How shape s touches (its family's kContact).
+inline ContactKind contactKind(const GrainStore& g, std::size_t s) {
+  return visitFamily(g.shape_family[s], [](auto f) { return decltype(f)::kContact; });
+}
+
+/// Shape s's core as segments swept by contactRadius_m, into out (at most ConvexPolygon::kMaxVertices);
+/// returns their count.
+inline int coreSegments(const GrainStore& g, std::size_t s, CoreSegment* out) {
+  return visitFamily(g.shape_family[s], [&](auto f) { return decltype(f)::coreSegments(g, s, out); });
+}
+
 /// A segment swept by a radius that holds shape s (a circle's or a polygon's bounding circle, a
 /// capsule itself).
 inline BoundingCapsule boundingCapsule(const GrainStore& g, std::size_t s) {

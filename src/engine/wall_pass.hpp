@@ -14,6 +14,7 @@
 #include "engine/contact/narrow_phase.hpp"
 #include "engine/contact/polygon_contact.hpp"
 #include "engine/grain_store.hpp"
+#include "engine/shape_geometry.hpp"
 #include "engine/index_list.hpp"
 #include "engine/walls.hpp"
 
@@ -47,11 +48,12 @@ template <class Law, bool kRotation>
   ft_out[slot] = r.ft_N;
 }
 
-// A rounded polygon against a wall: each core vertex a disk of the rounding radius, in slots
-// wallSlot(s, v); none reaches the wall when the bounding circle does not. Out of line, as the
-// polygons', so that the loop of circles and capsules stays as small as it was.
+// A core of segments (a rounded polygon) against a wall: each end (a rounded polygon's core
+// vertex) a disk of the contact radius, in slots wallSlot(s, e); none reaches the wall when the
+// bounding circle does not. Out of line, as the polygons', so that the loop of circles and
+// capsules stays as small as it was.
 template <class Law, bool kRotation>
-[[gnu::noinline]] void roundedWallContact(const ContactAssembler<Law, kRotation>& assemble, const typename Law::Params& wp,
+[[gnu::noinline]] void endsWallContact(const ContactAssembler<Law, kRotation>& assemble, const typename Law::Params& wp,
                                           GrainStore& g, std::size_t s, const Wall& wall, double* history,
                                           double* overlap_out, double* fn_out, double* ft_out) {
   constexpr int H = Law::kHistory;
@@ -67,7 +69,7 @@ template <class Law, bool kRotation>
       }
       continue;
     }
-    const ContactForce f = assemble.template apply<true>(wp, body, -1, g.shape_rounding_m[s], 0.0, cp,
+    const ContactForce f = assemble.template apply<true>(wp, body, -1, contactRadius_m(g, s), 0.0, cp,
                                                          H ? history + slot * H : nullptr,
                                                          AddToBodies<kRotation, true>{g, body, -1});
     overlap_out[slot] = cp.point[0].overlap_m;
@@ -108,7 +110,7 @@ void wallPass(const ContactAssembler<Law, kRotation>& assemble, const typename L
       fn_out[slot] = f.fn_N;
       ft_out[slot] = f.ft_N;
     };
-    if (!g.has_capsules && !g.has_polygons && !g.has_rounded) {
+    if (!g.has_capsules && !g.has_polygons && !g.has_segment_cores) {
       for (std::size_t j = 0; j < shapes.size(); ++j) {
         const std::size_t s = shapes[j];
         SingleContact cp;
@@ -117,19 +119,22 @@ void wallPass(const ContactAssembler<Law, kRotation>& assemble, const typename L
       continue;
     }
     // Read once: the loop writes forces through g, so the compiler would load them for every shape.
-    const bool has_polygons = g.has_polygons, has_rounded = g.has_rounded;
+    const bool has_polygons = g.has_polygons, has_segment_cores = g.has_segment_cores;
     const std::size_t ends = g.wall_ends;  // wallSlot(s, e) = ends s + e
     for (std::size_t j = 0; j < shapes.size(); ++j) {
       const std::size_t s = shapes[j];
-      // Shapes with vertices (polygons, rounded polygons) have shape_poly_first >= 0; a capsule has a
-      // core (shape_half_length_m > 0): the tests GrainStore::isPolygon and isCapsule answer, on
-      // arrays this loop reads anyway.
-      if ((has_polygons || has_rounded) && g.shape_poly_first[s] >= 0) {
-        if (g.isPolygon(s))
+      // The general families first, asked only in scenes that hold them; then the capsules, told by
+      // their core (shape_half_length_m > 0, what GrainStore::isCapsule answers, on an array this
+      // loop reads anyway: a family test per shape here cost a capsule column's wall pass 12%).
+      if (has_polygons || has_segment_cores) {
+        if (g.isPolygon(s)) {
           polygonWallContact<Law, kRotation>(g, area_wall, wp, dt_s, s, wall, history, overlap_out, fn_out, ft_out);
-        else
-          roundedWallContact<Law, kRotation>(assemble, wp, g, s, wall, history, overlap_out, fn_out, ft_out);
-        continue;
+          continue;
+        }
+        if (contactKind(g, s) == ContactKind::Segments) {
+          endsWallContact<Law, kRotation>(assemble, wp, g, s, wall, history, overlap_out, fn_out, ft_out);
+          continue;
+        }
       }
       if (g.shape_half_length_m[s] > 0) {
         // A capsule whose grain has moved less than its ends' gap to the wall when last found

@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "engine/contact/capsule_contact.hpp"
-#include "engine/contact/rounded_polygon_contact.hpp"
+#include "engine/contact/segment_core_contact.hpp"
 #include "engine/grain_kind.hpp"
 #include "engine/units.hpp"
 #include "support/expect_still.hpp"
@@ -94,7 +94,7 @@ TEST(RoundedPolygonContact, TheTwoVertexCaseIsTheCapsuleContact) {
       const Vec2 at2{0.3 * d, 0.97 * d};
       const GrainStore gr = twoGrains(two, {0, 0}, 0.0, other, at2, theta);
       const GrainStore gc = twoGrains(capsuleGrain(3, d), {0, 0}, 0.0, other, at2, theta);
-      const ContactPoints a = roundedContact(gr, 0, 1);
+      const ContactPoints a = segmentCoreContact(gr, 0, 1);
       const ContactPoints b = capsuleContact({gc.shape_x_m[0], gc.shape_y_m[0]}, {gc.shape_hx_m[0], gc.shape_hy_m[0]}, r,
                                              {gc.shape_x_m[1], gc.shape_y_m[1]}, {gc.shape_hx_m[1], gc.shape_hy_m[1]},
                                              gc.shape_radius_m[1]);
@@ -128,7 +128,7 @@ TEST(RoundedPolygonContact, AFaceOnAFaceIsTheFacePairAndItsLoadIsContinuousAsItT
     const double c = std::cos(theta), s = std::sin(theta);
     const Vec2 centre = corner + Vec2{c * half - s * half, s * half + c * half};
     const GrainStore g = twoGrains(sq, {0, 0}, kPi / 4, sq, centre, kPi / 4 + theta);
-    const ContactPoints cp = roundedContact(g, 0, 1);
+    const ContactPoints cp = segmentCoreContact(g, 0, 1);
     ASSERT_GE(cp.count, 1) << "theta " << theta;
     double load = 0;
     for (int k = 0; k < cp.count; ++k) load += cp.point[k].weight * std::pow(cp.point[k].overlap_m, 1.5);
@@ -211,7 +211,7 @@ TEST(RoundedPolygonCollision, ElasticSpinningRoundedPentagonsKeepEnergyToTheBlen
     worst = std::max(worst, std::fabs(e / e0 - 1));
     if (w.contacts().empty()) continue;
     ++touching;
-    const ContactPoints cp = roundedContact(w.grains(), 0, 1);
+    const ContactPoints cp = segmentCoreContact(w.grains(), 0, 1);
     several += cp.count > 1 ? 1 : 0;
     for (int k = 0; k < cp.count; ++k) deepest = std::max(deepest, cp.point[k].overlap_m / (f * d));
   }

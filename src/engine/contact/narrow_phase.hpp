@@ -19,18 +19,20 @@ enum class PairKind : unsigned char {
   CircleCircle = 0,
   WithCapsule = 1,  // circle-capsule or capsule-capsule
   WithPolygon = 2,  // a polygon and any shape: the area law (polygon_contact.hpp)
-  WithRounded = 3,  // a rounded polygon and a circle, capsule or rounded polygon (rounded_polygon_contact.hpp)
+  WithSegments = 3,  // a core of segments (a rounded polygon) and a circle, capsule or such a core
+                     // (segment_core_contact.hpp)
 };
 
-/// The pair's kind from the two shapes' families, one entry per pair of families (as Box2D's
-/// registry of collide functions): the more general family of the two decides.
+/// The pair's kind from how the two shapes touch (their families' ContactKind, as Box2D registers a
+/// collide function per pair of shape types): the more general of the two decides, so a new family
+/// of ContactKind Segments needs no entry here. A sharp polygon never meets a core of segments
+/// (GrainStore::addGrain refuses the mixture).
 inline PairKind pairKind(const GrainStore& g, int sa, int sb) {
-  constexpr PairKind C = PairKind::CircleCircle, K = PairKind::WithCapsule, P = PairKind::WithPolygon,
-                     R = PairKind::WithRounded;
-  // Rows and columns: Circle, Capsule, Polygon, RoundedPolygon (grain_store.hpp). A polygon never
-  // meets a rounded polygon (GrainStore::addGrain refuses the mixture).
-  static constexpr PairKind kTable[4][4] = {{C, K, P, R}, {K, K, P, R}, {P, P, P, P}, {R, R, P, R}};
-  return kTable[static_cast<int>(g.shape_family[sa])][static_cast<int>(g.shape_family[sb])];
+  const ContactKind a = contactKind(g, sa), b = contactKind(g, sb);
+  if (a == ContactKind::Area || b == ContactKind::Area) return PairKind::WithPolygon;
+  if (a == ContactKind::Segments || b == ContactKind::Segments) return PairKind::WithSegments;
+  if (a == ContactKind::Capsule || b == ContactKind::Capsule) return PairKind::WithCapsule;
+  return PairKind::CircleCircle;
 }
 
 /// Two circles: one point on the line of centres, or false when they do not touch.

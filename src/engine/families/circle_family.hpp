@@ -18,8 +18,25 @@ struct BoundingCapsule {
   double radius_m = 0;
 };
 
+/// A segment of a shape's core: centre and half vector (the segment is c +- h).
+struct CoreSegment {
+  Vec2 c, h;
+};
+
+/// The edges of shape s's world vertices (a polygon's, a rounded polygon's core) as segments.
+inline int polygonEdges(const GrainStore& g, std::size_t s, CoreSegment* out) {
+  const int first = g.shape_poly_first[s], n = g.shape_poly_count[s];
+  for (int i = 0; i < n; ++i) {
+    const int j = first + (i + 1) % n;
+    const Vec2 p = {g.poly_x_m[first + i], g.poly_y_m[first + i]}, q = {g.poly_x_m[j], g.poly_y_m[j]};
+    out[i] = {0.5 * (p + q), 0.5 * (q - p)};
+  }
+  return n;
+}
+
 struct CircleFamily {
   static constexpr ShapeFamily kId = ShapeFamily::Circle;
+  static constexpr ContactKind kContact = ContactKind::Circle;
   /// ParaView's kind code (paraview_frames.hpp); a circle of a glued grain is told apart there.
   static constexpr int kParaviewKind = 0;
 
@@ -28,6 +45,11 @@ struct CircleFamily {
   static Vec2 end(const GrainStore& g, std::size_t s, int) { return {g.shape_x_m[s], g.shape_y_m[s]}; }
   /// The radius of curvature where it touches (the Hertz radius).
   static double contactRadius_m(const GrainStore& g, std::size_t s) { return g.shape_radius_m[s]; }
+  /// Its core as segments swept by contactRadius_m (at most ConvexPolygon::kMaxVertices): the centre.
+  static int coreSegments(const GrainStore& g, std::size_t s, CoreSegment* out) {
+    out[0] = {{g.shape_x_m[s], g.shape_y_m[s]}, {g.shape_hx_m[s], g.shape_hy_m[s]}};
+    return 1;
+  }
   static BoundingCapsule bounds(const GrainStore& g, std::size_t s) {
     return {end(g, s, 0), end(g, s, 0), g.shape_radius_m[s]};
   }

@@ -15,11 +15,14 @@ namespace gc {
 
 struct PolygonFamily {
   static constexpr ShapeFamily kId = ShapeFamily::Polygon;
+  static constexpr ContactKind kContact = ContactKind::Area;
   static constexpr int kParaviewKind = 0;
 
   static int endCount(const GrainStore&, std::size_t) { return 1; }
   static Vec2 end(const GrainStore& g, std::size_t s, int) { return {g.shape_x_m[s], g.shape_y_m[s]}; }
   static double contactRadius_m(const GrainStore& g, std::size_t s) { return g.shape_radius_m[s]; }
+  /// Its edges (swept by nothing: the area law, not these, makes its contacts).
+  static int coreSegments(const GrainStore& g, std::size_t s, CoreSegment* out) { return polygonEdges(g, s, out); }
   static BoundingCapsule bounds(const GrainStore& g, std::size_t s) { return {end(g, s, 0), end(g, s, 0), g.shape_radius_m[s]}; }
   template <class F>
   static void topPoints(const GrainStore& g, std::size_t s, F&& f) {

@@ -1,5 +1,5 @@
 // What the engine asks of a rounded polygon in a world (the interface of circle_family.hpp; the
-// shape itself: rounded_polygon.hpp, its contacts: rounded_polygon_contact.hpp): its ends are its
+// shape itself: rounded_polygon.hpp, its contacts: segment_core_contact.hpp, as every family of ContactKind Segments): its ends are its
 // core's world vertices, each a disk of the rounding radius against a wall; its top is made of
 // the tops of its corners; its overlap radius is the rounding radius (corners and faces touch as
 // disks of that radius); its bounding circle; its outline the core polygon and circles of the
@@ -16,6 +16,7 @@ namespace gc {
 
 struct RoundedPolygonFamily {
   static constexpr ShapeFamily kId = ShapeFamily::RoundedPolygon;
+  static constexpr ContactKind kContact = ContactKind::Segments;
   static constexpr int kParaviewKind = 3;
 
   static int endCount(const GrainStore& g, std::size_t s) { return g.shape_poly_count[s]; }
@@ -24,6 +25,8 @@ struct RoundedPolygonFamily {
     return {g.poly_x_m[v], g.poly_y_m[v]};
   }
   static double contactRadius_m(const GrainStore& g, std::size_t s) { return g.shape_rounding_m[s]; }
+  /// Its core's edges, swept by the rounding radius.
+  static int coreSegments(const GrainStore& g, std::size_t s, CoreSegment* out) { return polygonEdges(g, s, out); }
   static BoundingCapsule bounds(const GrainStore& g, std::size_t s) {
     const Vec2 c = {g.shape_x_m[s], g.shape_y_m[s]};
     return {c, c, g.shape_radius_m[s]};

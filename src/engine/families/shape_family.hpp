@@ -13,4 +13,15 @@ enum class ShapeFamily : unsigned char {
   RoundedPolygon,  // a convex core polygon swept by shape_rounding_m (rounded_polygon.hpp)
 };
 
+/// How shapes of a family touch, declared by each family's unit (kContact): the pair kind of two
+/// shapes follows from their two kinds (narrow_phase.hpp's pairKind), so a new family that touches
+/// as a core of segments swept by a radius needs no new pair kind.
+enum class ContactKind : unsigned char {
+  Circle,    // a disk: the circle-circle fast path
+  Capsule,   // one segment swept by a radius: the capsule path (capsule_contact.hpp)
+  Area,      // the area law of sharp polygons (polygon_contact.hpp)
+  Segments,  // a core of segments swept by a radius: the nearest pair of segments as capsules
+             // (segment_core_contact.hpp), its ends disks against walls
+};
+
 }  // namespace gc

@@ -1,10 +1,11 @@
-// Where a rounded polygon touches a circle, a capsule or another rounded polygon
-// (rounded_polygon.hpp). Each shape's core is a set of segments (a circle's centre, a capsule's
-// core, a rounded polygon's edges), each swept by the shape's contact radius; the contact is that of
-// the two nearest segments taken as two capsules (capsule_contact.hpp): one Hertz point at the
-// closest points of the cores when a corner touches, the capsule's blend of two points sharing the
-// load when two faces lie within 10 degrees of parallel. While the cores do not cross, the nearest
-// pair of segments holds the closest points of the two cores, so the overlap r_a + r_b - distance is
+// Where two shapes touch whose cores are segments swept by a radius (families of ContactKind
+// Segments, e.g. rounded polygons, meeting one another, circles or capsules). Each shape's core is
+// a set of segments (a circle's centre, a capsule's core, a rounded polygon's edges: the family's
+// coreSegments), each swept by the shape's contact radius; the contact is that of the two nearest
+// segments taken as two capsules (capsule_contact.hpp): one Hertz point at the closest points of
+// the cores when a corner touches, the capsule's blend of two points sharing the load when two
+// faces lie within 10 degrees of parallel. While the cores do not cross, the nearest pair of
+// segments holds the closest points of the two cores, so the overlap r_a + r_b - distance is
 // exact (the nearest pair is found by the ends' distances to the other segment: two segments that
 // do not cross are nearest at an end of one of them).
 //
@@ -26,28 +27,7 @@
 
 namespace gc {
 
-namespace rounded_detail {
-
-/// A core segment: centre and half vector (the segment is c +- h).
-struct CoreSegment {
-  Vec2 c, h;
-};
-
-/// Shape s's core as segments: one for a circle (zero length) or a capsule, one per edge of a
-/// rounded polygon's core. Returns their count (at most 8).
-inline int coreSegments(const GrainStore& g, std::size_t s, CoreSegment* out) {
-  if (!g.isRounded(s)) {
-    out[0] = {{g.shape_x_m[s], g.shape_y_m[s]}, {g.shape_hx_m[s], g.shape_hy_m[s]}};
-    return 1;
-  }
-  const int first = g.shape_poly_first[s], n = g.shape_poly_count[s];
-  for (int i = 0; i < n; ++i) {
-    const int j = first + (i + 1) % n;
-    const Vec2 p = {g.poly_x_m[first + i], g.poly_y_m[first + i]}, q = {g.poly_x_m[j], g.poly_y_m[j]};
-    out[i] = {0.5 * (p + q), 0.5 * (q - p)};
-  }
-  return n;
-}
+namespace segment_detail {
 
 /// The gap of two segments: the squared distance and the vector between their nearest points.
 struct Gap {
@@ -87,14 +67,13 @@ inline double faceToFace(const CoreSegment& a, const CoreSegment& b, const Gap& 
   return ab * ab / (la2 * lb2) * side;
 }
 
-}  // namespace rounded_detail
+}  // namespace segment_detail
 
-/// The contact of shapes sa and sb, at least one a rounded polygon, neither a sharp polygon (no
-/// points when they do not touch).
-inline ContactPoints roundedContact(const GrainStore& g, std::size_t sa, std::size_t sb) {
-  using rounded_detail::CoreSegment;
+/// The contact of shapes sa and sb, neither touching by the area law (no points when they do not
+/// touch).
+inline ContactPoints segmentCoreContact(const GrainStore& g, std::size_t sa, std::size_t sb) {
   CoreSegment a[ConvexPolygon::kMaxVertices], b[ConvexPolygon::kMaxVertices];
-  const int na = rounded_detail::coreSegments(g, sa, a), nb = rounded_detail::coreSegments(g, sb, b);
+  const int na = coreSegments(g, sa, a), nb = coreSegments(g, sb, b);
   const double ra = contactRadius_m(g, sa), rb = contactRadius_m(g, sb), rsum = ra + rb;
   // Pairs whose distances differ by less than this are equally near (rounding of the coordinates).
   const double tie_m = 1e-9 * rsum;
@@ -102,9 +81,9 @@ inline ContactPoints roundedContact(const GrainStore& g, std::size_t sa, std::si
   double best_d = 0, best_parallel = 0;
   for (int i = 0; i < na; ++i)
     for (int j = 0; j < nb; ++j) {
-      const rounded_detail::Gap gap = rounded_detail::segmentGap(a[i], b[j]);
+      const segment_detail::Gap gap = segment_detail::segmentGap(a[i], b[j]);
       const double d = std::sqrt(gap.d2);
-      const double parallel = rounded_detail::faceToFace(a[i], b[j], gap);
+      const double parallel = segment_detail::faceToFace(a[i], b[j], gap);
       if (best_i < 0 || d < best_d - tie_m || (d <= best_d + tie_m && parallel > best_parallel)) {
         if (best_i < 0 || d < best_d) best_d = d;
         best_i = i;
