@@ -64,7 +64,6 @@ struct GrainStore {
 
   bool isCapsule(std::size_t shape) const { return shape_family[shape] == ShapeFamily::Capsule; }
   bool isPolygon(std::size_t shape) const { return shape_family[shape] == ShapeFamily::Polygon; }
-  bool isRounded(std::size_t shape) const { return shape_family[shape] == ShapeFamily::RoundedPolygon; }
 
   /// The radius of the circle of shape s's solid area: the size the area law's stiffness and the
   /// numerical guard give a polygon.

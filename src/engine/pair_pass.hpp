@@ -60,11 +60,9 @@ template <class Law, bool kRotation, class Out>
                                                 const typename Law::Params& gp, const GrainStore& g, int sa, int sb,
                                                 double* history, double* overlap, const Out& out) {
   *overlap = 0;
-  // Bounding circles apart: not touching, without the segments.
-  const double dx = g.shape_x_m[sb] - g.shape_x_m[sa], dy = g.shape_y_m[sb] - g.shape_y_m[sa];
-  const double reach = g.shape_radius_m[sa] + std::hypot(g.shape_hx_m[sa], g.shape_hy_m[sa]) + g.shape_radius_m[sb] +
-                       std::hypot(g.shape_hx_m[sb], g.shape_hy_m[sb]);
-  if (dx * dx + dy * dy >= reach * reach) return {};
+  // Bounding circles apart (a capsule's, narrow_phase.hpp): not touching, without the segments.
+  double separation_m = 0;  // not kept: these pairs have no motion bound
+  if (capsuleBoundsApart(g, sa, sb, &separation_m)) return {};
   const ContactPoints cp = segmentCoreContact(g, sa, sb);
   if (cp.count == 0) return {};
   for (int i = 0; i < cp.count; ++i) *overlap = std::max(*overlap, cp.point[i].overlap_m);

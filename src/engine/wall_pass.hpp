@@ -1,6 +1,6 @@
 // The wall pass of a step: every end of every shape (a circle's centre, a capsule's two core ends,
-// a rounded polygon's core vertices) against every active wall, each end with its own contact slot (walls.hpp), a polygon through the
-// area law against the half-plane. Walls are not in the broadphase: a shape is tested against a
+// a rounded polygon's core vertices) against every active wall, each end with its own contact slot
+// (walls.hpp), a polygon through the area law against the half-plane. Walls are not in the broadphase: a shape is tested against a
 // wall analytically, and an inactive wall costs nothing. Frozen grains' shapes are not walked
 // (the list of awake shapes: freezing.hpp). Included by world.cpp only.
 #pragma once
@@ -20,6 +20,36 @@
 
 namespace gc::pass {
 
+// Wall slot `slot` found apart: its overlap set to 0 and its history forgotten, once.
+template <int H>
+[[gnu::always_inline]] inline void forgetWallSlot(std::size_t slot, double* history, double* overlap_out) {
+  if (overlap_out[slot] == 0) return;
+  overlap_out[slot] = 0;
+  for (int h = 0; h < H; ++h) history[slot * H + h] = 0;
+}
+
+// An end of shape s (a disk of radius_m) at wall slot `slot`: when `hit`, the contact cp's forces on
+// the grain and the slot's overlap and forces recorded; otherwise the slot forgotten. Always
+// inlined: g++ compiled it out of line, and its call for every shape end and wall was 11% of a
+// settled N3 column's instructions (callgrind).
+template <class Law, bool kRotation>
+[[gnu::always_inline]] inline void endWallContact(const ContactAssembler<Law, kRotation>& assemble,
+                                                  const typename Law::Params& wp, GrainStore& g, std::size_t s,
+                                                  std::size_t slot, bool hit, const SingleContact& cp, double radius_m,
+                                                  double* history, double* overlap_out, double* fn_out, double* ft_out) {
+  constexpr int H = Law::kHistory;
+  if (!hit) {
+    forgetWallSlot<H>(slot, history, overlap_out);
+    return;
+  }
+  const int body = g.shape_body[s];
+  const ContactForce f = assemble.template apply<true>(wp, body, -1, radius_m, 0.0, cp, H ? history + slot * H : nullptr,
+                                                       AddToBodies<kRotation, true>{g, body, -1});
+  overlap_out[slot] = cp.point[0].overlap_m;
+  fn_out[slot] = f.fn_N;
+  ft_out[slot] = f.ft_N;
+}
+
 // A polygon against a wall: the area law against the half-plane behind it, one slot per polygon.
 // A polygon whose bounding circle does not reach the wall cannot touch it. Out of line, so that
 // the wall loop of other shapes stays small.
@@ -37,10 +67,7 @@ template <class Law, bool kRotation>
         AddToBodies<kRotation, true>{g, body, -1});
   }
   if (r.depth_m <= 0) {
-    if (overlap_out[slot] != 0) {
-      overlap_out[slot] = 0;
-      for (int h = 0; h < H; ++h) history[slot * H + h] = 0;
-    }
+    forgetWallSlot<H>(slot, history, overlap_out);
     return;
   }
   overlap_out[slot] = r.depth_m;
@@ -54,27 +81,16 @@ template <class Law, bool kRotation>
 // capsules stays as small as it was.
 template <class Law, bool kRotation>
 [[gnu::noinline]] void endsWallContact(const ContactAssembler<Law, kRotation>& assemble, const typename Law::Params& wp,
-                                          GrainStore& g, std::size_t s, const Wall& wall, double* history,
-                                          double* overlap_out, double* fn_out, double* ft_out) {
-  constexpr int H = Law::kHistory;
+                                       GrainStore& g, std::size_t s, const Wall& wall, double* history,
+                                       double* overlap_out, double* fn_out, double* ft_out) {
   const bool near = planeOverlap(wall, g.shape_x_m[s], g.shape_y_m[s], g.shape_radius_m[s]) > 0;
-  const int body = g.shape_body[s];
-  for (int v = 0; v < endCount(g, s); ++v) {
-    const std::size_t slot = g.wallSlot(s, v);
+  const int ends = endCount(g, s);
+  const double radius_m = contactRadius_m(g, s);
+  for (int v = 0; v < ends; ++v) {
     SingleContact cp;
-    if (!(near && planeContact(wall, g, s, v, &cp))) {
-      if (overlap_out[slot] != 0) {
-        overlap_out[slot] = 0;
-        for (int h = 0; h < H; ++h) history[slot * H + h] = 0;
-      }
-      continue;
-    }
-    const ContactForce f = assemble.template apply<true>(wp, body, -1, contactRadius_m(g, s), 0.0, cp,
-                                                         H ? history + slot * H : nullptr,
-                                                         AddToBodies<kRotation, true>{g, body, -1});
-    overlap_out[slot] = cp.point[0].overlap_m;
-    fn_out[slot] = f.fn_N;
-    ft_out[slot] = f.ft_N;
+    const bool hit = near && planeContact(wall, g, s, v, &cp);
+    endWallContact<Law, kRotation>(assemble, wp, g, s, g.wallSlot(s, v), hit, cp, radius_m, history, overlap_out,
+                                   fn_out, ft_out);
   }
 }
 
@@ -82,7 +98,6 @@ template <class Law, bool kRotation>
 void wallPass(const ContactAssembler<Law, kRotation>& assemble, const typename Law::Params& wp,
               const NormalHooke::Params& area_wall, double dt_s, GrainStore& g, WallSet& walls, IndexList shapes,
               const double* motion_m) {
-  constexpr int H = Law::kHistory;
   for (std::size_t w = 0; w < walls.walls.size(); ++w) {
     const Wall& wall = walls.walls[w];
     if (!wall.active) continue;
@@ -91,24 +106,11 @@ void wallPass(const ContactAssembler<Law, kRotation>& assemble, const typename L
     double* fn_out = walls.fn_N[w].data();
     double* ft_out = walls.ft_N[w].data();
     double* apart_out = walls.apart_m[w].data();
-    // One end per shape and slot = shape for circles; two ends (slots 2s, 2s + 1) for capsules.
-    // Always inlined: g++ compiled it out of line, and its call for every shape end and wall was
-    // 11% of a settled N3 column's instructions (callgrind).
-    auto touch = [&](std::size_t s, std::size_t slot, bool hit, const SingleContact& cp, double radius_m) __attribute__((always_inline)) {
-      if (!hit) {
-        if (overlap_out[slot] != 0) {
-          overlap_out[slot] = 0;
-          for (int h = 0; h < H; ++h) history[slot * H + h] = 0;
-        }
-        return;
-      }
-      const int body = g.shape_body[s];
-      const ContactForce f = assemble.template apply<true>(wp, body, -1, radius_m, 0.0, cp,
-                                                           H ? history + slot * H : nullptr,
-                                                           AddToBodies<kRotation, true>{g, body, -1});
-      overlap_out[slot] = cp.point[0].overlap_m;
-      fn_out[slot] = f.fn_N;
-      ft_out[slot] = f.ft_N;
+    // One end per shape, slot wallSlot(s, 0) (= s with circles alone); a capsule's two ends in
+    // slots wallSlot(s, 0) and (s, 1).
+    auto touch = [&](std::size_t s, std::size_t slot, bool hit, const SingleContact& cp, double radius_m)
+                     __attribute__((always_inline)) {
+      endWallContact<Law, kRotation>(assemble, wp, g, s, slot, hit, cp, radius_m, history, overlap_out, fn_out, ft_out);
     };
     if (!g.has_capsules && !g.has_polygons && !g.has_segment_cores) {
       for (std::size_t j = 0; j < shapes.size(); ++j) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <stdexcept>
 
 #include "engine/units.hpp"
@@ -23,27 +24,30 @@ Material readMaterial(TableReader t, const Material& base) {
   return m;
 }
 
+// Refuses the first of `keys` the table has, as not applying to `shape` (`applies`: what does).
+void refuseKeys(TableReader& t, std::initializer_list<const char*> keys, const char* shape, const char* applies) {
+  for (const char* key : keys)
+    if (t.has(key))
+      throw SceneError(t.name(key) + " does not apply to shape = \"" + shape + "\" (" + applies + ")");
+}
+
 }  // namespace
 
 GrainKind readGrainKind(TableReader& t) {
   const std::string shape =
       t.choice("shape", "circle", {"circle", "glued", "capsule", "polygon", "rectangle", "rounded_polygon"});
   if (shape == "rounded_polygon") {
-    if (t.has("spheres") || t.has("elongation"))
-      throw SceneError(t.name(t.has("spheres") ? "spheres" : "elongation") +
-                       " does not apply to shape = \"rounded_polygon\" (sides and rounding do)");
+    refuseKeys(t, {"spheres", "elongation"}, "rounded_polygon", "sides and rounding do");
     const int sides = static_cast<int>(t.integer("sides", 4, 3, 8));
     return GrainKind::roundedPolygon(sides, t.number("rounding", 0.1, {0, 0.5, true, true}));
   }
   if (t.has("rounding")) throw SceneError(t.name("rounding") + " needs shape = \"rounded_polygon\"");
   if (shape == "polygon") {
-    if (t.has("spheres") || t.has("elongation"))
-      throw SceneError(t.name(t.has("spheres") ? "spheres" : "elongation") + " does not apply to shape = \"polygon\" (sides does)");
+    refuseKeys(t, {"spheres", "elongation"}, "polygon", "sides does");
     return GrainKind::polygon(static_cast<int>(t.integer("sides", 4, 3, 8)));
   }
   if (shape == "rectangle") {
-    if (t.has("spheres") || t.has("sides"))
-      throw SceneError(t.name(t.has("spheres") ? "spheres" : "sides") + " does not apply to shape = \"rectangle\" (elongation does)");
+    refuseKeys(t, {"spheres", "sides"}, "rectangle", "elongation does");
     return GrainKind::rectangle(t.number("elongation", 3.0, {1, GrainKind::kMaxElongation, true, false}));
   }
   if (t.has("sides")) throw SceneError(t.name("sides") + " needs shape = \"polygon\" or \"rounded_polygon\"");

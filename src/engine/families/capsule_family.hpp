@@ -24,10 +24,7 @@ struct CapsuleFamily {
             g.shape_y_m[s] + (e == 0 ? -g.shape_hy_m[s] : g.shape_hy_m[s])};
   }
   static double contactRadius_m(const GrainStore& g, std::size_t s) { return g.shape_radius_m[s]; }
-  static int coreSegments(const GrainStore& g, std::size_t s, CoreSegment* out) {
-    out[0] = {{g.shape_x_m[s], g.shape_y_m[s]}, {g.shape_hx_m[s], g.shape_hy_m[s]}};
-    return 1;
-  }
+  static int coreSegments(const GrainStore& g, std::size_t s, CoreSegment* out) { return centreSegment(g, s, out); }
   static BoundingCapsule bounds(const GrainStore& g, std::size_t s) { return {end(g, s, 0), end(g, s, 1), g.shape_radius_m[s]}; }
   template <class F>
   static void topPoints(const GrainStore& g, std::size_t s, F&& f) {

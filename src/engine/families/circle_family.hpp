@@ -34,6 +34,19 @@ inline int polygonEdges(const GrainStore& g, std::size_t s, CoreSegment* out) {
   return n;
 }
 
+/// The bounding circle of shape s about its centre (shape_radius_m): a circle's, a polygon's and a
+/// rounded polygon's bounding capsule.
+inline BoundingCapsule boundingCircle(const GrainStore& g, std::size_t s) {
+  const Vec2 c = {g.shape_x_m[s], g.shape_y_m[s]};
+  return {c, c, g.shape_radius_m[s]};
+}
+
+/// The core of a circle or capsule as its one segment, centre +- half vector (zero for a circle).
+inline int centreSegment(const GrainStore& g, std::size_t s, CoreSegment* out) {
+  out[0] = {{g.shape_x_m[s], g.shape_y_m[s]}, {g.shape_hx_m[s], g.shape_hy_m[s]}};
+  return 1;
+}
+
 struct CircleFamily {
   static constexpr ShapeFamily kId = ShapeFamily::Circle;
   static constexpr ContactKind kContact = ContactKind::Circle;
@@ -46,13 +59,8 @@ struct CircleFamily {
   /// The radius of curvature where it touches (the Hertz radius).
   static double contactRadius_m(const GrainStore& g, std::size_t s) { return g.shape_radius_m[s]; }
   /// Its core as segments swept by contactRadius_m (at most ConvexPolygon::kMaxVertices): the centre.
-  static int coreSegments(const GrainStore& g, std::size_t s, CoreSegment* out) {
-    out[0] = {{g.shape_x_m[s], g.shape_y_m[s]}, {g.shape_hx_m[s], g.shape_hy_m[s]}};
-    return 1;
-  }
-  static BoundingCapsule bounds(const GrainStore& g, std::size_t s) {
-    return {end(g, s, 0), end(g, s, 0), g.shape_radius_m[s]};
-  }
+  static int coreSegments(const GrainStore& g, std::size_t s, CoreSegment* out) { return centreSegment(g, s, out); }
+  static BoundingCapsule bounds(const GrainStore& g, std::size_t s) { return boundingCircle(g, s); }
   /// The points its top is made of, each as f(x, top).
   template <class F>
   static void topPoints(const GrainStore& g, std::size_t s, F&& f) {

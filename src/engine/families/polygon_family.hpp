@@ -23,7 +23,7 @@ struct PolygonFamily {
   static double contactRadius_m(const GrainStore& g, std::size_t s) { return g.shape_radius_m[s]; }
   /// Its edges (swept by nothing: the area law, not these, makes its contacts).
   static int coreSegments(const GrainStore& g, std::size_t s, CoreSegment* out) { return polygonEdges(g, s, out); }
-  static BoundingCapsule bounds(const GrainStore& g, std::size_t s) { return {end(g, s, 0), end(g, s, 0), g.shape_radius_m[s]}; }
+  static BoundingCapsule bounds(const GrainStore& g, std::size_t s) { return boundingCircle(g, s); }
   template <class F>
   static void topPoints(const GrainStore& g, std::size_t s, F&& f) {
     double top = -1e300;

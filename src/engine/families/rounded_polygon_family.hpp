@@ -27,10 +27,7 @@ struct RoundedPolygonFamily {
   static double contactRadius_m(const GrainStore& g, std::size_t s) { return g.shape_rounding_m[s]; }
   /// Its core's edges, swept by the rounding radius.
   static int coreSegments(const GrainStore& g, std::size_t s, CoreSegment* out) { return polygonEdges(g, s, out); }
-  static BoundingCapsule bounds(const GrainStore& g, std::size_t s) {
-    const Vec2 c = {g.shape_x_m[s], g.shape_y_m[s]};
-    return {c, c, g.shape_radius_m[s]};
-  }
+  static BoundingCapsule bounds(const GrainStore& g, std::size_t s) { return boundingCircle(g, s); }
   template <class F>
   static void topPoints(const GrainStore& g, std::size_t s, F&& f) {
     for (int e = 0; e < endCount(g, s); ++e) {

@@ -20,15 +20,13 @@ double Packing::height_m() const {
     if (g.kind.isPolygon() || g.kind.family() == GrainFamily::RoundedPolygon) {
       // The highest vertex of the polygon (or of the rounded polygon's core, plus its rounding)
       // turned by its angle.
+      auto highest = [&](const ConvexPolygon& core, double rounding_m) {
+        const ConvexPolygon at = placed(core, {g.x_m, g.y_m}, g.angle_rad);
+        for (int i = 0; i < at.count; ++i) top = std::max(top, at.v[i].y + rounding_m);
+      };
       const GrainShape shape = g.kind.shape(g.diameter_m);
-      for (const ConvexPolygon& poly : shape.polygons) {
-        const ConvexPolygon at = placed(poly, {g.x_m, g.y_m}, g.angle_rad);
-        for (int i = 0; i < at.count; ++i) top = std::max(top, at.v[i].y);
-      }
-      for (const RoundedPolygon& rp : shape.rounded) {
-        const ConvexPolygon at = placed(rp.core, {g.x_m, g.y_m}, g.angle_rad);
-        for (int i = 0; i < at.count; ++i) top = std::max(top, at.v[i].y + rp.radius_m);
-      }
+      for (const ConvexPolygon& poly : shape.polygons) highest(poly, 0.0);
+      for (const RoundedPolygon& rp : shape.rounded) highest(rp.core, rp.radius_m);
       continue;
     }
     // The top of an elongated grain: the highest of its end caps.
