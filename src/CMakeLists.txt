@@ -3,8 +3,11 @@
 
 # The DEM engine: grains, shapes, broadphase, contact laws, walls, integrator, time step, freezing,
 # guard, world. It knows nothing of columns, studies, scene files or output files.
-add_library(gc_engine
-  engine/material.cpp engine/shapes.cpp engine/rounded_polygon.cpp engine/grain_store.cpp engine/pair_list.cpp engine/broadphase.cpp
+# Every family of shapes is a unit in engine/families/ (registry.hpp), built from that folder: a new
+# family's files need no line here.
+file(GLOB GC_FAMILY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/families/*.cpp)
+add_library(gc_engine ${GC_FAMILY_SOURCES}
+  engine/material.cpp engine/shapes.cpp engine/grain_store.cpp engine/pair_list.cpp engine/broadphase.cpp
   engine/walls.cpp engine/integrator.cpp engine/time_step.cpp engine/world.cpp engine/world_measures.cpp engine/guard.cpp
   engine/freezing.cpp engine/motion_bound.cpp engine/world_state.cpp engine/grain_kind.cpp engine/contact/contact_model.cpp engine/contact/normal_hertz.cpp engine/contact/capsule_contact.cpp
 )

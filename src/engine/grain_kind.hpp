@@ -1,52 +1,58 @@
-// The kind of a grain, one typed descriptor instead of strings threaded through the code: a
-// circle, N_k (k circles glued in a line on one rigid body, the PRE article's elongated grains), a
-// capsule of elongation L/d, a regular polygon of k sides, a rectangle of elongation L/d
-// (shapes.hpp: regularPolygonGrain, rectangleGrain) or a regular rounded polygon of k sides and
-// rounding radius f d (rounded_polygon.hpp). Everything else about a kind derives from it: its name in files
-// ("circle", "N3", "capsule5"), its length in diameters, its solid area and its shape.
+// The kind of a grain, one typed descriptor instead of strings threaded through the code: its
+// family (family_names.hpp: a circle, N_k, a capsule, a regular polygon, a rectangle, a rounded
+// polygon) and that family's parameters (the k of N_k, an elongation, sides and rounding).
+// Everything else about a kind is its family's unit's answer (families/, found through
+// registry.hpp's visitKind): its name in files ("circle", "N3", "capsule5"), its scene keys, its
+// length in diameters, its solid area, its shape and its top in a packing. The kinds themselves
+// are made by their units' factories (gluedKind, capsuleKind, ...) or by parse().
 #pragma once
 
+#include <array>
+#include <cmath>
 #include <string>
+#include <vector>
 
+#include "engine/families/family_names.hpp"
 #include "engine/shapes.hpp"
+#include "engine/units.hpp"
 
 namespace gc {
 
-enum class GrainFamily { Circle, Glued, Capsule, Polygon, Rectangle, RoundedPolygon };
+/// One parameter of a family of kinds, as its unit declares it: the scene key of `[column]` and
+/// `[[grain]]` that sets it, whether it is a whole number, its default and its allowed range.
+struct KindParameter {
+  const char* key;
+  bool whole;
+  double default_value;
+  double lo, hi;
+  bool lo_open, hi_open;
+};
 
 class GrainKind {
  public:
-  static constexpr int kMaxSpheres = 64;
-  static constexpr double kMaxElongation = 64;
+  static constexpr int kMaxParameters = 2;
+  using Parameters = std::array<double, kMaxParameters>;
 
   GrainKind() = default;  // a circle
-  static GrainKind circle() { return GrainKind(); }
-  /// N_k; k = 1 is the circle. Throws std::invalid_argument outside [1, kMaxSpheres].
-  static GrainKind glued(int spheres);
-  /// A capsule of elongation L / d in [1, kMaxElongation]; 1 is the circle.
-  static GrainKind capsule(double elongation);
-  /// A regular polygon of k = 3 ... 8 sides with the area of the circle of diameter d.
-  static GrainKind polygon(int sides);
-  /// A rectangle of length e d (e in (1, 64]) with the area of the capsule of elongation e.
-  static GrainKind rectangle(double elongation);
-  /// A regular rounded polygon of k = 3 ... 8 sides, rounding radius f d (f in (0, 0.5)), with the
-  /// area of the circle of diameter d.
-  static GrainKind roundedPolygon(int sides, double rounding);
-  /// "circle" or "N1" (a circle), "N<k>" (k = 2 ... 64), "capsule<e>" (e in [1, 64], a number as
-  /// name() writes it: "capsule5", "capsule2.5"), "polygon<k>" (k = 3 ... 8), "rectangle<e>"
-  /// (e in (1, 64]), "rounded<k>r<f>" (k = 3 ... 8, f in (0, 0.5): "rounded4r0.1"). The whole text must match: "N3x", "N 3", "capsule3junk" and "N1/../x" are
-  /// refused with std::invalid_argument naming the forms.
+  /// The kind of `family` with its unit's `parameters` (in the order the unit declares them) and its
+  /// length in diameters, both already checked by the unit: what the units' factories return.
+  GrainKind(GrainFamily family, Parameters parameters, double length_in_diameters)
+      : family_(family), parameters_(parameters), length_(length_in_diameters) {}
+
+  /// Any kind's name as name() writes it, e.g. "circle", "N3", "capsule2.5", "polygon5",
+  /// "rectangle3", "rounded4r0.1" (the forms: grainKindForms()). The whole text must match: "N3x",
+  /// "N 3", "capsule3junk" and "N1/../x" are refused with std::invalid_argument naming the forms.
   static GrainKind parse(const std::string& name);
 
   GrainFamily family() const { return family_; }
-  /// k of N_k, 1 for a circle or a capsule.
-  int spheres() const { return spheres_; }
-  /// A polygon or a rectangle: a polygon grain (the area law, polygon_contact.hpp).
-  bool isPolygon() const { return family_ == GrainFamily::Polygon || family_ == GrainFamily::Rectangle; }
-  /// Sides of a polygon or a rounded polygon (0 for the other kinds).
-  int sides() const { return sides_; }
-  /// A rounded polygon's rounding radius over d (0 for the other kinds).
-  double rounding() const { return rounding_; }
+  /// Parameter i of the kind, in its unit's order (0 when the family has fewer).
+  double parameter(int i) const { return parameters_[i]; }
+  /// The family of shapes its parts are.
+  ShapeFamily shapeFamily() const;
+  /// Spheres in the quasi-2D sphere model: k of N_k, 1 for every other kind.
+  int spheres() const;
+  /// A sharp polygon (a polygon or a rectangle): a grain of the area law (polygon_contact.hpp).
+  bool isPolygon() const;
   /// Length in diameters: 1 (circle), k (N_k), L / d (capsule, rectangle), the circumscribed
   /// circle's diameter over d (regular polygon, rounded polygon).
   double lengthInDiameters() const { return length_; }
@@ -62,19 +68,63 @@ class GrainKind {
   double planeArea_m2(double diameter_m) const;
   /// The rigid body's shape for diameter d, along the body x axis.
   GrainShape shape(double diameter_m) const;
+  /// The height of the grain's highest point when it lies at (x, y) turned by angle (a packing's
+  /// height is the highest of its grains').
+  double top_m(double diameter_m, double x_m, double y_m, double angle_rad) const;
 
   bool operator==(const GrainKind& o) const {
-    return family_ == o.family_ && spheres_ == o.spheres_ && length_ == o.length_ && sides_ == o.sides_ &&
-           rounding_ == o.rounding_;
+    return family_ == o.family_ && parameters_ == o.parameters_ && length_ == o.length_;
   }
   bool operator!=(const GrainKind& o) const { return !(*this == o); }
 
  private:
   GrainFamily family_ = GrainFamily::Circle;
-  int spheres_ = 1;
+  Parameters parameters_{};
   double length_ = 1;
-  int sides_ = 0;
-  double rounding_ = 0;
 };
+
+/// The circle, the default kind.
+inline GrainKind circleKind() { return GrainKind(); }
+
+/// What most kinds answer alike: a kind's unit derives from this and declares only what differs
+/// (the interface in full: CircleKind, circle_family.hpp).
+struct KindDefaults {
+  /// One sphere in the quasi-2D sphere model.
+  static int spheres(const GrainKind&) { return 1; }
+  /// The bounding circle's diameter is the length.
+  static double boundingInDiameters(const GrainKind& k) { return k.lengthInDiameters(); }
+  /// The circle (a kind of about one diameter).
+  static GrainKind gluedOfSameLength(const GrainKind&) { return circleKind(); }
+  /// The circle's area, as the polygons and rounded polygons are sized.
+  static double planeArea_m2(const GrainKind&, double d) { return kPi / 4 * d * d; }
+  /// The top of a grain of length L = lengthInDiameters d lying at (x, y) turned by angle: the
+  /// highest of its end caps (a circle, N_k, a capsule).
+  static double top_m(const GrainKind& k, double d, double, double y_m, double angle_rad) {
+    const double reach = 0.5 * (k.lengthInDiameters() - 1) * d * std::fabs(std::sin(angle_rad));
+    return y_m + reach + 0.5 * d;
+  }
+};
+
+/// The forms of every kind's name, for messages: "a grain kind is "circle", N<k> (...), ...".
+const std::string& grainKindForms();
+/// Refuses `text` as a grain kind: std::invalid_argument naming it and the forms.
+[[noreturn]] void refuseGrainKind(const std::string& text);
+
+/// A number as a kind's name writes it: the shortest text that reads back to the same double.
+std::string kindNumber(double v);
+/// Reads a number of a kind's name: digits and at most one decimal point, nothing else (no sign,
+/// exponent, space or slash). False when `text` is not such a number.
+bool readKindNumber(const std::string& text, double* v);
+
+/// The scene's `shape` values of every family of kinds and their parameters, in the registry's
+/// order: what the scene reader offers and checks.
+struct KindScene {
+  GrainFamily family;
+  const char* shape;
+  std::vector<KindParameter> parameters;
+};
+const std::vector<KindScene>& kindScenes();
+/// The kind of `family` from its parameters' values (in kindScenes()'s order), checked by its unit.
+GrainKind kindFromParameters(GrainFamily family, const std::vector<double>& values);
 
 }  // namespace gc

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/families/registry.hpp"
 #include "engine/index_list.hpp"
 #include "engine/units.hpp"
 
@@ -25,11 +26,10 @@ int GrainStore::addGrain(const GrainShape& shape, const MassProperties& mass, do
   inv_mass_1_kg.push_back(1.0 / mass.mass_kg);
   inv_inertia_1_kg_m2.push_back(1.0 / mass.inertia_kg_m2);
   first_shape.push_back(static_cast<int>(shapeCount()));
-  shape_count.push_back(
-      static_cast<int>(shape.circles.size() + shape.capsules.size() + shape.polygons.size() + shape.rounded.size()));
+  shape_count.push_back(static_cast<int>(shape.parts.size()));
   const double c = std::cos(angle), s = std::sin(angle);
   double reach = 0;
-  auto addPart = [&](double lx, double ly, double radius, double half_length, double axis) {
+  auto addPart = [&](double lx, double ly, double radius, double half_length, double axis, ShapeFamily family) {
     shape_body.push_back(id);
     shape_lx_m.push_back(lx);
     shape_ly_m.push_back(ly);
@@ -45,23 +45,18 @@ int GrainStore::addGrain(const GrainShape& shape, const MassProperties& mass, do
     shape_poly_first.push_back(-1);
     shape_poly_count.push_back(0);
     shape_rounding_m.push_back(0);
-    shape_family.push_back(half_length > 0 ? ShapeFamily::Capsule : ShapeFamily::Circle);
-    shape_area_m2.push_back(kPi * radius * radius + 4 * half_length * radius);
+    shape_family.push_back(family);
     shape_longest_edge_m.push_back(0);
     reach = std::max(reach, std::hypot(lx, ly) + half_length + radius);
     if (lx != 0 || ly != 0) has_offset_shapes = true;
-    if (half_length > 0) {
-      has_capsules = true;
-      wall_ends = std::max<std::size_t>(wall_ends, 2);
-    }
   };
-  // A polygon's or a rounded polygon's core: centred on its centroid, the vertices kept in the body frame.
+  // A polygon's or a rounded polygon's core: centred on its centroid (its bounding circle's centre,
+  // of its circumradius plus the rounding), the vertices kept in the body frame.
   auto addVertices = [&](const ConvexPolygon& poly, double rounding_m, ShapeFamily family) {
     const Vec2 centre = polygonCentroid(poly);
     double radius = 0;
     for (int i = 0; i < poly.count; ++i) radius = std::max(radius, std::hypot(poly.v[i].x - centre.x, poly.v[i].y - centre.y));
-    addPart(centre.x, centre.y, radius + rounding_m, 0.0, 0.0);
-    shape_family.back() = family;
+    addPart(centre.x, centre.y, radius + rounding_m, 0.0, 0.0, family);
     shape_rounding_m.back() = rounding_m;
     shape_poly_first.back() = static_cast<int>(poly_lx_m.size());
     shape_poly_count.back() = poly.count;
@@ -73,19 +68,18 @@ int GrainStore::addGrain(const GrainShape& shape, const MassProperties& mass, do
       poly_y_m.push_back(y + s * poly.v[i].x + c * poly.v[i].y);
     }
   };
-  for (const Circle& circle : shape.circles) addPart(circle.x_m, circle.y_m, circle.radius_m, 0.0, 0.0);
-  for (const Capsule& cap : shape.capsules)
-    addPart(cap.x_m, cap.y_m, cap.radius_m, cap.half_length_m, cap.axis_rad);
-  for (const ConvexPolygon& poly : shape.polygons) {
-    addVertices(poly, 0.0, ShapeFamily::Polygon);
-    shape_area_m2.back() = polygonArea_m2(poly);
-    has_polygons = true;
-  }
-  for (const RoundedPolygon& rp : shape.rounded) {
-    addVertices(rp.core, rp.radius_m, ShapeFamily::RoundedPolygon);
-    shape_area_m2.back() = roundedPolygonArea_m2(rp);
-    wall_ends = std::max<std::size_t>(wall_ends, static_cast<std::size_t>(rp.core.count));
-    has_segment_cores = true;
+  for (const ShapePart& part : shape.parts) {
+    if (part.core.count > 0) addVertices(part.core, part.radius_m, part.family);
+    else addPart(part.x_m, part.y_m, part.radius_m, part.half_length_m, part.axis_rad, part.family);
+    // What the family declares: the part's area, its wall slots and the contact path it needs.
+    visitFamily(part.family, [&](auto family) {
+      using F = decltype(family);
+      shape_area_m2.push_back(F::partArea_m2(part));
+      wall_ends = std::max<std::size_t>(wall_ends, static_cast<std::size_t>(F::wallEnds(part)));
+      has_capsules = has_capsules || F::kContact == ContactKind::Capsule;
+      has_polygons = has_polygons || F::kContact == ContactKind::Area;
+      has_segment_cores = has_segment_cores || F::kContact == ContactKind::Segments;
+    });
   }
   // The area law of sharp polygons and the Hertz contacts of rounded ones have no contact between
   // them (a scene holds one kind of grain).

@@ -10,7 +10,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "engine/families/shape_family.hpp"
+#include "engine/families/family_names.hpp"
 #include "engine/shapes.hpp"
 #include "engine/units.hpp"
 
@@ -34,7 +34,7 @@ struct GrainStore {
   std::vector<double> shape_x_m, shape_y_m;
   std::vector<double> shape_hx_m, shape_hy_m;
 
-  std::vector<ShapeFamily> shape_family;  // families/shape_family.hpp
+  std::vector<ShapeFamily> shape_family;  // families/family_names.hpp
 
   // Polygons and rounded polygons' cores: shape s's vertices are poly_*[shape_poly_first[s] ...] (shape_poly_count[s] of them,
   // counter-clockwise), in the body frame (poly_lx/ly) and in the world (poly_x/y, refreshed with

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <cstddef>
 
-#include "engine/families/families.hpp"
+#include "engine/families/registry.hpp"
 #include "engine/grain_store.hpp"
 #include "engine/walls.hpp"
 

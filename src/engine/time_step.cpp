@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "engine/contact/contact_law.hpp"
+#include "engine/families/registry.hpp"
 #include "engine/units.hpp"
 
 namespace gc {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <initializer_list>
 #include <stdexcept>
 
 #include "engine/units.hpp"
@@ -24,43 +23,39 @@ Material readMaterial(TableReader t, const Material& base) {
   return m;
 }
 
-// Refuses the first of `keys` the table has, as not applying to `shape` (`applies`: what does).
-void refuseKeys(TableReader& t, std::initializer_list<const char*> keys, const char* shape, const char* applies) {
-  for (const char* key : keys)
-    if (t.has(key))
-      throw SceneError(t.name(key) + " does not apply to shape = \"" + shape + "\" (" + applies + ")");
-}
-
 }  // namespace
 
 GrainKind readGrainKind(TableReader& t) {
-  const std::string shape =
-      t.choice("shape", "circle", {"circle", "glued", "capsule", "polygon", "rectangle", "rounded_polygon"});
-  if (shape == "rounded_polygon") {
-    refuseKeys(t, {"spheres", "elongation"}, "rounded_polygon", "sides and rounding do");
-    const int sides = static_cast<int>(t.integer("sides", 4, 3, 8));
-    return GrainKind::roundedPolygon(sides, t.number("rounding", 0.1, {0, 0.5, true, true}));
+  // The shapes and their keys are the families' declarations (grain_kind.hpp's kindScenes).
+  const std::vector<KindScene>& scenes = kindScenes();
+  std::vector<std::string> shapes;
+  for (const KindScene& k : scenes) shapes.push_back(k.shape);
+  const std::string shape = t.choice("shape", "circle", shapes);
+  const KindScene& chosen = *std::find_if(scenes.begin(), scenes.end(), [&](const KindScene& k) { return k.shape == shape; });
+  auto takes = [](const KindScene& k, const std::string& key) {
+    return std::any_of(k.parameters.begin(), k.parameters.end(), [&](const KindParameter& p) { return key == p.key; });
+  };
+  // A key of another shape is refused, naming the shapes it belongs to and the keys this one takes.
+  for (const KindScene& other : scenes)
+    for (const KindParameter& p : other.parameters) {
+      if (takes(chosen, p.key) || !t.has(p.key)) continue;
+      std::string owners, keys;
+      for (const KindScene& k : scenes)
+        if (takes(k, p.key)) owners += std::string(owners.empty() ? "" : " or ") + "\"" + k.shape + "\"";
+      for (const KindParameter& q : chosen.parameters) keys += std::string(keys.empty() ? "" : ", ") + q.key;
+      throw SceneError(t.name(p.key) + " does not apply to shape = \"" + shape + "\" (it is a key of shape = " + owners +
+                       "; \"" + shape + "\" takes " + (keys.empty() ? std::string("no keys") : keys) + ")");
+    }
+  std::vector<double> values;
+  for (const KindParameter& p : chosen.parameters)
+    values.push_back(p.whole ? static_cast<double>(t.integer(p.key, static_cast<long long>(p.default_value),
+                                                             static_cast<long long>(p.lo), static_cast<long long>(p.hi)))
+                             : t.number(p.key, p.default_value, {p.lo, p.hi, p.lo_open, p.hi_open}));
+  try {
+    return kindFromParameters(chosen.family, values);
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(t.name("shape") + ": " + e.what());
   }
-  if (t.has("rounding")) throw SceneError(t.name("rounding") + " needs shape = \"rounded_polygon\"");
-  if (shape == "polygon") {
-    refuseKeys(t, {"spheres", "elongation"}, "polygon", "sides does");
-    return GrainKind::polygon(static_cast<int>(t.integer("sides", 4, 3, 8)));
-  }
-  if (shape == "rectangle") {
-    refuseKeys(t, {"spheres", "sides"}, "rectangle", "elongation does");
-    return GrainKind::rectangle(t.number("elongation", 3.0, {1, GrainKind::kMaxElongation, true, false}));
-  }
-  if (t.has("sides")) throw SceneError(t.name("sides") + " needs shape = \"polygon\" or \"rounded_polygon\"");
-  if (shape == "glued") {
-    return GrainKind::glued(static_cast<int>(t.integer("spheres", 3, 2, GrainKind::kMaxSpheres)));
-  }
-  if (shape == "capsule") {
-    return GrainKind::capsule(t.number("elongation", 3.0, Range::closed(1, GrainKind::kMaxElongation)));
-  }
-  if (t.has("spheres") || t.has("elongation"))
-    throw SceneError(t.name(t.has("spheres") ? "spheres" : "elongation") +
-                     " needs shape = \"glued\" (spheres) or \"capsule\" (elongation); a circle has neither");
-  return GrainKind::circle();
 }
 
 EngineScene readEngineScene(TableReader& r) {

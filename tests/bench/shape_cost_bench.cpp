@@ -11,9 +11,10 @@
 #include <map>
 #include <memory>
 
+#include "engine/families/registry.hpp"
+#include "engine/units.hpp"
 #include "experiments/column/column_world.hpp"
 #include "experiments/column/preparation.hpp"
-#include "engine/units.hpp"
 
 namespace {
 
@@ -31,13 +32,13 @@ ColumnScene scene(Shape shape) {
   ColumnScene s;
   s.column.grains = kGrains;
   s.column.aspect_ratio = 2.0;
-  if (shape == kN5) s.column.grain = GrainKind::glued(5);
-  if (shape == kCapsule5) s.column.grain = GrainKind::capsule(5);
-  if (shape == kN3) s.column.grain = GrainKind::glued(3);
-  if (shape == kCapsule3) s.column.grain = GrainKind::capsule(3);
-  if (shape == kSquare) s.column.grain = GrainKind::polygon(4);
-  if (shape == kHexagon) s.column.grain = GrainKind::polygon(6);
-  if (shape == kRectangle3) s.column.grain = GrainKind::rectangle(3);
+  if (shape == kN5) s.column.grain = gluedKind(5);
+  if (shape == kCapsule5) s.column.grain = capsuleKind(5);
+  if (shape == kN3) s.column.grain = gluedKind(3);
+  if (shape == kCapsule3) s.column.grain = capsuleKind(3);
+  if (shape == kSquare) s.column.grain = polygonKind(4);
+  if (shape == kHexagon) s.column.grain = polygonKind(6);
+  if (shape == kRectangle3) s.column.grain = rectangleKind(3);
   s.run.progress = false;
   s.run.pictures = false;
   s.engine.file = "(benchmark)";
@@ -56,7 +57,7 @@ void BM_SettledColumnStep(benchmark::State& state) {
                                     s.column.grain.isPolygon());
   World w = makeColumnWorld(s, p, dt.dt_s, kG0_m_s2, true);
   if (shape == kCirclesAndOneCapsule)
-    w.addGrain(GrainKind::capsule(3).shape(s.column.diameter_m), 0.0, p.height_m() + s.column.diameter_m, 0.0);
+    w.addGrain(capsuleKind(3).shape(s.column.diameter_m), 0.0, p.height_m() + s.column.diameter_m, 0.0);
   w.prepare();
   for (auto _ : state) w.step();
   state.SetLabel(kLabels[shape]);

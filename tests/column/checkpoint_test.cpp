@@ -12,6 +12,7 @@
 #include <string>
 #include <thread>
 
+#include "engine/families/registry.hpp"
 #include "experiments/column/collapse_checkpoint.hpp"
 #include "experiments/column/collapse_run.hpp"
 #include "experiments/column/preparation.hpp"
@@ -123,12 +124,12 @@ TEST_P(StopAndResume, EndsWithTheUninterruptedRunsFiles) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, StopAndResume,
-                         ::testing::Values(Case{"circles", GrainKind::circle()},
-                                           Case{"glued_N3", GrainKind::glued(3)},
-                                           Case{"capsules", GrainKind::capsule(3)},
-                                           Case{"squares", GrainKind::polygon(4)},
-                                           Case{"circles_frozen", GrainKind::circle(), true},
-                                           Case{"capsules_two_threads", GrainKind::capsule(3), false, 2}),
+                         ::testing::Values(Case{"circles", circleKind()},
+                                           Case{"glued_N3", gluedKind(3)},
+                                           Case{"capsules", capsuleKind(3)},
+                                           Case{"squares", polygonKind(4)},
+                                           Case{"circles_frozen", circleKind(), true},
+                                           Case{"capsules_two_threads", capsuleKind(3), false, 2}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 // The checkpoint of one run stopped early, for the refusals below.
@@ -139,7 +140,7 @@ std::string stoppedRun(const ColumnScene& scene, const Packing& packing) {
 }
 
 TEST(Checkpoint, MadeFromOtherInputsIsRefused) {
-  const ColumnScene scene = caseScene({"circles", GrainKind::circle()});
+  const ColumnScene scene = caseScene({"circles", circleKind()});
   const Packing packing = prepareColumn(scene);
   const std::string dir = stoppedRun(scene, packing);
   ColumnScene other = scene;
@@ -154,7 +155,7 @@ TEST(Checkpoint, MadeFromOtherInputsIsRefused) {
 }
 
 TEST(Checkpoint, CutShortOrPlantedAsALinkIsRefused) {
-  const ColumnScene scene = caseScene({"circles", GrainKind::circle()});
+  const ColumnScene scene = caseScene({"circles", circleKind()});
   const Packing packing = prepareColumn(scene);
   const std::string dir = stoppedRun(scene, packing);
   const std::string path = dir + "/" + kCheckpointFile;

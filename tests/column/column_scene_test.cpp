@@ -1,7 +1,12 @@
-// The shipped column scenes load, and the [run] keys of the rest criteria that the deposit's rest
-// test replaced are refused by name (a scene written for them must not silently run another test).
+// The shipped column scenes load, the [run] keys of the rest criteria that the deposit's rest
+// test replaced are refused by name (a scene written for them must not silently run another test),
+// and the shape keys are read from the families' own declarations.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+
+#include "engine/grain_kind.hpp"
 #include "experiments/column/column_scene.hpp"
 #include "scene/table_reader.hpp"
 #include "support/expect_mentions.hpp"
@@ -49,6 +54,46 @@ TEST(ColumnScene, TheOldRestKeysAreRefusedByName) {
   } catch (const SceneError& e) {
     test::expectMentions(e.what(), {"range.toml", "rest_moving_fraction", "[0, 1]"});
   }
+}
+
+// The shape keys are the families' declarations (kindScenes): every shape value loads with its own
+// keys at their defaults and at a value inside their range, and refuses a key of another shape by
+// name, with the shapes it belongs to and the keys this shape takes.
+TEST(ColumnScene, ShapeKeysComeFromTheFamiliesDeclarations) {
+  int shapes = 0, refused = 0;
+  for (const KindScene& k : kindScenes()) {
+    ++shapes;
+    const std::string head = std::string("[column]\nshape = \"") + k.shape + "\"\n";
+    const ColumnScene defaults = loadColumnScene(test::writeFile(test::tempDir() + "/shape.toml", head));
+    EXPECT_EQ(defaults.column.grain.family(), k.family) << k.shape;
+    std::string set;
+    for (const KindParameter& p : k.parameters) {
+      // Halfway between the default and the upper bound, whole for an integer.
+      const double v = p.whole ? std::floor(0.5 * (p.default_value + p.hi)) : 0.5 * (p.default_value + p.hi);
+      set += std::string(p.key) + " = " + (p.whole ? std::to_string(static_cast<long long>(v)) : std::to_string(v)) + "\n";
+    }
+    const ColumnScene chosen = loadColumnScene(test::writeFile(test::tempDir() + "/shape.toml", head + set));
+    for (std::size_t i = 0; i < k.parameters.size(); ++i)
+      EXPECT_NE(chosen.column.grain.parameter(static_cast<int>(i)), defaults.column.grain.parameter(static_cast<int>(i)))
+          << k.shape << " " << k.parameters[i].key << " was not read";
+    for (const KindScene& other : kindScenes())
+      for (const KindParameter& p : other.parameters) {
+        bool own = false;
+        for (const KindParameter& q : k.parameters) own = own || std::string(q.key) == p.key;
+        if (own) continue;
+        const std::string file = test::writeFile(test::tempDir() + "/foreign.toml", head + p.key + " = " +
+                                                 std::to_string(static_cast<long long>(p.default_value)) + "\n");
+        try {
+          loadColumnScene(file);
+          ADD_FAILURE() << p.key << " was accepted with shape = " << k.shape;
+        } catch (const SceneError& e) {
+          ++refused;
+          test::expectMentions(e.what(), {"foreign.toml", p.key, k.shape, other.shape});
+        }
+      }
+  }
+  EXPECT_EQ(shapes, 6);
+  EXPECT_GE(refused, 6 * 2);
 }
 
 }  // namespace

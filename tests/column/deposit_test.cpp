@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "engine/families/registry.hpp"
 #include "experiments/column/deposit.hpp"
 #include "experiments/column/surface_profile.hpp"
 #include "support/test_world.hpp"

@@ -5,11 +5,12 @@
 #include <cmath>
 #include <vector>
 
+#include "engine/families/registry.hpp"
+#include "engine/guard.hpp"
+#include "engine/units.hpp"
 #include "experiments/column/column_world.hpp"
 #include "experiments/column/preparation.hpp"
-#include "engine/guard.hpp"
 #include "support/test_column.hpp"
-#include "engine/units.hpp"
 
 namespace gc {
 namespace {

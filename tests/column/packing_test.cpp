@@ -4,6 +4,7 @@
 #include <sstream>
 #include <vector>
 
+#include "engine/families/registry.hpp"
 #include "experiments/column/packing.hpp"
 #include "experiments/column/preparation.hpp"
 #include "scene/table_reader.hpp"
@@ -110,7 +111,7 @@ TEST_F(PackingLoad, ANameThatIsNoGrainKindIsRefused) {
 
 TEST_F(PackingLoad, AnotherKindCountOrDiameterThanTheSceneIsRefused) {
   ColumnSpec other = scene_.column;
-  other.grain = GrainKind::glued(3);
+  other.grain = gluedKind(3);
   test::expectMentions(refusal(text_, other), {"edited.csv", "circle", "N3"});
   other = scene_.column;
   other.grains = 41;

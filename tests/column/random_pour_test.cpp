@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "engine/families/registry.hpp"
 #include "experiments/column/random_pour.hpp"
 #include "scene/table_reader.hpp"
 #include "support/test_column.hpp"
@@ -44,7 +45,7 @@ TEST(RandomPour, GrainsAreInsideTheBoxWithoutOverlap) {
 
 TEST(RandomPour, ElongatedGrainsGetABoxTheirBoundingCirclesFit) {
   ColumnSpec c = test::smallColumnScene(300, 2.0).column;
-  c.grain = GrainKind::capsule(5);
+  c.grain = capsuleKind(5);
   const double width = 0.03;
   const double column = 300 * c.grain.planeArea_m2(c.diameter_m) / (0.82 * width);  // the 2.3 x of this is lower
   const double height = randomPourHeight_m(c, width, column);

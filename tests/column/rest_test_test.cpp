@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "engine/families/registry.hpp"
 #include "experiments/column/deposit.hpp"
 #include "experiments/column/rest_test.hpp"
 #include "support/test_world.hpp"

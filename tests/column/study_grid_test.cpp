@@ -3,6 +3,7 @@
 
 #include "support/temp_files.hpp"
 
+#include "engine/families/registry.hpp"
 #include "output/number_format.hpp"
 
 #include "experiments/column/collapse_run.hpp"
@@ -34,7 +35,7 @@ TEST(StudyGrid, NamesAreUniqueForDistinctValuesAndDuplicatesAreRefused) {
 // and stood 3x taller than N3 columns of the same target a.
 TEST(StudyGrid, NkAndCapsulesOfOneTargetShareTheirBoxAndStandAlike) {
   const ColumnScene base = test::smallColumnScene(200, 2.0);
-  const StudyPlan plan = shapeStudyPlan(base, {GrainKind::glued(3), GrainKind::capsule(3)}, {2.0}, "out");
+  const StudyPlan plan = shapeStudyPlan(base, {gluedKind(3), capsuleKind(3)}, {2.0}, "out");
   ASSERT_EQ(plan.columns.size(), 2u);
   EXPECT_EQ(plan.columns[0].scene.column.half_width_m, plan.columns[1].scene.column.half_width_m);
   const double a_n3 = prepareColumn(plan.columns[0].scene).aspectRatio();
@@ -68,7 +69,7 @@ TEST(StudyGrid, SeveralPackingsPerColumnHaveTheirOwnSeedsAndNamesTheColumnsMeanF
   EXPECT_EQ(schema::columnOfRun("a2_mu0.5_g1"), "a2_mu0.5_g1");
   EXPECT_EQ(schema::columnOfRun("N3_a1.5_p12"), "N3_a1.5");
   EXPECT_EQ(schema::columnOfRun("a2_px_p3_g1"), "a2_px_g1") << "only _p followed by digits is a packing";
-  const StudyPlan shapes = shapeStudyPlan(base, {GrainKind::glued(3)}, {2.0}, "out", 2);
+  const StudyPlan shapes = shapeStudyPlan(base, {gluedKind(3)}, {2.0}, "out", 2);
   ASSERT_EQ(shapes.runs.size(), 2u);
   EXPECT_EQ(shapes.runs[1].name, "N3_a2_p2");
   EXPECT_EQ(shapes.columns[1].scene.engine.seed, 8u);

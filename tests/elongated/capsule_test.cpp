@@ -6,9 +6,10 @@
 #include <cstdio>
 
 #include "engine/contact/capsule_contact.hpp"
+#include "engine/families/registry.hpp"
+#include "engine/units.hpp"
 #include "support/expect_still.hpp"
 #include "support/test_world.hpp"
-#include "engine/units.hpp"
 
 namespace gc {
 namespace {
@@ -177,7 +178,7 @@ TEST(CapsuleCollision, ElasticSpinningCapsulesConserveEnergy) {
 TEST(CapsuleContact, NoContactWithinOneBody) {
   World w = restingWorld(0.5);
   GrainShape cross = capsuleGrain(3, d);
-  cross.capsules.push_back({0, 0, kPi / 2, d, 0.5 * d});  // a second capsule across the first
+  cross.parts.push_back(capsulePart(0, 0, kPi / 2, d, 0.5 * d));  // a second capsule across the first
   w.addGrain(cross, 0, 2 * d, 0.0);
   for (int s = 0; s < 1000; ++s) w.step();
   EXPECT_EQ(w.pairs().size(), 0u);

@@ -11,6 +11,7 @@
 #include <ostream>
 
 #include "engine/contact/contact_law.hpp"
+#include "engine/families/registry.hpp"
 #include "support/test_world.hpp"
 
 namespace gc {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/families/registry.hpp"
 #include "engine/grain_kind.hpp"
 #include "engine/units.hpp"
 
@@ -11,14 +12,14 @@ namespace gc {
 namespace {
 
 TEST(GrainKind, NamesReadBackToTheSameKind) {
-  for (const GrainKind& k : {GrainKind::circle(), GrainKind::glued(3), GrainKind::glued(64), GrainKind::capsule(5),
-                             GrainKind::capsule(2.5), GrainKind::capsule(1.504)}) {
+  for (const GrainKind& k : {circleKind(), gluedKind(3), gluedKind(64), capsuleKind(5),
+                             capsuleKind(2.5), capsuleKind(1.504)}) {
     EXPECT_EQ(GrainKind::parse(k.name()), k) << k.name();
   }
-  EXPECT_EQ(GrainKind::glued(3).name(), "N3");
-  EXPECT_EQ(GrainKind::capsule(5).name(), "capsule5");
-  EXPECT_EQ(GrainKind::parse("N1"), GrainKind::circle()) << "N1 is the circle (PRE article)";
-  EXPECT_EQ(GrainKind::capsule(1), GrainKind::circle());
+  EXPECT_EQ(gluedKind(3).name(), "N3");
+  EXPECT_EQ(capsuleKind(5).name(), "capsule5");
+  EXPECT_EQ(GrainKind::parse("N1"), circleKind()) << "N1 is the circle (PRE article)";
+  EXPECT_EQ(capsuleKind(1), circleKind());
 }
 
 TEST(GrainKind, ParsingIsStrict) {
@@ -37,18 +38,18 @@ TEST(GrainKind, ParsingIsStrict) {
 
 TEST(GrainKind, LengthAreaAndBoxDeriveFromTheKind) {
   const double d = 1e-3;
-  EXPECT_EQ(GrainKind::glued(5).lengthInDiameters(), 5);
-  EXPECT_EQ(GrainKind::capsule(3).lengthInDiameters(), 3);
-  EXPECT_NEAR(GrainKind::glued(3).planeArea_m2(d), 3 * kPi / 4 * d * d, 1e-20);
-  EXPECT_NEAR(GrainKind::capsule(3).planeArea_m2(d), (kPi / 4 + 2) * d * d, 1e-20);
+  EXPECT_EQ(gluedKind(5).lengthInDiameters(), 5);
+  EXPECT_EQ(capsuleKind(3).lengthInDiameters(), 3);
+  EXPECT_NEAR(gluedKind(3).planeArea_m2(d), 3 * kPi / 4 * d * d, 1e-20);
+  EXPECT_NEAR(capsuleKind(3).planeArea_m2(d), (kPi / 4 + 2) * d * d, 1e-20);
   // The box of a capsule3 column is that of N3, whatever the capsule's other fields.
-  EXPECT_EQ(GrainKind::capsule(3).gluedOfSameLength(), GrainKind::glued(3));
-  EXPECT_EQ(GrainKind::capsule(2.6).gluedOfSameLength(), GrainKind::glued(3));
-  EXPECT_EQ(GrainKind::circle().gluedOfSameLength(), GrainKind::circle());
+  EXPECT_EQ(capsuleKind(3).gluedOfSameLength(), gluedKind(3));
+  EXPECT_EQ(capsuleKind(2.6).gluedOfSameLength(), gluedKind(3));
+  EXPECT_EQ(circleKind().gluedOfSameLength(), circleKind());
   // The shape matches the kind.
-  EXPECT_EQ(GrainKind::glued(4).shape(d).circles.size(), 4u);
-  ASSERT_EQ(GrainKind::capsule(4).shape(d).capsules.size(), 1u);
-  EXPECT_NEAR(GrainKind::capsule(4).shape(d).capsules[0].half_length_m, 1.5 * d, 1e-15);
+  EXPECT_EQ(gluedKind(4).shape(d).parts.size(), 4u);
+  ASSERT_EQ(capsuleKind(4).shape(d).parts.size(), 1u);
+  EXPECT_NEAR(capsuleKind(4).shape(d).parts[0].half_length_m, 1.5 * d, 1e-15);
 }
 
 }  // namespace

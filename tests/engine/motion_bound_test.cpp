@@ -7,6 +7,7 @@
 #include <random>
 
 #include "engine/contact/capsule_contact.hpp"
+#include "engine/families/registry.hpp"
 #include "engine/motion_bound.hpp"
 #include "engine/units.hpp"
 #include "support/test_world.hpp"

@@ -17,6 +17,7 @@
 
 #include "output/csv_reader.hpp"
 
+#include "engine/families/registry.hpp"
 #include "experiments/column/collapse_run.hpp"
 #include "experiments/column/preparation.hpp"
 #include "support/temp_files.hpp"
@@ -101,8 +102,8 @@ INSTANTIATE_TEST_SUITE_P(
                       // 1.17e6 steps): past this test's max_tau, so only its stability is held.
                       Case{"tenth_g0", [](ColumnScene& s) { gravity(s, 0.1); }, false},
                       Case{"tall_a20", [](ColumnScene& s) { s.column.aspect_ratio = 20; }},
-                      Case{"N8", [](ColumnScene& s) { s.column.grain = GrainKind::glued(8), s.column.grains = 60; }},
-                      Case{"capsule8", [](ColumnScene& s) { s.column.grain = GrainKind::capsule(8), s.column.grains = 60; }},
+                      Case{"N8", [](ColumnScene& s) { s.column.grain = gluedKind(8), s.column.grains = 60; }},
+                      Case{"capsule8", [](ColumnScene& s) { s.column.grain = capsuleKind(8), s.column.grains = 60; }},
                       Case{"polydisperse", [](ColumnScene& s) { s.column.polydispersity = 0.1; }},
                       Case{"e_0_05", [](ColumnScene& s) { material(s, 0.05, 0.5); }},
                       // Elastic grains do not settle as a 300-grain column within settle_max_time_s; 150

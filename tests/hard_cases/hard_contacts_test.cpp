@@ -3,12 +3,13 @@
 
 #include <cmath>
 
+#include "engine/families/registry.hpp"
+#include "engine/guard.hpp"
+#include "engine/units.hpp"
 #include "experiments/column/column_world.hpp"
 #include "experiments/column/preparation.hpp"
-#include "engine/guard.hpp"
 #include "support/test_column.hpp"
 #include "support/test_world.hpp"
-#include "engine/units.hpp"
 
 namespace gc {
 namespace {

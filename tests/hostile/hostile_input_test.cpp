@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "engine/families/registry.hpp"
 #include "experiments/column/memory_estimate.hpp"
 #include "experiments/column/preparation.hpp"
 #include "experiments/shallow_water/swe_run.hpp"
@@ -327,7 +328,7 @@ TEST(Hostile, AColumnBeyondTheMemoryIsRefusedWithItsEstimate) {
   // 1e7 N8 grains: 160 GB by the estimate, beyond any machine of this kind (24 GB). Before, a
   // column beyond the memory crashed inside Box2D's tree allocator.
   ColumnScene s = test::smallColumnScene(10000000, 2.0);
-  s.column.grain = GrainKind::glued(8);
+  s.column.grain = gluedKind(8);
   try {
     prepareColumn(s);
     FAIL() << "accepted";

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "engine/families/registry.hpp"
 #include "experiments/column/collapse_run.hpp"
 #include "experiments/column/observers/sample_record.hpp"
 #include "experiments/liggghts/code_comparison.hpp"
@@ -111,7 +112,7 @@ TEST(LiggghtsDeck, RefusesWhatLiggghtsWouldRunDifferentlyNamingTheKey) {
   s.engine.file = "column.toml";
   EXPECT_EQ(message(s), "");
   ColumnScene capsule = s;
-  capsule.column.grain = GrainKind::capsule(3);
+  capsule.column.grain = capsuleKind(3);
   test::expectMentions(message(capsule), {"column.toml", "[column] grain", "capsule3"});
   ColumnScene disk = s;
   disk.engine.world.mass_model = MassModel::Disk;

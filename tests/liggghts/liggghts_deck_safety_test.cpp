@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/families/registry.hpp"
 #include "experiments/column/packing.hpp"
 #include "experiments/liggghts/liggghts_deck.hpp"
 #include "experiments/liggghts/liggghts_probes.hpp"
@@ -54,7 +55,7 @@ std::vector<std::string> commands(const std::string& deck) {
 Packing smallPacking() {
   Packing p;
   p.half_width_m = 2e-3;
-  for (int i = 0; i < 3; ++i) p.grains.push_back({GrainKind::circle(), 0.9e-3, -1e-3 + i * 0.95e-3, 0.45e-3, 0.0});
+  for (int i = 0; i < 3; ++i) p.grains.push_back({circleKind(), 0.9e-3, -1e-3 + i * 0.95e-3, 0.45e-3, 0.0});
   return p;
 }
 

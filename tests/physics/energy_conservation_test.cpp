@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "engine/families/registry.hpp"
 #include "support/test_world.hpp"
 
 namespace gc {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "engine/families/registry.hpp"
 #include "engine/guard.hpp"
 #include "support/test_world.hpp"
 

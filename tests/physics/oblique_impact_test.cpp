@@ -7,6 +7,7 @@
 #include <cmath>
 #include <utility>
 
+#include "engine/families/registry.hpp"
 #include "support/test_world.hpp"
 
 namespace gc {

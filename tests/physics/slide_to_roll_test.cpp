@@ -6,8 +6,9 @@
 
 #include <cmath>
 
-#include "support/test_world.hpp"
+#include "engine/families/registry.hpp"
 #include "engine/units.hpp"
+#include "support/test_world.hpp"
 
 namespace gc {
 namespace {

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <random>
 
+#include "engine/families/registry.hpp"
 #include "engine/geometry/polygon_overlap.hpp"
 #include "engine/grain_kind.hpp"
 #include "engine/guard.hpp"
@@ -36,12 +37,12 @@ TEST(PolygonGrain, KindsNamesAndMassAgreeWithBox2dsPolygonShape) {
     EXPECT_EQ(k.name(), name);
     EXPECT_TRUE(k.isPolygon());
     const GrainShape s = k.shape(d);
-    ASSERT_EQ(s.polygons.size(), 1u);
+    ASSERT_EQ(s.parts.size(), 1u);
     EXPECT_NEAR(planeArea_m2(s) / k.planeArea_m2(d), 1.0, 1e-12) << name;
     // Box2D in units of d (its tolerances are for objects of about 1): area, centroid and
     // polar moment, which ComputeMass gives as I about the origin for density 1.
     b2Vec2 v[8];
-    const ConvexPolygon& p = s.polygons[0];
+    const ConvexPolygon& p = s.parts[0].core;
     for (int i = 0; i < p.count; ++i) v[i].Set(static_cast<float>(p.v[i].x / d), static_cast<float>(p.v[i].y / d));
     b2PolygonShape box;
     box.Set(v, p.count);
@@ -55,7 +56,7 @@ TEST(PolygonGrain, KindsNamesAndMassAgreeWithBox2dsPolygonShape) {
     EXPECT_THROW(GrainKind::parse(bad), std::invalid_argument) << bad;
   // A polygon of the circle's area has the sphere's mass (prism of thickness 2 d_A / 3).
   const Material m = test::thesisMaterial(0.5, 0.5);
-  EXPECT_NEAR(massProperties(GrainKind::polygon(6).shape(d), m.density_kg_m3, MassModel::Sphere).mass_kg /
+  EXPECT_NEAR(massProperties(polygonKind(6).shape(d), m.density_kg_m3, MassModel::Sphere).mass_kg /
                   massProperties(circleGrain(d), m.density_kg_m3, MassModel::Sphere).mass_kg,
               1.0, 1e-12);
 }
@@ -76,8 +77,8 @@ TEST(PolygonGrain, FlatImpactReboundsWithTheRestitution) {
     WorldSettings s = test::settings(m, 0.0, polygonStep(m, v).dt_s / c.steps_factor);
     World w(s);
     w.addWall(floorWall(0.0));
-    const GrainShape sq = GrainKind::polygon(4).shape(d);
-    const double half = 0.5 * std::sqrt(polygonArea_m2(sq.polygons[0]));
+    const GrainShape sq = polygonKind(4).shape(d);
+    const double half = 0.5 * std::sqrt(polygonArea_m2(sq.parts[0].core));
     w.addGrain(sq, 0, half + 0.01 * d, kPi / 4, 0, -v);
     ASSERT_TRUE(test::stepThroughOneCollision(w, 1000000));
     EXPECT_NEAR(w.grains().vy_m_s[0] / v, c.e, c.tolerance * c.e) << "e = " << c.e << ", dt = t_c / " << 20 * c.steps_factor;
@@ -92,7 +93,7 @@ TEST(PolygonGrain, FlatImpactReboundsWithTheRestitution) {
 // largest force for steps of 1e-4 rad, just after the second corner leaves the floor, and ten
 // times less for 1e-5 rad); a law on the deepest point alone would keep a jump there.
 TEST(PolygonGrain, ForceIsContinuousFromEdgeToCorner) {
-  const ConvexPolygon body = GrainKind::polygon(4).shape(d).polygons[0];
+  const ConvexPolygon body = polygonKind(4).shape(d).parts[0].core;
   ConvexPolygon floor;
   floor.add({-10 * d, -10 * d});
   floor.add({10 * d, -10 * d});
@@ -124,8 +125,8 @@ TEST(PolygonGrain, CornerLandingEndsAtRestOnAFace) {
   const Material m = test::thesisMaterial(0.5, 0.5);
   World w(test::settings(m, kG0_m_s2, polygonStep(m, 0.3).dt_s, TangentialLaw::History));
   w.addWall(floorWall(0.0));
-  const GrainShape sq = GrainKind::polygon(4).shape(d);
-  const double R = std::hypot(sq.polygons[0].v[0].x, sq.polygons[0].v[0].y);
+  const GrainShape sq = polygonKind(4).shape(d);
+  const double R = std::hypot(sq.parts[0].core.v[0].x, sq.parts[0].core.v[0].y);
   w.addGrain(sq, 0, R + 0.5 * d, 0.25);  // a corner 0.25 rad off pointing down
   for (int i = 0; i < 400000; ++i) w.step();
   const double a = w.grains().angle_rad[0] - kPi / 4;
@@ -175,8 +176,8 @@ TEST(PolygonGrain, SquareAtRestStaysPut) {
   const Material m = test::thesisMaterial(0.5, 0.5);
   World w(test::settings(m, kG0_m_s2, polygonStep(m, 0.1).dt_s, TangentialLaw::History));
   w.addWall(floorWall(0.0));
-  const GrainShape sq = GrainKind::polygon(4).shape(d);
-  const double half = 0.5 * std::sqrt(polygonArea_m2(sq.polygons[0]));
+  const GrainShape sq = polygonKind(4).shape(d);
+  const double half = 0.5 * std::sqrt(polygonArea_m2(sq.parts[0].core));
   w.addGrain(sq, 0, half, kPi / 4);
   for (int i = 0; i < 20000; ++i) w.step();  // settles onto its static overlap
   const double x0 = w.grains().x_m[0], y0 = w.grains().y_m[0], a0 = w.grains().angle_rad[0];
@@ -196,8 +197,8 @@ TEST(PolygonGrain, SquareOnASlopeStaysBelowItsFrictionAngleAndSlidesAboveIt) {
     World w(test::settings(m, kG0_m_s2, polygonStep(m, 0.1).dt_s, TangentialLaw::History));
     // The slope: the line through the origin with unit normal (-sin, cos), grains above it.
     w.addWall({"slope", -std::sin(th), std::cos(th), 0.0, true});
-    const GrainShape sq = GrainKind::polygon(4).shape(d);
-    const double half = 0.5 * std::sqrt(polygonArea_m2(sq.polygons[0]));
+    const GrainShape sq = polygonKind(4).shape(d);
+    const double half = 0.5 * std::sqrt(polygonArea_m2(sq.parts[0].core));
     w.addGrain(sq, -half * std::sin(th), half * std::cos(th), kPi / 4 + th);
     for (int i = 0; i < 5000; ++i) w.step();  // the contact forms
     auto along = [&] { return w.grains().x_m[0] * std::cos(th) + w.grains().y_m[0] * std::sin(th); };
@@ -225,9 +226,9 @@ namespace {
 // its width into the floor is stopped, naming the wall.
 TEST(PolygonGrain, TheGuardReadsPolygonsByTheirVertices) {
   const Material m = test::thesisMaterial(0.5, 0.5);
-  const GrainShape rect = GrainKind::rectangle(3).shape(d);
+  const GrainShape rect = rectangleKind(3).shape(d);
   double half_width = 0;
-  for (int i = 0; i < rect.polygons[0].count; ++i) half_width = std::max(half_width, rect.polygons[0].v[i].y);
+  for (int i = 0; i < rect.parts[0].core.count; ++i) half_width = std::max(half_width, rect.parts[0].core.v[i].y);
   auto worldAt = [&](double y) {
     World w(test::settings(m, kG0_m_s2, polygonStep(m, 0.1).dt_s, TangentialLaw::History));
     w.addWall(floorWall(0.0));

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <string>
 
+#include "engine/families/registry.hpp"
 #include "experiments/column/collapse_run.hpp"
 #include "experiments/column/preparation.hpp"
 #include "flank_angle.hpp"
@@ -63,8 +64,8 @@ Pile collapsePile(const std::string& root, const GrainKind& kind, const std::str
 
 TEST(PolygonPile, SquaresStandSteeperThanCircles) {
   const std::string root = test::tempDir();
-  const Pile circles = collapsePile(root, GrainKind::circle(), "circles");
-  const Pile squares = collapsePile(root, GrainKind::polygon(4), "squares");
+  const Pile circles = collapsePile(root, circleKind(), "circles");
+  const Pile squares = collapsePile(root, polygonKind(4), "squares");
   ASSERT_TRUE(circles.has_tau7) << "the circles are still moving at tau = 7";
   const double circles_deg = std::max(circles.final.mean_deg(), circles.at_tau7.mean_deg());
   ASSERT_TRUE(std::isfinite(circles_deg));

@@ -8,6 +8,7 @@
 
 #include "engine/contact/capsule_contact.hpp"
 #include "engine/contact/segment_core_contact.hpp"
+#include "engine/families/registry.hpp"
 #include "engine/grain_kind.hpp"
 #include "engine/units.hpp"
 #include "support/expect_still.hpp"
@@ -87,7 +88,7 @@ TEST(RoundedPolygonContact, TheTwoVertexCaseIsTheCapsuleContact) {
   seg.core.add({-h, 0});
   seg.core.add({h, 0});
   seg.radius_m = r;
-  two.rounded.push_back(seg);
+  two.parts.push_back(roundedPolygonPart(seg));
   int compared = 0;
   for (const GrainShape& other : {capsuleGrain(3, d), circleGrain(d)}) {
     for (double theta : {0.0, 0.03, 0.1, 0.2, 0.5, 1.2}) {
@@ -252,10 +253,10 @@ TEST(RoundedPolygonRest, SquaresOnTheFloorAndOnOneAnotherStayPut) {
 TEST(RoundedPolygonKind, NamesReadBackAndBadFormsAreRefused) {
   const GrainKind k = GrainKind::parse("rounded4r0.1");
   EXPECT_EQ(k.family(), GrainFamily::RoundedPolygon);
-  EXPECT_EQ(k.sides(), 4);
-  EXPECT_EQ(k.rounding(), 0.1);
+  EXPECT_EQ(RoundedPolygonKind::sides(k), 4);
+  EXPECT_EQ(RoundedPolygonKind::rounding(k), 0.1);
   EXPECT_EQ(k.name(), "rounded4r0.1");
-  EXPECT_EQ(GrainKind::parse(GrainKind::roundedPolygon(6, 0.25).name()), GrainKind::roundedPolygon(6, 0.25));
+  EXPECT_EQ(GrainKind::parse(roundedPolygonKind(6, 0.25).name()), roundedPolygonKind(6, 0.25));
   EXPECT_NEAR(k.planeArea_m2(d), planeArea_m2(k.shape(d)), 1e-12 * d * d);
   for (const char* bad : {"rounded4r0.5", "rounded4r0", "rounded9r0.1", "rounded2r0.1", "rounded4r", "rounded4x0.1",
                           "rounded4r0.1x", "rounded"})

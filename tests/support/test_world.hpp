@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "engine/families/registry.hpp"
 #include "engine/time_step.hpp"
 #include "engine/world.hpp"
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "engine/families/registry.hpp"
 #include "experiments/accuracy/accuracy_study.hpp"
 #include "support/temp_files.hpp"
 
@@ -32,8 +33,8 @@ TEST(AccuracyPlan, EighteenVariantsOnEightColumnsWithTheReferenceFirst) {
   const StudyColumn& seed3 = p.columns[3];
   EXPECT_EQ(seed3.name, "seed3");
   EXPECT_EQ(seed3.scene.engine.seed, 11u + 3000u);
-  EXPECT_EQ(p.columns[6].scene.column.grain, GrainKind::glued(3));
-  EXPECT_EQ(p.columns[7].scene.column.grain, GrainKind::capsule(3));
+  EXPECT_EQ(p.columns[6].scene.column.grain, gluedKind(3));
+  EXPECT_EQ(p.columns[7].scene.column.grain, capsuleKind(3));
   EXPECT_GT(p.columns[6].scene.column.half_width_m, 0);
   EXPECT_EQ(p.columns[6].scene.column.half_width_m, p.columns[7].scene.column.half_width_m);
   // A law variant gives the walls the grains' changed material.

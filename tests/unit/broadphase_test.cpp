@@ -7,6 +7,7 @@
 #include <set>
 
 #include "engine/broadphase.hpp"
+#include "engine/families/registry.hpp"
 
 namespace gc {
 namespace {

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "engine/families/registry.hpp"
 #include "experiments/step_loop.hpp"
 #include "support/test_world.hpp"
 

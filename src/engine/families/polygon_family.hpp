@@ -1,4 +1,6 @@
-// What the engine asks of a sharp convex polygon in a world (the interface of circle_family.hpp):
+// The polygon family: the regular polygon and the rectangle as grain kinds (PolygonKind,
+// RectangleKind), a sharp convex polygon as a part (a prism's mass), and what the engine asks of a
+// sharp convex polygon in a world (the interface of circle_family.hpp):
 // its top (its centre with its highest vertex), x-extent and depth behind a wall from its world
 // vertices, the radius of the circle of its area as its overlap radius (its bounding radius would
 // let a rectangle sink by half its length; its overlap is the area law's depth S / L), its
@@ -7,16 +9,98 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <string>
+#include <vector>
 
+#include "engine/families/capsule_family.hpp"
 #include "engine/families/circle_family.hpp"
 
 namespace gc {
+
+/// A sharp convex polygon, its vertices in the body frame.
+inline ShapePart polygonPart(const ConvexPolygon& polygon) {
+  ShapePart p;
+  p.family = ShapeFamily::Polygon;
+  p.core = polygon;
+  return p;
+}
+
+/// A regular polygon of k sides (3 ... 8) with the area of the circle of diameter d, a vertex on the
+/// body x axis; and a rectangle of length L = e d with the area of the capsule of the same
+/// elongation (width (pi/4 + e - 1) d / e, a little less than d): the polygon grains, sized to
+/// compare with circles and capsules.
+GrainShape regularPolygonGrain(int sides, double diameter_m);
+GrainShape rectangleGrain(double elongation, double diameter_m);
+/// The regular polygon of k = 3 ... 8 sides and the rectangle of elongation e in (1, 64];
+/// std::invalid_argument outside.
+GrainKind polygonKind(int sides);
+GrainKind rectangleKind(double elongation);
+
+/// The highest vertex of a grain's polygon parts' cores plus their sweep radius, the grain lying at
+/// (x, y) turned by angle (the polygon and rounded polygon kinds' top).
+double highestCorner_m(const GrainShape& shape, double x_m, double y_m, double angle_rad);
+
+struct PolygonKind : KindDefaults {
+  static constexpr GrainFamily kId = GrainFamily::Polygon;
+  static constexpr ShapeFamily kShape = ShapeFamily::Polygon;
+  static constexpr const char* kSceneShape = "polygon";
+  static constexpr const char* kNameForm = "polygon<k> (k = 3 ... 8)";
+  /// sides: k.
+  static std::vector<KindParameter> parameters() { return {{"sides", true, 4, 3, 8, false, false}}; }
+  static GrainKind make(const std::vector<double>& v) { return polygonKind(static_cast<int>(v[0])); }
+  static bool parse(const std::string& name, GrainKind* kind);
+  static int sides(const GrainKind& k) { return static_cast<int>(k.parameter(0)); }
+  static std::string name(const GrainKind& k) { return "polygon" + std::to_string(sides(k)); }
+  // gluedOfSameLength: the circle (a regular polygon is as long as its circumscribed circle, a
+  // little more than a circle of its area); planeArea_m2: the circle's (KindDefaults).
+  static GrainShape shape(const GrainKind& k, double d) { return regularPolygonGrain(sides(k), d); }
+  static double top_m(const GrainKind& k, double d, double x_m, double y_m, double angle_rad) {
+    return highestCorner_m(shape(k, d), x_m, y_m, angle_rad);
+  }
+};
+
+struct RectangleKind : KindDefaults {
+  static constexpr GrainFamily kId = GrainFamily::Rectangle;
+  static constexpr ShapeFamily kShape = ShapeFamily::Polygon;
+  static constexpr const char* kSceneShape = "rectangle";
+  static constexpr const char* kNameForm = "rectangle<e> (e a number in (1, 64])";
+  /// elongation: L / d.
+  static std::vector<KindParameter> parameters() {
+    return {{"elongation", false, 3.0, 1, CapsuleKind::kMaxElongation, true, false}};
+  }
+  static GrainKind make(const std::vector<double>& v) { return rectangleKind(v[0]); }
+  static bool parse(const std::string& name, GrainKind* kind);
+  static std::string name(const GrainKind& k) { return "rectangle" + kindNumber(k.lengthInDiameters()); }
+  /// Its diagonal.
+  static double boundingInDiameters(const GrainKind& k) {
+    const double e = k.lengthInDiameters(), width = (kPi / 4 + e - 1) / e;  // rectangleGrain's
+    return std::hypot(e, width);
+  }
+  static GrainKind gluedOfSameLength(const GrainKind& k) {
+    return gluedKind(static_cast<int>(std::lround(k.lengthInDiameters())));
+  }
+  /// The capsule's area, by construction.
+  static double planeArea_m2(const GrainKind& k, double d) { return (kPi / 4 + k.lengthInDiameters() - 1) * d * d; }
+  static GrainShape shape(const GrainKind& k, double d) { return rectangleGrain(k.lengthInDiameters(), d); }
+  static double top_m(const GrainKind& k, double d, double x_m, double y_m, double angle_rad) {
+    return highestCorner_m(shape(k, d), x_m, y_m, angle_rad);
+  }
+};
 
 struct PolygonFamily {
   static constexpr ShapeFamily kId = ShapeFamily::Polygon;
   static constexpr ContactKind kContact = ContactKind::Area;
   static constexpr int kParaviewKind = 0;
+
+  /// A prism over its area (prismMass), its vertices already about the body origin.
+  static MassProperties partMass(const ShapePart& p, double rho, MassModel model) {
+    return prismMass(polygonArea_m2(p.core), polygonPolarMoment_m4(p.core), rho, model);
+  }
+  static double partArea_m2(const ShapePart& p) { return polygonArea_m2(p.core); }
+  /// It meets walls through the area law, in one slot.
+  static int wallEnds(const ShapePart&) { return 1; }
 
   static int endCount(const GrainStore&, std::size_t) { return 1; }
   static Vec2 end(const GrainStore& g, std::size_t s, int) { return {g.shape_x_m[s], g.shape_y_m[s]}; }

@@ -1,5 +1,8 @@
-// What the engine asks of a rounded polygon in a world (the interface of circle_family.hpp; the
-// shape itself: rounded_polygon.hpp, its contacts: segment_core_contact.hpp, as every family of ContactKind Segments): its ends are its
+// The rounded polygon family: the regular rounded polygon of k sides and rounding radius f d as a
+// grain kind (RoundedPolygonKind), as a part (a prism over its exact area), and what the engine
+// asks of a rounded polygon in a world (the interface of circle_family.hpp; the shape itself:
+// rounded_polygon.hpp, its contacts: segment_core_contact.hpp, as every family of ContactKind
+// Segments): its ends are its
 // core's world vertices, each a disk of the rounding radius against a wall; its top is made of
 // the tops of its corners; its overlap radius is the rounding radius (corners and faces touch as
 // disks of that radius); its bounding circle; its outline the core polygon and circles of the
@@ -9,15 +12,62 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <string>
+#include <vector>
 
 #include "engine/families/circle_family.hpp"
+#include "engine/families/polygon_family.hpp"
+#include "engine/families/rounded_polygon.hpp"
 
 namespace gc {
+
+/// A rounded polygon, its core's vertices in the body frame.
+inline ShapePart roundedPolygonPart(const RoundedPolygon& polygon) {
+  ShapePart p;
+  p.family = ShapeFamily::RoundedPolygon;
+  p.core = polygon.core;
+  p.radius_m = polygon.radius_m;
+  return p;
+}
+
+/// The regular rounded polygon of k sides and rounding radius f d with the circle's area
+/// (rounded_polygon.hpp), and its kind (k = 3 ... 8, f in (0, 0.5); std::invalid_argument outside).
+GrainShape roundedPolygonGrain(int sides, double rounding, double diameter_m);
+GrainKind roundedPolygonKind(int sides, double rounding);
+
+struct RoundedPolygonKind : KindDefaults {
+  static constexpr GrainFamily kId = GrainFamily::RoundedPolygon;
+  static constexpr ShapeFamily kShape = ShapeFamily::RoundedPolygon;
+  static constexpr const char* kSceneShape = "rounded_polygon";
+  static constexpr const char* kNameForm = "rounded<k>r<f> (k = 3 ... 8, f a number in (0, 0.5), e.g. rounded4r0.1)";
+  /// sides: k; rounding: the rounding radius over d.
+  static std::vector<KindParameter> parameters() {
+    return {{"sides", true, 4, 3, 8, false, false}, {"rounding", false, 0.1, 0, 0.5, true, true}};
+  }
+  static GrainKind make(const std::vector<double>& v) { return roundedPolygonKind(static_cast<int>(v[0]), v[1]); }
+  static bool parse(const std::string& name, GrainKind* kind);
+  static int sides(const GrainKind& k) { return static_cast<int>(k.parameter(0)); }
+  static double rounding(const GrainKind& k) { return k.parameter(1); }
+  static std::string name(const GrainKind& k) { return "rounded" + std::to_string(sides(k)) + "r" + kindNumber(rounding(k)); }
+  static GrainShape shape(const GrainKind& k, double d) { return roundedPolygonGrain(sides(k), rounding(k), d); }
+  static double top_m(const GrainKind& k, double d, double x_m, double y_m, double angle_rad) {
+    return highestCorner_m(shape(k, d), x_m, y_m, angle_rad);
+  }
+};
 
 struct RoundedPolygonFamily {
   static constexpr ShapeFamily kId = ShapeFamily::RoundedPolygon;
   static constexpr ContactKind kContact = ContactKind::Segments;
   static constexpr int kParaviewKind = 3;
+
+  /// A prism over its exact area and polar moment (rounded_polygon.hpp).
+  static MassProperties partMass(const ShapePart& p, double rho, MassModel model) {
+    const RoundedPolygon rp{p.core, p.radius_m};
+    return prismMass(roundedPolygonArea_m2(rp), roundedPolygonPolarMoment_m4(rp), rho, model);
+  }
+  static double partArea_m2(const ShapePart& p) { return roundedPolygonArea_m2({p.core, p.radius_m}); }
+  /// Each corner of its core meets a wall as a disk, in a slot of its own.
+  static int wallEnds(const ShapePart& p) { return p.core.count; }
 
   static int endCount(const GrainStore& g, std::size_t s) { return g.shape_poly_count[s]; }
   static Vec2 end(const GrainStore& g, std::size_t s, int e) {

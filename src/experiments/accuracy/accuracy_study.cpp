@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/families/registry.hpp"
 #include "experiments/accuracy/energy_drift_probe.hpp"
 #include "experiments/accuracy/restitution_probe.hpp"
 #include "experiments/column/preparation.hpp"
@@ -45,10 +46,10 @@ AccuracyPlan accuracyPlan(const ColumnScene& base, const std::string& out_dir) {
   addColumn("reference", [](ColumnScene&) {});
   for (int k = 1; k <= 5; ++k) addColumn("seed" + std::to_string(k), [k](ColumnScene& s) { s.engine.seed += 1000 * k; });
   ColumnSpec n3 = base.column;
-  n3.grain = GrainKind::glued(3);
+  n3.grain = gluedKind(3);
   const double x0_n3_m = columnHalfWidth(n3);
-  addColumn("N3", [&](ColumnScene& s) { s.column.grain = GrainKind::glued(3), s.column.half_width_m = x0_n3_m; });
-  addColumn("capsule3", [&](ColumnScene& s) { s.column.grain = GrainKind::capsule(3), s.column.half_width_m = x0_n3_m; });
+  addColumn("N3", [&](ColumnScene& s) { s.column.grain = gluedKind(3), s.column.half_width_m = x0_n3_m; });
+  addColumn("capsule3", [&](ColumnScene& s) { s.column.grain = capsuleKind(3), s.column.half_width_m = x0_n3_m; });
 
   auto none = [](ColumnScene&) {};
   std::vector<AccuracyVariant>& v = plan.variants;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 
+#include "engine/families/registry.hpp"
 #include "engine/guard.hpp"
 #include "engine/time_step.hpp"
 #include "engine/units.hpp"

@@ -1,5 +1,6 @@
 #include "experiments/accuracy/restitution_probe.hpp"
 
+#include "engine/families/registry.hpp"
 #include "engine/time_step.hpp"
 #include "engine/world.hpp"
 

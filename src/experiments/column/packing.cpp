@@ -7,6 +7,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "engine/families/registry.hpp"
 #include "output/csv_reader.hpp"
 #include "output/csv_writer.hpp"
 #include "scene/engine_scene.hpp"
@@ -16,23 +17,7 @@ namespace gc {
 
 double Packing::height_m() const {
   double top = 0;
-  for (const PackedGrain& g : grains) {
-    if (g.kind.isPolygon() || g.kind.family() == GrainFamily::RoundedPolygon) {
-      // The highest vertex of the polygon (or of the rounded polygon's core, plus its rounding)
-      // turned by its angle.
-      auto highest = [&](const ConvexPolygon& core, double rounding_m) {
-        const ConvexPolygon at = placed(core, {g.x_m, g.y_m}, g.angle_rad);
-        for (int i = 0; i < at.count; ++i) top = std::max(top, at.v[i].y + rounding_m);
-      };
-      const GrainShape shape = g.kind.shape(g.diameter_m);
-      for (const ConvexPolygon& poly : shape.polygons) highest(poly, 0.0);
-      for (const RoundedPolygon& rp : shape.rounded) highest(rp.core, rp.radius_m);
-      continue;
-    }
-    // The top of an elongated grain: the highest of its end caps.
-    const double reach = 0.5 * (g.kind.lengthInDiameters() - 1) * g.diameter_m * std::fabs(std::sin(g.angle_rad));
-    top = std::max(top, g.y_m + reach + 0.5 * g.diameter_m);
-  }
+  for (const PackedGrain& g : grains) top = std::max(top, g.kind.top_m(g.diameter_m, g.x_m, g.y_m, g.angle_rad));
   return top;
 }
 
@@ -85,7 +70,7 @@ void checkSettledStart(const Packing& p, const Refuse& refuse) {
   for (std::size_t i = 0; i < n; ++i) {
     const PackedGrain& a = p.grains[i];
     const double ra = 0.5 * a.diameter_m * a.kind.boundingInDiameters();
-    const bool circle_a = a.kind == GrainKind::circle();
+    const bool circle_a = a.kind == circleKind();
     double nearest_gap = a.y_m - ra;  // the floor
     const long long cx = cellOf(a.x_m), cy = cellOf(a.y_m);
     for (long long dx = -1; dx <= 1; ++dx)
@@ -98,7 +83,7 @@ void checkSettledStart(const Packing& p, const Refuse& refuse) {
           const double rb = 0.5 * b.diameter_m * b.kind.boundingInDiameters();
           const double dist = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
           nearest_gap = std::min(nearest_gap, dist - ra - rb);  // a lower bound for elongated grains
-          const bool circle_b = b.kind == GrainKind::circle();
+          const bool circle_b = b.kind == circleKind();
           const double r_min = 0.5 * std::min(a.diameter_m, b.diameter_m);
           if (j > i && circle_a && circle_b && ra + rb - dist > kMaxInitialOverlap * r_min) {
             std::ostringstream s;
@@ -160,10 +145,10 @@ Packing loadPacking(const std::string& path, const ColumnSpec& expected, bool al
       try {
         // The kind's name; packings of version 0.1 wrote "glued" and "capsule" with the numbers.
         if (shape == "glued") {
-          if (k != std::floor(k) || k < 2 || k > GrainKind::kMaxSpheres) bad("spheres", spheres, "is not a whole number in [2, 64]");
-          g.kind = GrainKind::glued(static_cast<int>(k));
+          if (k != std::floor(k) || k < 2 || k > GluedKind::kMaxSpheres) bad("spheres", spheres, "is not a whole number in [2, 64]");
+          g.kind = gluedKind(static_cast<int>(k));
         } else if (shape == "capsule") {
-          g.kind = GrainKind::capsule(e);
+          g.kind = capsuleKind(e);
         } else {
           g.kind = GrainKind::parse(shape);
         }

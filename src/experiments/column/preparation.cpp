@@ -9,13 +9,14 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/families/registry.hpp"
 #include "engine/guard.hpp"
-#include "output/progress.hpp"
-#include "experiments/step_loop.hpp"
 #include "engine/units.hpp"
 #include "experiments/column/column_world.hpp"
 #include "experiments/column/memory_estimate.hpp"
 #include "experiments/column/random_pour.hpp"
+#include "experiments/step_loop.hpp"
+#include "output/progress.hpp"
 
 namespace gc {
 
@@ -53,7 +54,7 @@ std::vector<PackedGrain> latticePour(const ColumnSpec& c, const ColumnGeometry& 
     const double free = cell - g.diameter_m * g.kind.boundingInDiameters();
     g.x_m = left + margin + (col + 0.5) * cell + free * (unit(rng) - 0.5);
     g.y_m = (row + 0.5) * cell + free * (unit(rng) - 0.5);
-    g.angle_rad = g.kind != GrainKind::circle() ? kPi * unit(rng) : 0.0;  // random orientations
+    g.angle_rad = g.kind != circleKind() ? kPi * unit(rng) : 0.0;  // random orientations
     grains.push_back(g);
   }
   return grains;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "engine/families/registry.hpp"
 #include "engine/units.hpp"
 #include "scene/table_reader.hpp"
 
@@ -48,7 +49,7 @@ std::vector<PackedGrain> randomPour(const ColumnSpec& c, double left_m, double w
     PackedGrain g;
     g.kind = c.grain;
     g.diameter_m = c.diameter_m * (1 + c.polydispersity * (2 * unit(rng) - 1));
-    g.angle_rad = g.kind != GrainKind::circle() ? kPi * unit(rng) : 0.0;
+    g.angle_rad = g.kind != circleKind() ? kPi * unit(rng) : 0.0;
     const double r = 0.5 * L * g.diameter_m;
     if (width_m <= 2 * r || height_m <= 2 * r) throw SceneError(c.grain.name() + " grains do not fit in the column");
     bool placed = false;

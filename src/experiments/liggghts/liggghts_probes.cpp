@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/families/registry.hpp"
 #include "engine/time_step.hpp"
 #include "engine/world.hpp"
 #include "experiments/liggghts/liggghts_deck.hpp"

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "engine/families/families.hpp"
+#include "engine/families/registry.hpp"
 #include "engine/units.hpp"
 #include "output/new_file.hpp"
 #include "output/output_schema.hpp"

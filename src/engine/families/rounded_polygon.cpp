@@ -1,4 +1,4 @@
-#include "engine/rounded_polygon.hpp"
+#include "engine/families/rounded_polygon.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,0 +1,29 @@
+#include "engine/families/capsule_family.hpp"
+
+#include <stdexcept>
+
+namespace gc {
+
+GrainShape capsuleGrain(double elongation, double diameter_m) {
+  GrainShape s;
+  s.parts.push_back(capsulePart(0.0, 0.0, 0.0, 0.5 * (elongation - 1) * diameter_m, 0.5 * diameter_m));
+  return s;
+}
+
+GrainKind capsuleKind(double e) {
+  if (!(e >= 1 && e <= CapsuleKind::kMaxElongation))
+    throw std::invalid_argument("capsule" + kindNumber(e) + ": " + grainKindForms());
+  if (e == 1) return circleKind();
+  return GrainKind(GrainFamily::Capsule, {e, 0}, e);
+}
+
+bool CapsuleKind::parse(const std::string& name, GrainKind* kind) {
+  // "capsule" and a number.
+  if (name.compare(0, 7, "capsule") != 0 || name.size() <= 7) return false;
+  double e = 0;
+  if (!readKindNumber(name.substr(7), &e) || !(e >= 1 && e <= kMaxElongation)) refuseGrainKind(name);
+  *kind = capsuleKind(e);
+  return true;
+}
+
+}  // namespace gc
