@@ -19,8 +19,8 @@ add_executable(gc_tests ${GC_TEST_SOURCES})
 target_include_directories(gc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gc_tests PRIVATE gc_experiments gc_analysis GTest::gtest_main)
 target_compile_definitions(gc_tests PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GC_BINARY_DIR="${PROJECT_BINARY_DIR}")
-# The executables the hostile-input tests run.
-add_dependencies(gc_tests collapse dem swe gravity_study shape_study scaling swe_vs_dem liggghts_compare)
+# The executables the hostile-input and end-to-end tests run.
+add_dependencies(gc_tests collapse dem swe gravity_study shape_study scaling swe_vs_dem liggghts_compare accuracy_cost)
 # Passive OpenMP waiting: ctest runs two tests at once on two cores, and spinning threads of a
 # multi-threaded test would then wait for a core the other test holds.
 gtest_discover_tests(gc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
