@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 #include <string>
 
 #include "engine/grain_kind.hpp"
@@ -60,9 +61,10 @@ TEST(ColumnScene, TheOldRestKeysAreRefusedByName) {
 // keys at their defaults and at a value inside their range, and refuses a key of another shape by
 // name, with the shapes it belongs to and the keys this shape takes.
 TEST(ColumnScene, ShapeKeysComeFromTheFamiliesDeclarations) {
-  int shapes = 0, refused = 0;
+  int refused = 0;
+  std::set<std::string> shapes;
   for (const KindScene& k : kindScenes()) {
-    ++shapes;
+    shapes.insert(k.shape);
     const std::string head = std::string("[column]\nshape = \"") + k.shape + "\"\n";
     const ColumnScene defaults = loadColumnScene(test::writeFile(test::tempDir() + "/shape.toml", head));
     EXPECT_EQ(defaults.column.grain.family(), k.family) << k.shape;
@@ -92,8 +94,9 @@ TEST(ColumnScene, ShapeKeysComeFromTheFamiliesDeclarations) {
         }
       }
   }
-  EXPECT_EQ(shapes, 6);
-  EXPECT_GE(refused, 6 * 2);
+  for (const char* shape : {"circle", "glued", "capsule", "polygon", "rectangle", "rounded_polygon", "rounded_rectangle"})
+    EXPECT_TRUE(shapes.count(shape)) << shape;
+  EXPECT_GE(refused, 2 * static_cast<int>(shapes.size()));
 }
 
 }  // namespace

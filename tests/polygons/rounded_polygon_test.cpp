@@ -230,11 +230,7 @@ TEST(RoundedPolygonRest, SquaresOnTheFloorAndOnOneAnotherStayPut) {
   // Gravity, friction 0.5, e = 0.5, f = 0.2: a rounded square on the floor and one resting off centre
   // on another come to rest face down and stay (no creep of a face on a face or on the floor).
   const double f = 0.2;
-  const Material m = test::thesisMaterial(0.5, 0.5);
-  const test::Effective eff = test::sphereWall(m, d);
-  const double tc = hertzContactTime_s(eff.mstar_kg, f * d, eff.Ystar_Pa, 0.1);
-  World w(test::settings(m, kG0_m_s2, tc / 20, TangentialLaw::History));
-  w.addWall(floorWall(0.0));
+  World w = test::roundedCornersOnAFloor(f * d);
   const GrainShape sq = roundedPolygonGrain(4, f, d);
   const double half = std::hypot(regularRoundedPolygon(4, f, d).core.v[0].x, 0.0) / std::sqrt(2.0) + f * d;  // half side
   w.addGrain(sq, -3 * d, half, kPi / 4);

@@ -48,6 +48,18 @@ inline Effective sphereWall(const Material& m, double d, MassModel model = MassM
   return {mass, 0.5 * d, combine(m, m).Ystar_Pa};
 }
 
+/// Thesis grains (e = 0.5, friction 0.5, tangential history) under g0 above a floor, stepped at a
+/// twentieth of the Hertz contact time of a corner of radius `corner_radius_m` (a sphere's mass on
+/// the wall): where rounded shapes are set down to come to rest.
+inline World roundedCornersOnAFloor(double corner_radius_m) {
+  const Material m = thesisMaterial(0.5, 0.5);
+  const Effective eff = sphereWall(m, kDiameter_m);
+  const double tc = hertzContactTime_s(eff.mstar_kg, corner_radius_m, eff.Ystar_Pa, 0.1);
+  World w(settings(m, kG0_m_s2, tc / 20, TangentialLaw::History));
+  w.addWall(floorWall(0.0));
+  return w;
+}
+
 /// Steps `w` until its grains have touched (a grain or a wall) and parted again, at most
 /// `max_steps`; returns whether they touched.
 inline bool stepThroughOneCollision(World& w, int max_steps) {

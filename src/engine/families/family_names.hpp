@@ -10,12 +10,13 @@ namespace gc {
 
 /// What a grain is, as a scene names it: a kind's parameters, name, shape and size (GrainKind).
 enum class GrainFamily : unsigned char {
-  Circle,          // one sphere of diameter d (the thesis's grain)
-  Glued,           // N_k: k spheres glued in a line (the PRE article's elongated grains)
-  Capsule,         // a spherocylinder of elongation L/d
-  Polygon,         // a regular polygon of k sides with the circle's area
-  Rectangle,       // a rectangle of elongation L/d with the capsule's area
-  RoundedPolygon,  // a regular polygon of k sides swept by a disk, with the circle's area
+  Circle,           // one sphere of diameter d (the thesis's grain)
+  Glued,            // N_k: k spheres glued in a line (the PRE article's elongated grains)
+  Capsule,          // a spherocylinder of elongation L/d
+  Polygon,          // a regular polygon of k sides with the circle's area
+  Rectangle,        // a rectangle of elongation L/d with the capsule's area
+  RoundedPolygon,   // a regular polygon of k sides swept by a disk, with the circle's area
+  RoundedRectangle, // a rectangle of the capsule's length and width with round corners
 };
 
 /// What the engine computes a shape's contacts and geometry as (the parts of a grain).

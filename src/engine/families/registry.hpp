@@ -15,6 +15,7 @@
 #include "engine/families/family_names.hpp"
 #include "engine/families/polygon_family.hpp"
 #include "engine/families/rounded_polygon_family.hpp"
+#include "engine/families/rounded_rectangle_family.hpp"
 
 namespace gc {
 
@@ -23,7 +24,8 @@ struct UnitList {};
 
 /// The families of shapes (kId a ShapeFamily) and of grain kinds (kId a GrainFamily).
 using ShapeUnits = UnitList<CircleFamily, CapsuleFamily, PolygonFamily, RoundedPolygonFamily>;
-using KindUnits = UnitList<CircleKind, GluedKind, CapsuleKind, PolygonKind, RectangleKind, RoundedPolygonKind>;
+using KindUnits = UnitList<CircleKind, GluedKind, CapsuleKind, PolygonKind, RectangleKind, RoundedPolygonKind,
+                           RoundedRectangleKind>;
 
 /// fn(Unit{}) for the unit of `id` in the list (the last unit is not asked: every id is one of the list's).
 template <class Id, class F, class First, class... Rest>

@@ -1,0 +1,50 @@
+// The rounded rectangle: a grain of the capsule's length and width with flat sides and round
+// corners, a rectangular core of (e - 2f) d by (1 - 2f) d swept by a disk of radius f d (f in
+// (0, 1/2); f -> 1/2 is the capsule of elongation e). A kind of its own whose parts are rounded
+// polygons (rounded_polygon_family.hpp): it touches, meets walls, is drawn and weighs as they do, so
+// this unit declares only what makes it a kind: its scene keys, name, size, area and shape.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/families/capsule_family.hpp"
+#include "engine/families/rounded_polygon_family.hpp"
+
+namespace gc {
+
+/// The rounded rectangle of length e d, width d and rounding radius f d, along the body x axis, and
+/// its kind (e in (1, 64], f in (0, 0.5); std::invalid_argument outside).
+GrainShape roundedRectangleGrain(double elongation, double rounding, double diameter_m);
+GrainKind roundedRectangleKind(double elongation, double rounding);
+
+struct RoundedRectangleKind : KindDefaults {
+  static constexpr GrainFamily kId = GrainFamily::RoundedRectangle;
+  static constexpr ShapeFamily kShape = ShapeFamily::RoundedPolygon;
+  static constexpr const char* kSceneShape = "rounded_rectangle";
+  static constexpr const char* kNameForm = "roundrect<e>r<f> (e a number in (1, 64], f in (0, 0.5), e.g. roundrect3r0.1)";
+  /// elongation: L / d; rounding: the rounding radius over d.
+  static std::vector<KindParameter> parameters() {
+    return {{"elongation", false, 3.0, 1, CapsuleKind::kMaxElongation, true, false},
+            {"rounding", false, 0.1, 0, 0.5, true, true}};
+  }
+  static GrainKind make(const std::vector<double>& v) { return roundedRectangleKind(v[0], v[1]); }
+  static bool parse(const std::string& name, GrainKind* kind);
+  static double rounding(const GrainKind& k) { return k.parameter(1); }
+  static std::string name(const GrainKind& k) {
+    return "roundrect" + kindNumber(k.lengthInDiameters()) + "r" + kindNumber(rounding(k));
+  }
+  /// The diagonal of the core plus twice the rounding.
+  static double boundingInDiameters(const GrainKind& k);
+  static GrainKind gluedOfSameLength(const GrainKind& k) {
+    return gluedKind(static_cast<int>(std::lround(k.lengthInDiameters())));
+  }
+  /// Core, the four faces swept by r and the four quarter disks: Lc Wc + 2 r (Lc + Wc) + pi r^2.
+  static double planeArea_m2(const GrainKind& k, double d);
+  static GrainShape shape(const GrainKind& k, double d) { return roundedRectangleGrain(k.lengthInDiameters(), rounding(k), d); }
+  static double top_m(const GrainKind& k, double d, double x_m, double y_m, double angle_rad) {
+    return highestCorner_m(shape(k, d), x_m, y_m, angle_rad);
+  }
+};
+
+}  // namespace gc
