@@ -40,6 +40,12 @@ bool readKindNumber(const std::string& number, double* v) {
   return ec == std::errc() && end == number.data() + number.size();
 }
 
+bool readKindNumberAfter(const std::string& name, const std::string& prefix, double* v) {
+  if (name.compare(0, prefix.size(), prefix) != 0 || name.size() <= prefix.size()) return false;
+  if (!readKindNumber(name.substr(prefix.size()), v)) refuseGrainKind(name);
+  return true;
+}
+
 GrainKind GrainKind::parse(const std::string& name) {
   GrainKind kind;
   bool found = false;

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -115,6 +116,19 @@ std::string kindNumber(double v);
 /// Reads a number of a kind's name: digits and at most one decimal point, nothing else (no sign,
 /// exponent, space or slash). False when `text` is not such a number.
 bool readKindNumber(const std::string& text, double* v);
+/// The form "<prefix><number>" (capsule5, rectangle2.5): false when `name` is not `prefix` and more;
+/// refuses `name` when what follows is not a number.
+bool readKindNumberAfter(const std::string& name, const std::string& prefix, double* v);
+/// The kind make() returns for `name`, a name of a family's form: when its numbers are outside the
+/// family's ranges (the factory's checks), `name` is refused as a grain kind.
+template <class Make>
+GrainKind kindOfName(const std::string& name, Make&& make) {
+  try {
+    return make();
+  } catch (const std::invalid_argument&) {
+    refuseGrainKind(name);
+  }
+}
 
 /// The scene's `shape` values of every family of kinds and their parameters, in the registry's
 /// order: what the scene reader offers and checks.

@@ -18,11 +18,9 @@ GrainKind capsuleKind(double e) {
 }
 
 bool CapsuleKind::parse(const std::string& name, GrainKind* kind) {
-  // "capsule" and a number.
-  if (name.compare(0, 7, "capsule") != 0 || name.size() <= 7) return false;
   double e = 0;
-  if (!readKindNumber(name.substr(7), &e) || !(e >= 1 && e <= kMaxElongation)) refuseGrainKind(name);
-  *kind = capsuleKind(e);
+  if (!readKindNumberAfter(name, "capsule", &e)) return false;
+  *kind = kindOfName(name, [&] { return capsuleKind(e); });
   return true;
 }
 

@@ -42,9 +42,7 @@ struct CapsuleKind : KindDefaults {
   static GrainKind make(const std::vector<double>& v) { return capsuleKind(v[0]); }
   static bool parse(const std::string& name, GrainKind* kind);
   static std::string name(const GrainKind& k) { return "capsule" + kindNumber(k.lengthInDiameters()); }
-  static GrainKind gluedOfSameLength(const GrainKind& k) {
-    return gluedKind(static_cast<int>(std::lround(k.lengthInDiameters())));
-  }
+  static GrainKind gluedOfSameLength(const GrainKind& k) { return gluedOfLength(k); }
   /// Two caps and the core.
   static double planeArea_m2(const GrainKind& k, double d) { return (kPi / 4 + k.lengthInDiameters() - 1) * d * d; }
   static GrainShape shape(const GrainKind& k, double d) { return capsuleGrain(k.lengthInDiameters(), d); }

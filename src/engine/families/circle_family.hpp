@@ -71,6 +71,9 @@ GrainShape gluedGrain(int k, double diameter_m);
 
 /// N_k, k = 1 ... GluedKind::kMaxSpheres (N1 is the circle); std::invalid_argument outside.
 GrainKind gluedKind(int spheres);
+/// The N_k of an elongated kind's length, rounded to whole spheres: the box of the PRE article's
+/// comparison, in which capsules and N_k of one elongation are poured (gluedOfSameLength).
+inline GrainKind gluedOfLength(const GrainKind& k) { return gluedKind(static_cast<int>(std::lround(k.lengthInDiameters()))); }
 
 /// What a kind's unit answers (the interface of every kind, found by visitKind; what it does not
 /// declare, KindDefaults answers). No parameters.

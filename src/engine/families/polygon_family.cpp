@@ -46,18 +46,14 @@ double highestCorner_m(const GrainShape& shape, double x_m, double y_m, double a
 bool PolygonKind::parse(const std::string& name, GrainKind* kind) {
   // "polygon" and one digit.
   if (name.size() != 8 || name.compare(0, 7, "polygon") != 0 || name[7] < '0' || name[7] > '9') return false;
-  const int k = name[7] - '0';
-  if (k < 3 || k > 8) refuseGrainKind(name);
-  *kind = polygonKind(k);
+  *kind = kindOfName(name, [&] { return polygonKind(name[7] - '0'); });
   return true;
 }
 
 bool RectangleKind::parse(const std::string& name, GrainKind* kind) {
-  // "rectangle" and a number.
-  if (name.compare(0, 9, "rectangle") != 0 || name.size() <= 9) return false;
   double e = 0;
-  if (!readKindNumber(name.substr(9), &e) || !(e > 1 && e <= CapsuleKind::kMaxElongation)) refuseGrainKind(name);
-  *kind = rectangleKind(e);
+  if (!readKindNumberAfter(name, "rectangle", &e)) return false;
+  *kind = kindOfName(name, [&] { return rectangleKind(e); });
   return true;
 }
 

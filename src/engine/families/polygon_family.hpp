@@ -39,16 +39,30 @@ GrainKind polygonKind(int sides);
 GrainKind rectangleKind(double elongation);
 
 /// The highest vertex of a grain's polygon parts' cores plus their sweep radius, the grain lying at
-/// (x, y) turned by angle (the polygon and rounded polygon kinds' top).
+/// (x, y) turned by angle.
 double highestCorner_m(const GrainShape& shape, double x_m, double y_m, double angle_rad);
 
-struct PolygonKind : KindDefaults {
+/// The defaults of the kinds whose parts have polygon cores (sharp or rounded): their top is their
+/// highest corner. Kind is the unit deriving from it (its shape).
+template <class Kind>
+struct CornerKindDefaults : KindDefaults {
+  static double top_m(const GrainKind& k, double d, double x_m, double y_m, double angle_rad) {
+    return highestCorner_m(Kind::shape(k, d), x_m, y_m, angle_rad);
+  }
+};
+
+/// Scene keys two kinds share, declared once: a regular polygon's sides (the polygon, the rounded
+/// polygon) and an elongation above 1 (the rectangle, the rounded rectangle).
+inline constexpr KindParameter kSidesKey{"sides", true, 4, 3, 8, false, false};
+inline constexpr KindParameter kOpenElongationKey{"elongation", false, 3.0, 1, CapsuleKind::kMaxElongation, true, false};
+
+struct PolygonKind : CornerKindDefaults<PolygonKind> {
   static constexpr GrainFamily kId = GrainFamily::Polygon;
   static constexpr ShapeFamily kShape = ShapeFamily::Polygon;
   static constexpr const char* kSceneShape = "polygon";
   static constexpr const char* kNameForm = "polygon<k> (k = 3 ... 8)";
   /// sides: k.
-  static std::vector<KindParameter> parameters() { return {{"sides", true, 4, 3, 8, false, false}}; }
+  static std::vector<KindParameter> parameters() { return {kSidesKey}; }
   static GrainKind make(const std::vector<double>& v) { return polygonKind(static_cast<int>(v[0])); }
   static bool parse(const std::string& name, GrainKind* kind);
   static int sides(const GrainKind& k) { return static_cast<int>(k.parameter(0)); }
@@ -56,20 +70,15 @@ struct PolygonKind : KindDefaults {
   // gluedOfSameLength: the circle (a regular polygon is as long as its circumscribed circle, a
   // little more than a circle of its area); planeArea_m2: the circle's (KindDefaults).
   static GrainShape shape(const GrainKind& k, double d) { return regularPolygonGrain(sides(k), d); }
-  static double top_m(const GrainKind& k, double d, double x_m, double y_m, double angle_rad) {
-    return highestCorner_m(shape(k, d), x_m, y_m, angle_rad);
-  }
 };
 
-struct RectangleKind : KindDefaults {
+struct RectangleKind : CornerKindDefaults<RectangleKind> {
   static constexpr GrainFamily kId = GrainFamily::Rectangle;
   static constexpr ShapeFamily kShape = ShapeFamily::Polygon;
   static constexpr const char* kSceneShape = "rectangle";
   static constexpr const char* kNameForm = "rectangle<e> (e a number in (1, 64])";
   /// elongation: L / d.
-  static std::vector<KindParameter> parameters() {
-    return {{"elongation", false, 3.0, 1, CapsuleKind::kMaxElongation, true, false}};
-  }
+  static std::vector<KindParameter> parameters() { return {kOpenElongationKey}; }
   static GrainKind make(const std::vector<double>& v) { return rectangleKind(v[0]); }
   static bool parse(const std::string& name, GrainKind* kind);
   static std::string name(const GrainKind& k) { return "rectangle" + kindNumber(k.lengthInDiameters()); }
@@ -78,15 +87,10 @@ struct RectangleKind : KindDefaults {
     const double e = k.lengthInDiameters(), width = (kPi / 4 + e - 1) / e;  // rectangleGrain's
     return std::hypot(e, width);
   }
-  static GrainKind gluedOfSameLength(const GrainKind& k) {
-    return gluedKind(static_cast<int>(std::lround(k.lengthInDiameters())));
-  }
+  static GrainKind gluedOfSameLength(const GrainKind& k) { return gluedOfLength(k); }
   /// The capsule's area, by construction.
-  static double planeArea_m2(const GrainKind& k, double d) { return (kPi / 4 + k.lengthInDiameters() - 1) * d * d; }
+  static double planeArea_m2(const GrainKind& k, double d) { return CapsuleKind::planeArea_m2(k, d); }
   static GrainShape shape(const GrainKind& k, double d) { return rectangleGrain(k.lengthInDiameters(), d); }
-  static double top_m(const GrainKind& k, double d, double x_m, double y_m, double angle_rad) {
-    return highestCorner_m(shape(k, d), x_m, y_m, angle_rad);
-  }
 };
 
 struct PolygonFamily {

@@ -23,10 +23,9 @@ bool RoundedPolygonKind::parse(const std::string& name, GrainKind* kind) {
   // "rounded", one digit of sides, "r", a number.
   if (name.compare(0, 7, "rounded") != 0) return false;
   double f = 0;
-  if (name.size() < 10 || name[7] < '3' || name[7] > '8' || name[8] != 'r' || !readKindNumber(name.substr(9), &f) ||
-      !(f > 0 && f < 0.5))
+  if (name.size() < 10 || name[7] < '0' || name[7] > '9' || name[8] != 'r' || !readKindNumber(name.substr(9), &f))
     refuseGrainKind(name);
-  *kind = roundedPolygonKind(name[7] - '0', f);
+  *kind = kindOfName(name, [&] { return roundedPolygonKind(name[7] - '0', f); });
   return true;
 }
 

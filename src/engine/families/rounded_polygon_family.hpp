@@ -35,14 +35,17 @@ inline ShapePart roundedPolygonPart(const RoundedPolygon& polygon) {
 GrainShape roundedPolygonGrain(int sides, double rounding, double diameter_m);
 GrainKind roundedPolygonKind(int sides, double rounding);
 
-struct RoundedPolygonKind : KindDefaults {
+/// The rounding r/d, a key of the rounded polygon and the rounded rectangle.
+inline constexpr KindParameter kRoundingKey{"rounding", false, 0.1, 0, 0.5, true, true};
+
+struct RoundedPolygonKind : CornerKindDefaults<RoundedPolygonKind> {
   static constexpr GrainFamily kId = GrainFamily::RoundedPolygon;
   static constexpr ShapeFamily kShape = ShapeFamily::RoundedPolygon;
   static constexpr const char* kSceneShape = "rounded_polygon";
   static constexpr const char* kNameForm = "rounded<k>r<f> (k = 3 ... 8, f a number in (0, 0.5), e.g. rounded4r0.1)";
   /// sides: k; rounding: the rounding radius over d.
   static std::vector<KindParameter> parameters() {
-    return {{"sides", true, 4, 3, 8, false, false}, {"rounding", false, 0.1, 0, 0.5, true, true}};
+    return {kSidesKey, kRoundingKey};
   }
   static GrainKind make(const std::vector<double>& v) { return roundedPolygonKind(static_cast<int>(v[0]), v[1]); }
   static bool parse(const std::string& name, GrainKind* kind);
@@ -50,9 +53,6 @@ struct RoundedPolygonKind : KindDefaults {
   static double rounding(const GrainKind& k) { return k.parameter(1); }
   static std::string name(const GrainKind& k) { return "rounded" + std::to_string(sides(k)) + "r" + kindNumber(rounding(k)); }
   static GrainShape shape(const GrainKind& k, double d) { return roundedPolygonGrain(sides(k), rounding(k), d); }
-  static double top_m(const GrainKind& k, double d, double x_m, double y_m, double angle_rad) {
-    return highestCorner_m(shape(k, d), x_m, y_m, angle_rad);
-  }
 };
 
 struct RoundedPolygonFamily {

@@ -44,10 +44,9 @@ bool RoundedRectangleKind::parse(const std::string& name, GrainKind* kind) {
   if (name.compare(0, 9, "roundrect") != 0) return false;
   const std::size_t r = name.find('r', 9);
   double e = 0, f = 0;
-  if (r == std::string::npos || !readKindNumber(name.substr(9, r - 9), &e) || !readKindNumber(name.substr(r + 1), &f) ||
-      !(e > 1 && e <= CapsuleKind::kMaxElongation) || !(f > 0 && f < 0.5))
+  if (r == std::string::npos || !readKindNumber(name.substr(9, r - 9), &e) || !readKindNumber(name.substr(r + 1), &f))
     refuseGrainKind(name);
-  *kind = roundedRectangleKind(e, f);
+  *kind = kindOfName(name, [&] { return roundedRectangleKind(e, f); });
   return true;
 }
 

@@ -18,15 +18,14 @@ namespace gc {
 GrainShape roundedRectangleGrain(double elongation, double rounding, double diameter_m);
 GrainKind roundedRectangleKind(double elongation, double rounding);
 
-struct RoundedRectangleKind : KindDefaults {
+struct RoundedRectangleKind : CornerKindDefaults<RoundedRectangleKind> {
   static constexpr GrainFamily kId = GrainFamily::RoundedRectangle;
   static constexpr ShapeFamily kShape = ShapeFamily::RoundedPolygon;
   static constexpr const char* kSceneShape = "rounded_rectangle";
   static constexpr const char* kNameForm = "roundrect<e>r<f> (e a number in (1, 64], f in (0, 0.5), e.g. roundrect3r0.1)";
   /// elongation: L / d; rounding: the rounding radius over d.
   static std::vector<KindParameter> parameters() {
-    return {{"elongation", false, 3.0, 1, CapsuleKind::kMaxElongation, true, false},
-            {"rounding", false, 0.1, 0, 0.5, true, true}};
+    return {kOpenElongationKey, kRoundingKey};
   }
   static GrainKind make(const std::vector<double>& v) { return roundedRectangleKind(v[0], v[1]); }
   static bool parse(const std::string& name, GrainKind* kind);
@@ -36,15 +35,10 @@ struct RoundedRectangleKind : KindDefaults {
   }
   /// The diagonal of the core plus twice the rounding.
   static double boundingInDiameters(const GrainKind& k);
-  static GrainKind gluedOfSameLength(const GrainKind& k) {
-    return gluedKind(static_cast<int>(std::lround(k.lengthInDiameters())));
-  }
+  static GrainKind gluedOfSameLength(const GrainKind& k) { return gluedOfLength(k); }
   /// Core, the four faces swept by r and the four quarter disks: Lc Wc + 2 r (Lc + Wc) + pi r^2.
   static double planeArea_m2(const GrainKind& k, double d);
   static GrainShape shape(const GrainKind& k, double d) { return roundedRectangleGrain(k.lengthInDiameters(), rounding(k), d); }
-  static double top_m(const GrainKind& k, double d, double x_m, double y_m, double angle_rad) {
-    return highestCorner_m(shape(k, d), x_m, y_m, angle_rad);
-  }
 };
 
 }  // namespace gc
