@@ -19,7 +19,7 @@ namespace {
 const std::string kScenes = std::string(GC_SOURCE_DIR) + "/scenarios/scenes/";
 
 TEST(ColumnScene, ShippedCollapseScenesLoad) {
-  for (const char* name : {"default_column.toml", "column_5000.toml", "rollers_a2.toml", "rollers_a6.toml"}) {
+  for (const char* name : {"default_column.toml", "column_5000.toml", "column_100000.toml", "rollers_a2.toml", "rollers_a6.toml"}) {
     EXPECT_NO_THROW(loadColumnScene(kScenes + name)) << name;
   }
   const ColumnScene s = loadColumnScene(kScenes + "rollers_a6.toml");
