@@ -9,6 +9,7 @@
 
 #include "experiments/column/collapse_run.hpp"
 #include "experiments/column/preparation.hpp"
+#include "experiments/run_directory.hpp"
 #include "support/temp_files.hpp"
 
 namespace gc {
@@ -77,6 +78,17 @@ TEST(Collapse, DefaultColumnEndToEndComesToRestInTime) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
   for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
     EXPECT_NE(e.path().extension(), ".part") << "left incomplete: " << e.path();
+}
+
+// The manifest a run writes before its column is prepared (and its time step chosen): what it
+// says, and no NaN for the steps per contact time it cannot know yet.
+TEST(Collapse, TheManifestOfARunStillPreparingHasNoNaN) {
+  const std::string dir = test::tempDir();
+  const std::string scene = test::writeFile(dir + "/column.toml", kSmallColumn);
+  writeManifest(dir, scene, 3, TimeStep{}, "status = incomplete (the run did not finish)");
+  const std::string text = test::readFile(dir + "/manifest.txt");
+  EXPECT_NE(text.find("dt = not chosen yet"), std::string::npos) << text;
+  EXPECT_EQ(text.find("nan"), std::string::npos) << text;
 }
 
 TEST(Collapse, SameSeedGivesIdenticalResults) {
