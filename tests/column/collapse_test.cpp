@@ -91,6 +91,22 @@ TEST(Collapse, TheManifestOfARunStillPreparingHasNoNaN) {
   EXPECT_EQ(text.find("nan"), std::string::npos) << text;
 }
 
+// A column that does not settle in time is refused with what it did: its steps and their dt.
+TEST(Collapse, AColumnThatDoesNotSettleInTimeIsRefusedWithItsStepsAndDt) {
+  const std::string dir = test::tempDir();
+  const ColumnScene scene = smallScene(dir, "");
+  ColumnScene quick = scene;
+  quick.column.settle_max_time_s = 1e-4;
+  try {
+    prepareColumn(quick);
+    FAIL() << "settled in 1e-4 s";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("did not settle within settle_max_time_s = 0.0001 s"), std::string::npos) << what;
+    EXPECT_NE(what.find(" steps of dt = "), std::string::npos) << what;
+  }
+}
+
 TEST(Collapse, SameSeedGivesIdenticalResults) {
   const std::string dir = test::tempDir();
   const ColumnScene scene = smallScene(dir);

@@ -103,9 +103,10 @@ Packing settle(const ColumnScene& scene, const Packing& pour, PreparationReport*
   runStepLoop(world, std::numeric_limits<long long>::max(), {&guard, &energy, &time_limit});
   if (!settled) {
     std::ostringstream s;
-    s << "the column did not settle within settle_max_time_s = " << c.settle_max_time_s
-      << " s (translational energy " << world.translationalKineticEnergy_J() << " J, threshold "
-      << threshold << " J); raise [column] settle_max_time_s or settle_energy";
+    s << "the column did not settle within settle_max_time_s = " << c.settle_max_time_s << " s ("
+      << world.steps() << " steps of dt = " << dt.dt_s << " s; translational energy "
+      << world.translationalKineticEnergy_J() << " J, threshold " << threshold
+      << " J); raise [column] settle_max_time_s or settle_energy";
     throw std::runtime_error(s.str());
   }
   checkWorld(world, limits);
