@@ -64,8 +64,9 @@ long long checkedStepCount(double time_s, double dt_s, const std::string& what) 
 }
 
 std::string TimeStep::describe() const {
-  // A run's manifest is written before its column is prepared, and the step chosen only then.
-  if (!(dt_s > 0)) return "dt = not chosen yet (the column is being prepared)";
+  // A step not chosen yet (a run's manifest can be written before its world is built): no ratios to
+  // a step of 0.
+  if (!(dt_s > 0)) return "dt = not chosen yet";
   std::ostringstream s;
   s << "dt = " << dt_s << " s (contact time " << contact_time_s << " s = " << contact_time_s / dt_s
     << " steps; Rayleigh time " << rayleigh_time_s << " s = " << rayleigh_time_s / dt_s

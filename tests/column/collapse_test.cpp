@@ -94,11 +94,10 @@ TEST(Collapse, TheManifestOfARunStillPreparingHasNoNaN) {
 // A column that does not settle in time is refused with what it did: its steps and their dt.
 TEST(Collapse, AColumnThatDoesNotSettleInTimeIsRefusedWithItsStepsAndDt) {
   const std::string dir = test::tempDir();
-  const ColumnScene scene = smallScene(dir, "");
-  ColumnScene quick = scene;
-  quick.column.settle_max_time_s = 1e-4;
+  ColumnScene scene = smallScene(dir);
+  scene.column.settle_max_time_s = 1e-4;
   try {
-    prepareColumn(quick);
+    prepareColumn(scene);
     FAIL() << "settled in 1e-4 s";
   } catch (const std::runtime_error& e) {
     const std::string what = e.what();
