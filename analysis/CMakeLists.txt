@@ -2,7 +2,7 @@
 # engine, only the physics-free output helpers (CSV writer, gnuplot runner).
 find_path(BOOST_MATH_INCLUDE_DIR boost/math/distributions/students_t.hpp REQUIRED)  # libboost-dev
 add_library(gc_analysis power_law_fit.cpp regime_fit.cpp summary_table.cpp time_series.cpp reference.cpp column_means.cpp flank_angle.cpp
-                        scaling_plots.cpp study_axes.cpp laws_of_mu.cpp)
+                        scaling_plots.cpp study_axes.cpp laws_of_mu.cpp shared_packings.cpp group_fit.cpp)
 target_include_directories(gc_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(gc_analysis SYSTEM PUBLIC ${FCCP_INCLUDE_DIR} ${BOOST_MATH_INCLUDE_DIR})
 target_link_libraries(gc_analysis PUBLIC gc_output Eigen3::Eigen Threads::Threads)

@@ -14,6 +14,11 @@ double t95(int dof) {
   return boost::math::quantile(dist, 0.975);
 }
 
+double twoSidedP(double t, int dof) {
+  boost::math::students_t dist(dof);
+  return 2 * boost::math::cdf(boost::math::complement(dist, std::fabs(t)));
+}
+
 LineFit fitLine(const std::vector<double>& x, const std::vector<double>& y, const std::string& what) {
   const int n = static_cast<int>(x.size());
   if (n < 3)

@@ -49,4 +49,8 @@ PowerLawFit fitPowerLawWeighted(const std::vector<double>& a, const std::vector<
 /// The two-sided 95% quantile of Student's t with `dof` degrees of freedom.
 double t95(int dof);
 
+/// The two-sided p-value of a difference of `t` standard errors under Student's t with `dof`
+/// degrees of freedom (dof >= 1).
+double twoSidedP(double t, int dof);
+
 }  // namespace gc::analysis

@@ -16,17 +16,20 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 #include <unordered_set>
 
 #include "column_means.hpp"
 #include "flank_angle.hpp"
+#include "group_fit.hpp"
 #include "laws_of_mu.hpp"
 #include "output/csv_writer.hpp"
 #include "power_law_fit.hpp"
 #include "reference.hpp"
 #include "regime_fit.hpp"
 #include "scaling_plots.hpp"
+#include "shared_packings.hpp"
 #include "summary_table.hpp"
 #include "time_series.hpp"
 
@@ -131,7 +134,6 @@ std::map<std::string, Group> groups(const std::vector<RunResult>& runs) {
 }
 
 
-using FitMap = std::map<std::pair<std::string, std::string>, PowerLawFit>;  // (quantity, group) -> law
 using LineMap = std::map<std::pair<std::string, std::string>, LineFit>;     // (law, "all" or "1") -> line
 
 // The runs to fit, read and checked before the first file is written: the runs at rest (or every
@@ -180,17 +182,16 @@ Inputs readInputs(const std::vector<std::string>& files, const std::string& refe
   return in;
 }
 
-// points.csv: every run fitted.
+// points.csv: every run fitted, with every quantity that is fitted and drawn against a (an empty
+// field where the summary has no such column), so that each plot has its points.
 void writePoints(const std::vector<RunResult>& runs, const std::string& out_dir) {
-  gc::CsvWriter points(out_dir + "/points.csv", {"run", "shape", "a", "mu", "g_over_g0", "h_inf_over_h0",
-                                                 "h_inf_over_x0", "x_star", "at_rest", "x_star_cluster"});
+  std::vector<std::string> header = {"run", "shape", "a", "mu", "g_over_g0", "at_rest"};
+  for (const Quantity& q : kQuantities) header.push_back(q.name);
+  gc::CsvWriter points(out_dir + "/points.csv", header);
   for (const RunResult& r : runs) {
-    points << r.run << r.shape << r.a << r.mu << r.g_over_g0 << r.h_inf_over_h0 << r.h_inf_over_x0
-           << r.x_star << (r.at_rest ? 1 : 0);
-    if (std::isnan(r.x_star_cluster)) {
-      points.empty();
-    } else {
-      points << r.x_star_cluster;
+    points << r.run << r.shape << r.a << r.mu << r.g_over_g0 << (r.at_rest ? 1 : 0);
+    for (const Quantity& q : kQuantities) {
+      if (std::isnan(r.*q.field)) points.empty(); else points << r.*q.field;
     }
     points.endRow();
   }
@@ -213,41 +214,31 @@ void writeColumnMeans(const std::vector<RunResult>& runs, const std::string& out
   cm.commit();
 }
 
-// fits.csv: the power law of every quantity in every group. A study with several packings per
-// column (`averaged`) is fitted through the columns' means, each weighted by its packings'
-// scatter; otherwise through every run, with the residuals as the error.
+// The power law of one quantity over a group's runs (group_fit.hpp).
+std::optional<GroupFit> fitQuantity(const std::vector<const RunResult*>& members, const Quantity& q, bool averaged,
+                                    double a_min, double a_max, const std::string& what) {
+  return fitGroup(members, q.field, averaged, a_min, a_max, what);
+}
+
+using FitMap = std::map<std::pair<std::string, std::string>, GroupFit>;  // (quantity, group) -> law
+
+// fits.csv: the power law of every quantity in every group (fitQuantity).
 FitMap fitPowerLaws(const std::map<std::string, Group>& by_group, bool averaged, double a_min, double a_max,
                     const std::string& out_dir) {
-  gc::CsvWriter fits(out_dir + "/fits.csv", {"quantity", "group", "n", "a_min", "a_max", "beta", "beta_se",
+  gc::CsvWriter fits(out_dir + "/fits.csv", {"quantity", "group", "n", "runs", "a_min", "a_max", "beta", "beta_se",
                                              "beta_lo95", "beta_hi95", "lambda", "lambda_se", "lambda_lo95",
                                              "lambda_hi95", "errors"});
   FitMap fitted;
   std::printf("\npower laws y = lambda a^beta (95%% intervals), a in [%g, %g]:\n", a_min, a_max);
   for (const Quantity& q : kQuantities)
     for (const auto& [group, grouped] : by_group) {
-      const std::vector<const RunResult*>& members = grouped.members;
-      std::vector<double> a, y, se;
-      std::string errors = "residuals of the runs";
-      if (averaged) {
-        bool scatter = true;
-        for (const ColumnMean& m : columnMeans(members, q.field)) {
-          a.push_back(m.a), y.push_back(m.y), se.push_back(m.se);
-          scatter = scatter && m.n > 1 && m.se > 0;
-        }
-        errors = scatter ? "scatter between packings" : "residuals of the column means";
-        if (!scatter) se.clear();
-      } else {
-        for (const RunResult* r : members)
-          if (!std::isnan(r->*q.field)) a.push_back(r->a), y.push_back(r->*q.field);
-      }
-      if (a.empty()) continue;  // a column none of the summaries has
       try {
-        const std::string what = q.name + " [" + group + "]";
-        const PowerLawFit f = se.empty() ? fitPowerLaw(a, y, what, a_min, a_max)
-                                         : fitPowerLawWeighted(a, y, se, what, a_min, a_max);
-        fitted[{q.name, group}] = f;
-        fits << q.name << group << f.n << f.a_min << f.a_max << f.beta << f.beta_se << f.beta_lo << f.beta_hi
-             << f.lambda << f.lambda_se << f.lambda_lo << f.lambda_hi << errors;
+        const auto fit = fitQuantity(grouped.members, q, averaged, a_min, a_max, q.name + " [" + group + "]");
+        if (!fit) continue;  // a column none of the summaries has
+        const PowerLawFit& f = fit->law;
+        fitted[{q.name, group}] = *fit;
+        fits << q.name << group << f.n << fit->runs << f.a_min << f.a_max << f.beta << f.beta_se << f.beta_lo
+             << f.beta_hi << f.lambda << f.lambda_se << f.lambda_lo << f.lambda_hi << fit->errors;
         fits.endRow();
         std::printf("  %-23s %-14s n=%3d  beta = %+.3f +- %.3f [%+.3f, %+.3f]  lambda = %.3f [%.3f, %.3f]\n",
                     q.name.c_str(), group.c_str(), f.n, f.beta, f.beta_se, f.beta_lo, f.beta_hi, f.lambda,
@@ -264,18 +255,28 @@ FitMap fitPowerLaws(const std::map<std::string, Group>& by_group, bool averaged,
 void fitRegimes(const std::vector<RunResult>& runs, const std::string& out_dir) {
   gc::CsvWriter regimes(out_dir + "/regimes.csv", {"quantity", "group", "break_a", "break_a_se", "n_lower",
                                                    "n_upper", "lower_coefficient", "beta", "beta_se", "lambda",
-                                                   "single_law_beta", "single_law_beta_se", "delta_aicc", "break"});
+                                                   "single_law_beta", "single_law_beta_se", "delta_aicc", "break", "points"});
   std::printf("\ntwo regimes (all runs):\n");
   for (const auto& [name, kind] : std::vector<std::pair<std::string, LowerRegime>>{
            {"h_inf_over_h0", LowerRegime::Unity}, {"x_star", LowerRegime::Linear}}) {
-    std::vector<double> a, y;
     const Quantity& q = *std::find_if(kQuantities.begin(), kQuantities.end(), [&](const Quantity& x) { return x.name == name; });
-    for (const RunResult& r : runs) a.push_back(r.a), y.push_back(r.*q.field);
+    // Runs that share a packing enter as one point per packing, as in the power laws: a column
+    // effect shared over mu and g would otherwise "break" a single power law in a third of the
+    // studies shaped like the thesis's (tests/analysis/shared_packings_test.cpp).
+    std::vector<const RunResult*> every;
+    for (const RunResult& r : runs) every.push_back(&r);
+    const PackingPoints p = pointsPerPacking(every, q.field);
+    std::vector<double> a, y;
+    if (p.shared) {
+      a = p.a, y = p.y;
+    } else {
+      for (const RunResult& r : runs) a.push_back(r.a), y.push_back(r.*q.field);
+    }
     try {
       const RegimeFit f = fitTwoRegimes(a, y, kind, name);
       regimes << name << "all" << f.break_a << f.break_a_se << f.n_lower << f.n_upper << f.lower_coefficient
               << f.beta << f.beta_se << f.lambda << f.single_beta << f.single_beta_se << f.delta_aicc
-              << (f.break_supported ? "yes" : "no");
+              << (f.break_supported ? "yes" : "no") << (p.shared ? "packing means" : "runs");
       regimes.endRow();
       if (f.break_supported)
         std::printf("  %-23s break at a = %.2f +- %.2f (%d below, %d above); above: beta = %+.3f +- %.3f "
@@ -310,8 +311,8 @@ LinesOfMu fitLinesOfMu(const std::vector<RunResult>& runs, const std::map<std::s
   for (const auto& [name, grouped] : by_group) {
     const auto it = fitted.find({"h_inf_over_h0", name});
     if (std::isnan(grouped.mu) || it == fitted.end()) continue;
-    m.at_mu.push_back({grouped.mu, grouped.g_over_g0, static_cast<int>(grouped.members.size()), it->second.beta,
-                       it->second.beta_se, it->second.lambda});
+    const PowerLawFit& f = it->second.law;
+    m.at_mu.push_back({grouped.mu, grouped.g_over_g0, it->second.runs, f.beta, f.beta_se, f.lambda});
   }
   m.laws = lawsOfMu(m.at_mu);
   m.cells = std::any_of(m.at_mu.begin(), m.at_mu.end(), [](const PowerLawAtMu& l) { return !std::isnan(l.g_over_g0); });
@@ -375,29 +376,83 @@ LinesOfMu fitLinesOfMu(const std::vector<RunResult>& runs, const std::map<std::s
   return m;
 }
 
-// comparison.csv: our fits beside the published values of data/reference/.
-void writeComparison(const Inputs& in, const FitMap& fitted, const LinesOfMu& m, const std::string& out_dir) {
-  gc::CsvWriter cmp(out_dir + "/comparison.csv", {"quantity", "group", "source", "published_beta",
-                                                  "published_beta_se", "our_beta", "our_beta_se", "difference",
-                                                  "difference_in_sigma", "note"});
-  std::printf("\nbeside the published values (difference in units of the combined standard error):\n");
+// A published range of a is read to the precision it is printed: Table 4.1's nominal a = 1.5
+// column is a = 1.465 at 5000 lattice grains and 1.501 at 2000, so a column within 2.5% of a bound
+// is inside it.
+constexpr double kPrintedRangeTolerance = 0.025;
+
+// The verdict of one comparison: Student's t with the degrees of freedom of our fit (the
+// published fits' are not printed); where the source prints no error the difference is measured
+// against ours alone, and a large one is a tension, not a disagreement.
+struct Verdict {
+  double sigma = 0, t = 0, p = 1;
+  std::string words;
+};
+
+Verdict verdictOf(double diff, double our_se, double published_se, int dof) {
+  Verdict v;
+  v.sigma = std::sqrt(our_se * our_se + published_se * published_se);
+  v.t = v.sigma > 0 ? diff / v.sigma : 0.0;
+  v.p = dof > 0 && v.sigma > 0 ? twoSidedP(v.t, dof) : 1.0;
+  const bool apart = v.p < 0.05;
+  if (published_se > 0)
+    v.words = apart ? "disagrees (p < 0.05)" : "agrees (p >= 0.05)";
+  else
+    v.words = apart ? "tension: the source prints no error (p < 0.05 on ours alone)"
+                    : "within our error; the source prints no error";
+  return v;
+}
+
+// comparison.csv: our fits beside the published values of data/reference/, each power law refitted
+// on the source's own range of a and subset (its group), with the degrees of freedom, the p-value
+// and the verdict.
+void writeComparison(const Inputs& in, const std::map<std::string, Group>& by_group, bool averaged, double a_min,
+                     double a_max, const LinesOfMu& m, const FitMap& fitted, const std::string& out_dir) {
+  gc::CsvWriter cmp(out_dir + "/comparison.csv", {"quantity", "group", "source", "a_min", "a_max", "n", "runs", "dof",
+                                                  "published_beta", "published_beta_se", "our_beta", "our_beta_se",
+                                                  "difference", "difference_in_sigma", "p_value", "verdict", "note"});
+  std::printf("\nbeside the published values (each on its own range of a; difference in units of the combined "
+              "standard error, Student's t):\n");
+  const std::map<std::string, Quantity> quantity_of = [] {
+    std::map<std::string, Quantity> m;
+    for (const Quantity& q : kQuantities) m.emplace(q.name, q);
+    return m;
+  }();
   for (const PublishedLaw& p : in.published) {
-    auto it = fitted.find({p.quantity, p.group});
-    if (it == fitted.end()) continue;
-    const PowerLawFit& f = it->second;
-    const double sigma = std::sqrt(f.beta_se * f.beta_se + p.beta_se * p.beta_se);
+    const auto group = by_group.find(p.group);
+    const auto quantity = quantity_of.find(p.quantity);
+    if (group == by_group.end() || quantity == quantity_of.end()) continue;
+    const double lo = std::max(a_min, p.a_min > 0 ? p.a_min * (1 - kPrintedRangeTolerance) : 0.0);
+    const double hi = std::min(a_max, p.a_max > 0 ? p.a_max * (1 + kPrintedRangeTolerance) : 1e300);
+    std::optional<GroupFit> fit;
+    try {
+      fit = fitQuantity(group->second.members, quantity->second, averaged, lo, hi, p.quantity + " [" + p.group + "]");
+    } catch (const FitError& e) {
+      std::printf("  %-23s %-13s %s: not compared (%s)\n", p.quantity.c_str(), p.group.c_str(), p.source.c_str(),
+                  e.what());
+      continue;
+    }
+    if (!fit) continue;
+    const PowerLawFit& f = fit->law;
     const double diff = f.beta - p.beta;
-    cmp << p.quantity << p.group << p.source << p.beta << p.beta_se << f.beta << f.beta_se << diff
-        << (sigma > 0 ? diff / sigma : 0.0) << (p.subset + "; " + p.note);
+    const Verdict v = verdictOf(diff, f.beta_se, p.beta_se, f.n - 2);
+    char range[96];
+    std::snprintf(range, sizeof range, "the source's range a in [%g, %s]", p.a_min,
+                  p.a_max > 0 ? std::to_string(p.a_max).substr(0, 5).c_str() : "inf)");
+    cmp << p.quantity << p.group << p.source << f.a_min << f.a_max << f.n << fit->runs << f.n - 2 << p.beta
+        << p.beta_se << f.beta << f.beta_se << diff << v.t << v.p << v.words
+        << (p.subset + "; " + range + "; errors: " + fit->errors + "; " + p.note);
     cmp.endRow();
-    std::printf("  %-23s %-13s ours %+.3f +- %.3f   %-40s %+.3f%s   diff %+.3f = %+.1f sigma\n",
-                p.quantity.c_str(), p.group.c_str(), f.beta, f.beta_se, p.source.c_str(), p.beta,
-                p.beta_se > 0 ? (" +- " + std::to_string(p.beta_se).substr(0, 4)).c_str() : "        ", diff,
-                sigma > 0 ? diff / sigma : 0.0);
+    std::printf("  %-23s %-13s a %5.2f-%5.2f n=%2d ours %+.3f +- %.3f   %-40s %+.3f%s   diff %+.3f = %+.1f sigma, "
+                "p = %.2g: %s\n",
+                p.quantity.c_str(), p.group.c_str(), f.a_min, f.a_max, f.n, f.beta, f.beta_se, p.source.c_str(),
+                p.beta, p.beta_se > 0 ? (" +- " + std::to_string(p.beta_se).substr(0, 4)).c_str() : "        ", diff,
+                v.t, v.p, v.words.c_str());
   }
   // The published lines on the seed's subset (g0), with the every-g lines as extra rows; and the
   // prefactor lambda itself at the study's smallest and largest mu, from the power law of that mu
-  // at g0, beside each reading of the printed lambda(mu).
+  // at g0, beside each reading of the printed lambda(mu). A line through k values of mu has k - 2
+  // degrees of freedom.
   for (const PublishedLine& p : in.published_lines) {
     const std::string reading = p.preferred ? "" : "the other reading; ";
     for (const std::string g : {"1", "all"}) {
@@ -405,12 +460,17 @@ void writeComparison(const Inputs& in, const FitMap& fitted, const LinesOfMu& m,
       if (it == m.lines.end()) continue;
       const LineFit& l = it->second;
       const std::string subset = g == "1" ? "g=1.00" : "all";
-      const std::string note = reading + (g == "1" ? "slope at g0, the seed's subset" : "extra row: slope over every g");
-      std::printf("  %-20s %-7s ours %.3f (+- %.3f) mu %+.3f (+- %.3f)   %s: %.2f mu %+.2f%s\n", p.law.c_str(),
-                  subset.c_str(), l.slope, l.slope_se, l.intercept, l.intercept_se, p.source.c_str(), p.slope,
-                  p.intercept, p.preferred ? "" : " (the other reading)");
-      cmp << p.law << subset << p.source << p.slope << 0.0 << l.slope << l.slope_se << l.slope - p.slope
-          << (l.slope_se > 0 ? (l.slope - p.slope) / l.slope_se : 0.0) << note;
+      const std::string note = reading + (g == "1" ? "slope at g0, the seed's subset" : "extra row: slope over every g") +
+                               "; through " + std::to_string(l.n) + " per-mu power laws";
+      const Verdict v = verdictOf(l.slope - p.slope, l.slope_se, 0.0, l.n - 2);
+      std::printf("  %-20s %-7s ours %.3f (+- %.3f) mu %+.3f (+- %.3f)   %s: %.2f mu %+.2f%s; p = %.2g: %s\n",
+                  p.law.c_str(), subset.c_str(), l.slope, l.slope_se, l.intercept, l.intercept_se, p.source.c_str(),
+                  p.slope, p.intercept, p.preferred ? "" : " (the other reading)", v.p, v.words.c_str());
+      cmp << p.law << subset << p.source;
+      cmp.empty();
+      cmp.empty();
+      cmp << l.n << 0 << l.n - 2 << p.slope << 0.0 << l.slope << l.slope_se << l.slope - p.slope << v.t << v.p
+          << v.words << note;
       cmp.endRow();
     }
     if (p.law == "beta_of_mu") continue;
@@ -424,13 +484,14 @@ void writeComparison(const Inputs& in, const FitMap& fitted, const LinesOfMu& m,
       const auto it = fitted.find({"h_inf_over_h0", cell});
       if (it == fitted.end()) continue;
       const double published_lambda = ln ? std::exp(p.slope * mu + p.intercept) : std::pow(10.0, p.slope * mu + p.intercept);
-      const PowerLawFit& f = it->second;
+      const PowerLawFit& f = it->second.law;
       const double diff = f.lambda - published_lambda;
-      std::printf("  lambda at mu = %.2f, g0: ours %.3f +- %.3f, %s reading %.3f: %+.1f sigma\n", mu, f.lambda,
-                  f.lambda_se, ln ? "ln" : "log10", published_lambda, f.lambda_se > 0 ? diff / f.lambda_se : 0.0);
-      cmp << "lambda" << cell << p.source + " (" + (ln ? "ln" : "log10") + " reading of lambda(mu))" << published_lambda
-          << 0.0 << f.lambda << f.lambda_se << diff << (f.lambda_se > 0 ? diff / f.lambda_se : 0.0)
-          << reading + "the prefactor of h_inf/h0 = lambda a^beta at one mu, g0";
+      const Verdict v = verdictOf(diff, f.lambda_se, 0.0, f.n - 2);
+      std::printf("  lambda at mu = %.2f, g0: ours %.3f +- %.3f, %s reading %.3f: %+.1f sigma, p = %.2g: %s\n", mu,
+                  f.lambda, f.lambda_se, ln ? "ln" : "log10", published_lambda, v.t, v.p, v.words.c_str());
+      cmp << "lambda" << cell << p.source + " (" + (ln ? "ln" : "log10") + " reading of lambda(mu))" << f.a_min
+          << f.a_max << f.n << it->second.runs << f.n - 2 << published_lambda << 0.0 << f.lambda << f.lambda_se << diff << v.t
+          << v.p << v.words << reading + "the prefactor of h_inf/h0 = lambda a^beta at one mu, g0";
       cmp.endRow();
     }
   }
@@ -475,8 +536,13 @@ void drawPlots(const Inputs& in, const FitMap& fitted, const LinesOfMu& m, doubl
     const auto it = fitted.find({q.name, "all"});
     if (it == fitted.end()) continue;  // nothing to draw
     ScalingLines lines;
-    lines.lambda = it->second.lambda;
-    lines.beta = it->second.beta;
+    lines.lambda = it->second.law.lambda;
+    lines.beta = it->second.law.beta;
+    for (const std::string& shape : axes.shapes) {
+      const auto of = fitted.find({q.name, "shape=" + shape});
+      lines.of_shape.push_back({shape, of == fitted.end() ? 0.0 : of->second.law.lambda,
+                                of == fitted.end() ? 0.0 : of->second.law.beta});
+    }
     for (const PublishedLaw& p : in.published)
       if (p.quantity == q.name && p.group == "all" && p.lambda > 0) {
         lines.published_lambda = p.lambda;
@@ -537,7 +603,7 @@ int main(int argc, char** argv) {
     const FitMap fitted = fitPowerLaws(by_group, averaged, a_min, a_max, out_dir);
     fitRegimes(in.runs, out_dir);
     const LinesOfMu lines_of_mu = fitLinesOfMu(in.runs, by_group, fitted, out_dir);
-    writeComparison(in, fitted, lines_of_mu, out_dir);
+    writeComparison(in, by_group, averaged, a_min, a_max, lines_of_mu, fitted, out_dir);
     const double end_tau = writeTimeSeriesSummary(in.runs, tolerance, out_dir);
     writeFlankAngles(in.runs, out_dir);
     if (pictures) drawPlots(in, fitted, lines_of_mu, end_tau, out_dir);

@@ -63,6 +63,29 @@ void plotScaling(const std::string& png, const std::string& points_csv, const st
     // range then may hold no whole decade, so the axes are labelled within decades too.
     << "set autoscale fix\nset offsets graph 0.08, graph 0.08, graph 0.08, graph 0.08\n"
     << "set xtics (" << logTics() << ")\nset ytics (" << logTics() << ")\n";
+  if (lines.of_shape.size() > 1) {
+    // A shape study: one colour, one key entry and one fit per shape.
+    const std::size_t n = lines.of_shape.size();
+    s << "unset colorbox\nplot ";
+    for (std::size_t i = 0; i < n; ++i) {
+      const ScalingLines::OfShape& l = lines.of_shape[i];
+      const std::string colour = viridisColour(i, n);
+      s << (i ? ", " : "") << gnuplotString(points_csv) << " using (column('a')):(strcol('shape') eq "
+        << gnuplotString(l.shape) << " ? column('" << quantity << "') : NaN) with points pt 7 ps 1.3 lc rgb '"
+        << colour << "' title " << gnuplotString(l.shape);
+      if (l.lambda > 0) {
+        char fit[200];
+        std::snprintf(fit, sizeof fit, ", %.6g * x**%.6g with lines lw 2 lc rgb '%s' title ", l.lambda, l.beta,
+                      colour.c_str());
+        char key[120];
+        std::snprintf(key, sizeof key, "%s fit: %.3g a^%+.3f", l.shape.c_str(), l.lambda, l.beta);
+        s << fit << gnuplotString(key);
+      }
+    }
+    s << "\n";
+    runGnuplot(png, s.str());
+    return;
+  }
   if (axes.colour_values.empty()) {
     s << colourScale(axes) << "plot " << gnuplotString(points_csv) << " using (column('a')):(column('" << quantity
       << "')):(column('" << axes.colour_column << "')) with points pt 7 ps 1.3 lc palette title 'runs (colour: "

@@ -16,10 +16,17 @@ struct ScalingLines {
   double lambda = 0, beta = 0;                      // the fit over all runs
   double published_lambda = 0, published_beta = 0;  // the published law, where it gives lambda
   std::string published_source;
+  // A shape study: each shape's own fit, drawn in its colour with its points (the fit over all
+  // shapes is then not drawn: it mixes the laws the study sets side by side).
+  struct OfShape {
+    std::string shape;
+    double lambda = 0, beta = 0;
+  };
+  std::vector<OfShape> of_shape;
 };
 
-/// `quantity` of every run against a, log-log, coloured by what varies (study_axes.hpp), the
-/// title saying what is fixed.
+/// `quantity` of every run against a, log-log, coloured by what varies (study_axes.hpp), or by
+/// shape with each shape's fit when `lines.of_shape` has several; the title says what is fixed.
 void plotScaling(const std::string& png, const std::string& points_csv, const std::string& quantity,
                  const std::string& ylabel, const StudyAxes& axes, const ScalingLines& lines);
 

@@ -43,7 +43,7 @@ inline std::string columnOfRun(const std::string& run) {
 /// summary.csv of a collapse, in order (a contract: users' scripts select them by name).
 inline const std::vector<std::string>& summaryColumns() {
   static const std::vector<std::string> c = {
-      "N", "shape", "spheres", "elongation", "d_m", "polydispersity", "release", "x0_m", "h0_m", "a", "mu", "e",
+      "N", "shape", "spheres", "elongation", "d_m", "polydispersity", "release", "preparation", "x0_m", "h0_m", "a", "mu", "e",
       "g_over_g0", "dt_s", "seed", "tool_version", "solid_fraction", "psi6", "h_inf_m", "h_inf_over_h0", "h_inf_over_x0", "x_inf_m", "x_star",
       "t_rest_s", "tau_rest", "at_rest", "end_reason", "Ep_star_final", "Ek_star_final",
       "Edis_star_final", "deposit_grains", "escaped_grains", "escaped_mass_fraction", "x_star_cluster",

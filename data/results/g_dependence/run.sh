@@ -13,12 +13,29 @@
 #    (b) with dt held at the g0 run's dt_s (20 runs, collapse --packing);
 # 3. OUT/g_dependence.csv: h_inf/h0 of every collapse of steps 1-2 with its variant, and
 #    OUT/g_dependence_means.csv: the mean and sd over the packings of each column, variant and g.
-#    `run.sh OUT gather MORE_OUT ...` gathers several OUT folders (the two scenes') into OUT.
+#    `run.sh OUT gather MORE_OUT ...` gathers several OUT folders (the two scenes') into OUT;
+#    `run.sh OUT means TABLE` writes OUT/g_dependence_means.csv from a kept g_dependence.csv alone
+#    (data/results/regenerate.sh).
 set -euo pipefail
 out=${1:?usage: run.sh OUT [study|variants|gather] [SCENE]}
 stage=${2:-all}
 scene_file=${3:-scenarios/scenes/thesis_g_dependence.toml}
 bin=${GC_BIN:-./build/scenarios}   # the executables (a copy keeps a long run apart from rebuilds)
+# The mean and sd over the packings of each (target a, variant, g) of a g_dependence.csv table; the
+# target a is the column's name up to its packing (a14.63_p3: 14.63).
+means() {  # table out.csv
+  awk -F, 'NR > 1 { a = $2; sub(/^a/, "", a); sub(/_p[0-9]+$/, "", a); k = a "," $1 "," $3
+                    n[k]++; s[k] += $4; q[k] += $4 * $4 }
+           END { print "aspect_ratio,variant,g_over_g0,packings,h_inf_over_h0_mean,h_inf_over_h0_sd"
+                 for (k in n) { m = s[k] / n[k]; v = n[k] > 1 ? (q[k] - n[k] * m * m) / (n[k] - 1) : 0
+                                printf "%s,%d,%.4f,%.4f\n", k, n[k], m, sqrt(v > 0 ? v : 0) } }' "$1" |
+    (read -r header; echo "$header"; LC_ALL=C sort -t, -k1,1n -k2,2 -k3,3n) > "$2"
+}
+if [ "$stage" = means ]; then
+  mkdir -p "$out"
+  means "${3:?usage: run.sh OUT means TABLE}" "$out/g_dependence_means.csv"
+  exit 0
+fi
 if [ "$stage" = all ] || [ "$stage" = study ]; then
   "$bin"/gravity_study "$scene_file" --out "$out/study" --threads 1
 fi
@@ -82,12 +99,5 @@ for src in "${sources[@]}"; do
     row "$variant" "${name%_g*_*}" "$d/summary.csv" >> "$table"
   done
 done
-# The mean and sd over the packings of each (target a, variant, g); the target a is the column's
-# name up to its packing (a14.63_p3: 14.63).
-awk -F, 'NR > 1 { a = $2; sub(/^a/, "", a); sub(/_p[0-9]+$/, "", a); k = a "," $1 "," $3
-                  n[k]++; s[k] += $4; q[k] += $4 * $4 }
-         END { print "aspect_ratio,variant,g_over_g0,packings,h_inf_over_h0_mean,h_inf_over_h0_sd"
-               for (k in n) { m = s[k] / n[k]; v = n[k] > 1 ? (q[k] - n[k] * m * m) / (n[k] - 1) : 0
-                              printf "%s,%d,%.4f,%.4f\n", k, n[k], m, sqrt(v > 0 ? v : 0) } }' "$table" |
-  (read -r header; echo "$header"; sort -t, -k1,1n -k2,2 -k3,3n) > "$out/g_dependence_means.csv"
+means "$table" "$out/g_dependence_means.csv"
 echo "tables: $table, $out/g_dependence_means.csv"

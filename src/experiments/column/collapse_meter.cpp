@@ -97,6 +97,9 @@ CollapseSummary summariseCollapse(const ColumnScene& scene, const Packing& packi
   s.diameter_m = c.diameter_m;
   s.polydispersity = c.polydispersity;
   s.release = packing.release == Release::BothWalls ? "both_walls" : "gate";
+  s.preparation = !c.packing_file.empty()                    ? "file"
+                  : c.preparation == Preparation::Random ? "random"
+                                                         : "lattice";
   s.x0_m = packing.half_width_m;
   s.h0_m = packing.height_m();
   s.a = s.h0_m / s.x0_m;

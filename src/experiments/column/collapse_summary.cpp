@@ -7,7 +7,7 @@
 namespace gc {
 
 void writeSummaryColumns(CsvWriter& w, const CollapseSummary& s) {
-  w << s.grains << s.shape << s.spheres << s.elongation << s.diameter_m << s.polydispersity << s.release << s.x0_m
+  w << s.grains << s.shape << s.spheres << s.elongation << s.diameter_m << s.polydispersity << s.release << s.preparation << s.x0_m
     << s.h0_m << s.a << s.mu << s.e << s.g_over_g0 << s.dt_s << static_cast<long long>(s.seed)
     << versionWithRevision()
     << s.solid_fraction << s.psi6

@@ -17,6 +17,9 @@ struct CollapseSummary {
   double elongation = 1;  // grain length / d: 1 circle, k for N_k, L / d for a capsule
   double diameter_m = 0, polydispersity = 0;
   std::string release;
+  // How the column was made: "lattice" or "random" (the scene's [column] preparation, also for a
+  // study's runs, whose packings the study prepared so), or "file" (a packing the user gave).
+  std::string preparation;
   double x0_m = 0, h0_m = 0, a = 0;
   double mu = 0, e = 0, g_over_g0 = 0, dt_s = 0;
   std::uint64_t seed = 0;

@@ -1,0 +1,117 @@
+#!/usr/bin/env bash
+# Every derived table and picture of data/results/, made again from the summaries kept there by this
+# version's `scaling` (from the project root, after the README's build):
+#
+#   bash data/results/regenerate.sh OUT [--no-pictures] [--install] [FOLDER ...]
+#
+# OUT/<folder>/ receives what <folder> keeps beside its summary: fits.csv, comparison.csv,
+# regimes.csv, linear_laws.csv, laws_at_mu.csv, laws_of_mu_per_g.csv, column_means.csv, points.csv,
+# scaling_report.txt and the plots (with --no-pictures, the tables alone), for every folder or the
+# FOLDERs named. --install then copies them over the kept files; the kept files are what this script
+# writes, and tests/analysis/regenerate_results_test.cpp holds some folders to it.
+#
+# Not derived from a kept summary, so kept as measured and never written here: each folder's
+# summary.csv, timeseries_summary.csv and flank_angles.csv (they need the runs' time series and final
+# snapshots, which are not kept), the gravity article's Fig. 4b and 5 plots (time series), and
+# g_dependence/g_dependence.csv, liggghts_summary.csv.
+set -euo pipefail
+usage="usage: bash data/results/regenerate.sh OUT [--no-pictures] [--install] [FOLDER ...]"
+out=${1:?$usage}
+shift
+pictures=1 install=0 only=()
+for arg in "$@"; do
+  case $arg in
+    --no-pictures) pictures=0 ;;
+    --install) install=1 ;;
+    -*) echo "$usage" >&2; exit 2 ;;
+    *) only+=("$arg") ;;
+  esac
+done
+cd "$(dirname "$0")/../.."
+results=data/results
+scaling=${GC_SCALING:-./build/analysis/scaling}
+[ -x "$scaling" ] || { echo "no $scaling: build first (README), or set GC_SCALING" >&2; exit 2; }
+case $out in /*) ;; *) out=$PWD/$out ;; esac
+mkdir -p "$out"
+
+wanted() {  # folder: true when it is to be made
+  [ ${#only[@]} -eq 0 ] && return 0
+  local f
+  for f in "${only[@]}"; do [ "$f" = "$1" ] && return 0; done
+  return 1
+}
+
+# The tables scaling derives from a summary; timeseries_summary.csv and flank_angles.csv are not in
+# the list (without the runs' files scaling writes them empty).
+derived_tables="fits.csv comparison.csv regimes.csv linear_laws.csv laws_at_mu.csv laws_of_mu_per_g.csv
+column_means.csv points.csv"
+# Time-series plots: drawn from the runs' timeseries.csv, which a kept summary does not have.
+time_series_plots="energy.png inertial_number.png dh_star.png"
+
+# scale FOLDER SUMMARY [SUFFIX]: scaling on a kept summary into OUT/FOLDER; with SUFFIX (the
+# preparation_beta folder's "_random") each table is kept as NAME_SUFFIX.csv beside another study's.
+scale() {
+  local folder=$1 summary=$2 suffix=${3:-} tmp
+  tmp=$(mktemp -d "$out/.scaling.XXXXXX")
+  local flags=()
+  [ "$pictures" = 1 ] || flags+=(--no-pictures)
+  # The summary path as the kept folder names it, so that column_means.csv's `source` column is the
+  # same wherever OUT is; the report's last line names the kept folder, not OUT.
+  "$scaling" "$summary" --out "$tmp/s" "${flags[@]}" > "$tmp/report.txt"
+  mkdir -p "$out/$folder"
+  sed -e "s|$tmp/s|$results/$folder|g" "$tmp/report.txt" > "$out/$folder/scaling_report$suffix.txt"
+  local f base
+  for f in $derived_tables; do
+    [ -f "$tmp/s/$f" ] && cp "$tmp/s/$f" "$out/$folder/${f%.csv}$suffix.csv"
+  done
+  for f in "$tmp"/s/*.png; do
+    [ -f "$f" ] || continue
+    base=$(basename "$f")
+    case " $time_series_plots " in *" $base "*) continue ;; esac
+    cp "$f" "$out/$folder/${base%.png}$suffix.png"
+  done
+  rm -rf "$tmp"
+}
+
+# subset FOLDER NAME REGEX: the rows of FOLDER's summary whose run matches REGEX, scaled into
+# OUT/FOLDER/NAME/ and kept as FOLDER/NAME_<plot>.png (the gravity article's Fig. 6 from
+# gravity_mu0.5, say).
+subset() {
+  local folder=$1 name=$2 regex=$3 tmp
+  [ "$pictures" = 1 ] || return 0
+  tmp=$(mktemp -d "$out/.subset.XXXXXX")
+  awk -F, -v re="$regex" 'NR == 1 || $1 ~ re' "$results/$folder/summary.csv" > "$tmp/$name.csv"
+  "$scaling" "$tmp/$name.csv" --out "$tmp/s" > /dev/null
+  [ -f "$tmp/s/height_vs_gravity.png" ] && cp "$tmp/s/height_vs_gravity.png" "$out/$folder/${name}_height_vs_gravity.png"
+  rm -rf "$tmp"
+}
+
+made=()
+for folder in friction_g0 friction_g0_this_version gravity_grid gravity_grid_mu0.7 gravity_grid_mu0.95 \
+              gravity_grid_n5000 gravity_mu0.5 gravity_n5000_mu0.5 packings_random polygons shapes \
+              shapes_circles_this_version; do
+  wanted "$folder" || continue
+  scale "$folder" "$results/$folder/summary.csv"
+  made+=("$folder")
+done
+if wanted gravity_mu0.5; then subset gravity_mu0.5 fig6 '^a(2.58|5.75|14.63)_'; fi
+if wanted gravity_n5000_mu0.5; then subset gravity_n5000_mu0.5 fig6 '^a(2.58|5.75|14.63)_'; fi
+if wanted preparation_beta; then
+  scale preparation_beta "$results/preparation_beta/summary_random.csv" _random
+  made+=(preparation_beta)
+fi
+if wanted g_dependence; then
+  bash "$results/g_dependence/run.sh" "$out/g_dependence" means "$results/g_dependence/g_dependence.csv"
+  made+=(g_dependence)
+fi
+echo "made: ${made[*]} (in $out)"
+
+if [ "$install" = 1 ]; then
+  for folder in "${made[@]}"; do
+    for f in "$out/$folder"/*; do
+      [ -f "$f" ] || continue
+      cp "$f" "$results/$folder/$(basename "$f")"
+    done
+  done
+  echo "installed over the kept files of: ${made[*]}"
+fi

@@ -1,0 +1,88 @@
+// data/results/regenerate.sh makes the kept derived tables again from the kept summaries: the
+// tables of a few folders, remade by this build, equal the kept ones (every number to 1e-9 of its
+// size, every word exactly), so that a kept table never drifts from the summary it is made of.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/temp_files.hpp"
+
+namespace gc {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> cells(const std::string& line) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (char c : line) {
+    if (c == '"') quoted = !quoted;
+    if (c == ',' && !quoted) out.emplace_back(); else out.back() += c;
+  }
+  return out;
+}
+
+bool number(const std::string& s, double* v) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  *v = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size();
+}
+
+// "" when the two CSV files hold the same table (numbers to 1e-9 relative); else the first
+// difference.
+std::string tableDifference(const std::string& made, const std::string& kept) {
+  std::ifstream a(made), b(kept);
+  std::string la, lb;
+  for (int line = 1;; ++line) {
+    const bool ga = static_cast<bool>(std::getline(a, la)), gb = static_cast<bool>(std::getline(b, lb));
+    if (!ga && !gb) return "";
+    if (ga != gb) return "line " + std::to_string(line) + ": one file ends before the other";
+    const auto ca = cells(la), cb = cells(lb);
+    if (ca.size() != cb.size()) return "line " + std::to_string(line) + ": other number of columns";
+    for (std::size_t i = 0; i < ca.size(); ++i) {
+      double x = 0, y = 0;
+      const bool same = number(ca[i], &x) && number(cb[i], &y)
+                            ? std::fabs(x - y) <= 1e-9 * std::max(1.0, std::fabs(y)) || (std::isnan(x) && std::isnan(y))
+                            : ca[i] == cb[i];
+      if (!same) return "line " + std::to_string(line) + ", column " + std::to_string(i + 1) + ": '" + ca[i] +
+                        "' made, '" + cb[i] + "' kept";
+    }
+  }
+}
+
+TEST(RegenerateResults, TheKeptTablesOfFiveFoldersAreWhatTheScriptMakesOfTheirSummaries) {
+  const std::string out = test::tempDir() + "/regenerated";
+  const std::string source = GC_SOURCE_DIR;
+  const std::vector<std::string> folders = {"friction_g0", "gravity_grid_n5000", "shapes", "packings_random",
+                                            "g_dependence"};
+  std::string command = "GC_SCALING='" + std::string(GC_BINARY_DIR) + "/analysis/scaling' bash '" + source +
+                        "/data/results/regenerate.sh' '" + out + "' --no-pictures";
+  for (const std::string& f : folders) command += " " + f;
+  command += " > '" + out + ".log' 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << test::readFile(out + ".log");
+  for (const std::string& folder : folders) {
+    int compared = 0;
+    for (const auto& entry : fs::directory_iterator(out + "/" + folder)) {
+      const std::string name = entry.path().filename().string();
+      const std::string kept = source + "/data/results/" + folder + "/" + name;
+      ASSERT_TRUE(fs::exists(kept)) << folder << "/" << name << " is made but not kept: run "
+                                    << "`bash data/results/regenerate.sh OUT --install`";
+      if (entry.path().extension() == ".csv")
+        EXPECT_EQ(tableDifference(entry.path().string(), kept), "") << folder << "/" << name;
+      else
+        EXPECT_EQ(test::readFile(entry.path().string()), test::readFile(kept)) << folder << "/" << name;
+      ++compared;
+    }
+    EXPECT_GT(compared, 0) << folder;
+  }
+}
+
+}  // namespace
+}  // namespace gc
