@@ -396,10 +396,9 @@ Verdict verdictOf(double diff, double our_se, double published_se, int dof) {
   v.p = dof > 0 && v.sigma > 0 ? twoSidedP(v.t, dof) : 1.0;
   const bool apart = v.p < 0.05;
   if (published_se > 0)
-    v.words = apart ? "disagrees (p < 0.05)" : "agrees (p >= 0.05)";
+    v.words = apart ? "disagrees at p = 0.05" : "consistent at p = 0.05";
   else
-    v.words = apart ? "tension: the source prints no error (p < 0.05 on ours alone)"
-                    : "within our error; the source prints no error";
+    v.words = apart ? "tension at p = 0.05 (no published error)" : "within our error (no published error)";
   return v;
 }
 
@@ -437,8 +436,10 @@ void writeComparison(const Inputs& in, const std::map<std::string, Group>& by_gr
     const double diff = f.beta - p.beta;
     const Verdict v = verdictOf(diff, f.beta_se, p.beta_se, f.n - 2);
     char range[96];
-    std::snprintf(range, sizeof range, "the source's range a in [%g, %s]", p.a_min,
-                  p.a_max > 0 ? std::to_string(p.a_max).substr(0, 5).c_str() : "inf)");
+    if (p.a_max > 0)
+      std::snprintf(range, sizeof range, "the source's range a in [%g, %g]", p.a_min, p.a_max);
+    else
+      std::snprintf(range, sizeof range, "the source's range a >= %g", p.a_min);
     cmp << p.quantity << p.group << p.source << f.a_min << f.a_max << f.n << fit->runs << f.n - 2 << p.beta
         << p.beta_se << f.beta << f.beta_se << diff << v.t << v.p << v.words
         << (p.subset + "; " + range + "; errors: " + fit->errors + "; " + p.note);

@@ -104,6 +104,37 @@ if wanted g_dependence; then
   bash "$results/g_dependence/run.sh" "$out/g_dependence" means "$results/g_dependence/g_dependence.csv"
   made+=(g_dependence)
 fi
+# The README's headline table, from the comparison.csv rows data/results/headline_rows.csv names
+# (each folder's as made here, or as kept where the folder was not made): OUT/headline.md, which
+# --install writes into README.md between its two headline markers and
+# tests/analysis/regenerate_results_test.cpp holds README.md to.
+headline() {
+  local spec=$results/headline_rows.csv row label folder quantity group source table
+  {
+    echo "| published | value | this tool | points (runs), dof | t, p: verdict | from |"
+    echo "|---|---|---|---|---|---|"
+    tail -n +2 "$spec" | while IFS= read -r row; do
+      label=${row%\"*}; label=${label#\"}
+      IFS=, read -r folder quantity group source <<< "${row##*\",}"
+      table=$out/$folder/comparison.csv
+      [ -f "$table" ] || table=$results/$folder/comparison.csv
+      awk -v q="$quantity" -v g="$group" -v src="$source" -v label="$label" -v folder="$folder" '
+        # the first 16 fields of a row: none of them holds a comma (the note, last, is quoted)
+        NR > 1 {
+          n = split($0, f, ",")
+          if (f[1] != q || f[2] != g || index(f[3], src) != 1 || done) next
+          done = 1
+          pub = f[10] + 0 > 0 ? sprintf("%.3g +- %.3g", f[9], f[10]) : sprintf("%.3g (no error printed)", f[9])
+          runs = f[7] + 0 > 0 && f[7] != f[6] ? sprintf(" (%d)", f[7]) : ""
+          printf "| %s | %s | %.3f +- %.3f | %d%s, %d | %+.1f, %.2g: %s | `%s/comparison.csv` |\n",
+                 label, pub, f[11], f[12], f[6], runs, f[8], f[14], f[15], f[16], folder
+        }
+        END { if (!done) { printf "no row %s [%s] %s in %s\n", q, g, src, FILENAME > "/dev/stderr"; exit 1 } }' "$table"
+    done
+  } > "$out/headline.md"
+}
+headline
+
 echo "made: ${made[*]} (in $out)"
 
 if [ "$install" = 1 ]; then
@@ -113,5 +144,10 @@ if [ "$install" = 1 ]; then
       cp "$f" "$results/$folder/$(basename "$f")"
     done
   done
-  echo "installed over the kept files of: ${made[*]}"
+  # README.md's table between its markers, replaced whole.
+  awk -v table="$out/headline.md" '
+    /<!-- headline table: data\/results\/regenerate.sh writes it -->/ { print; while ((getline l < table) > 0) print l; skip = 1; next }
+    /<!-- end of the headline table -->/ { skip = 0 }
+    !skip' README.md > README.md.part && mv README.md.part README.md
+  echo "installed over the kept files of: ${made[*]}, and README.md's headline table"
 fi

@@ -57,7 +57,7 @@ std::string tableDifference(const std::string& made, const std::string& kept) {
   }
 }
 
-TEST(RegenerateResults, TheKeptTablesOfFiveFoldersAreWhatTheScriptMakesOfTheirSummaries) {
+TEST(RegenerateResults, TheKeptTablesOfFiveFoldersAndTheReadmesHeadlineAreWhatTheScriptMakes) {
   const std::string out = test::tempDir() + "/regenerated";
   const std::string source = GC_SOURCE_DIR;
   const std::vector<std::string> folders = {"friction_g0", "gravity_grid_n5000", "shapes", "packings_random",
@@ -70,6 +70,7 @@ TEST(RegenerateResults, TheKeptTablesOfFiveFoldersAreWhatTheScriptMakesOfTheirSu
   for (const std::string& folder : folders) {
     int compared = 0;
     for (const auto& entry : fs::directory_iterator(out + "/" + folder)) {
+      if (!entry.is_regular_file()) continue;
       const std::string name = entry.path().filename().string();
       const std::string kept = source + "/data/results/" + folder + "/" + name;
       ASSERT_TRUE(fs::exists(kept)) << folder << "/" << name << " is made but not kept: run "
@@ -82,6 +83,14 @@ TEST(RegenerateResults, TheKeptTablesOfFiveFoldersAreWhatTheScriptMakesOfTheirSu
     }
     EXPECT_GT(compared, 0) << folder;
   }
+  // The README's headline table is the one the script writes from these folders' comparison.csv.
+  const std::string readme = test::readFile(source + "/README.md");
+  const std::string begin = "<!-- headline table: data/results/regenerate.sh writes it -->\n";
+  const std::size_t from = readme.find(begin), to = readme.find("<!-- end of the headline table -->");
+  ASSERT_NE(from, std::string::npos);
+  ASSERT_NE(to, std::string::npos);
+  EXPECT_EQ(readme.substr(from + begin.size(), to - from - begin.size()), test::readFile(out + "/headline.md"))
+      << "README.md's headline table is not the kept tables': run `bash data/results/regenerate.sh OUT --install`";
 }
 
 }  // namespace
