@@ -110,6 +110,11 @@ void Freezer::restore(StateReader& r, std::size_t bodies) {
   still_ = r.getVector<int>(n, "the resting steps");
   frozen_count_ = r.get<int>();
   if (n != 0 && n != bodies) r.fail("a freezer sized for the world's grains");
+  int frozen = 0;
+  for (char f : frozen_) frozen += f != 0;
+  if (frozen != frozen_count_) r.fail("a frozen count equal to the frozen flags");
+  for (int s : still_)
+    if (s < 0) r.fail("resting step counts >= 0");
   set_changed_ = true;
 }
 

@@ -21,6 +21,24 @@ inline std::string snapshotName(double tau) {
   std::snprintf(b, sizeof b, "tau_%.2f", tau);
   return b;
 }
+/// True for the frame names a collapse writes: "tau_<d>.<dd>" (snapshotName), "step_<n>" (a
+/// ParaView interval frame) and "final". A name read back from a checkpoint is one of these or the
+/// checkpoint is refused: a name is joined to the run folder's path, and "../x" would leave it.
+inline bool isFrameName(const std::string& name) {
+  auto digits = [&](std::size_t from, std::size_t to) {
+    if (from >= to) return false;
+    for (std::size_t i = from; i < to; ++i)
+      if (name[i] < '0' || name[i] > '9') return false;
+    return true;
+  };
+  if (name == "final") return true;
+  if (name.rfind("step_", 0) == 0) return digits(5, name.size());
+  if (name.rfind("tau_", 0) == 0) {
+    const std::size_t dot = name.find('.');
+    return dot != std::string::npos && digits(4, dot) && dot + 3 == name.size() && digits(dot + 1, name.size());
+  }
+  return false;
+}
 inline constexpr const char* kParaViewCollection = "collapse.pvd";
 // A study folder: runs/<run>/ (each a collapse run), packings/<column>.csv, summary.csv.
 inline constexpr const char* kRunsFolder = "runs";

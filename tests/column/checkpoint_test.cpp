@@ -4,10 +4,14 @@
 // checkpoint made from other inputs, cut short or planted as a link is refused.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 #include <thread>
@@ -180,11 +184,34 @@ TEST(Checkpoint, CutShortOrPlantedAsALinkIsRefused) {
   }
 }
 
-// The command line as a scheduler meets it: SIGTERM in the middle of a run, exit 4 with a
-// checkpoint and the command to go on, then `collapse --resume DIR` to the uninterrupted files.
-TEST(Checkpoint, SigtermThenResumeOnTheCommandLine) {
-  const std::string dir = test::tempDir();
-  const std::string scene = test::writeFile(dir + "/column.toml", R"(
+// `collapse SCENE --out STOPPED` sent SIGTERM a random 50-400 ms after its collapse begins; returns
+// what it printed, with its exit status in *status.
+std::string stopWithSigterm(const std::string& scene, const std::string& stopped, std::uint32_t seed, int* status) {
+  const std::string log = stopped + ".log";
+  std::vector<std::string> words = {std::string(GC_BINARY_DIR) + "/scenarios/collapse", scene, "--out", stopped};
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) return "fork failed";
+  if (pid == 0) {
+    std::freopen(log.c_str(), "w", stdout);
+    dup2(fileno(stdout), 2);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  while (test::readFile(log).find("column:") == std::string::npos &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  std::mt19937 rng(seed);
+  std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(50, 400)(rng)));
+  kill(pid, SIGTERM);
+  waitpid(pid, status, 0);
+  return test::readFile(log);
+}
+
+constexpr const char* kStoppableColumn = R"(
 [simulation]
 seed = 2
 [column]
@@ -198,35 +225,19 @@ snapshot_tau = [0.0, 0.6]
 pictures = false
 progress = false
 paraview = true
-)");
+)";
+
+// The command line as a scheduler meets it: SIGTERM in the middle of a run, exit 4 with a
+// checkpoint and the command to go on, then `collapse --resume DIR` to the uninterrupted files.
+TEST(Checkpoint, SigtermThenResumeOnTheCommandLine) {
+  const std::string dir = test::tempDir();
+  const std::string scene = test::writeFile(dir + "/column.toml", kStoppableColumn);
   const auto whole = test::runIn(dir, "scenarios/collapse", {scene, "--out", dir + "/whole"}, 300);
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
 
-  // The same run, sent SIGTERM after a random part of its length once the collapse has begun.
   const std::string stopped = dir + "/stopped";
-  const std::string log = dir + "/stopped.log";
-  std::vector<std::string> words = {std::string(GC_BINARY_DIR) + "/scenarios/collapse", scene, "--out", stopped};
-  std::vector<char*> argv;
-  for (std::string& w : words) argv.push_back(w.data());
-  argv.push_back(nullptr);
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    std::freopen(log.c_str(), "w", stdout);
-    dup2(fileno(stdout), 2);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  while (test::readFile(log).find("column:") == std::string::npos &&
-         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  std::mt19937 rng(7);
-  std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(50, 400)(rng)));
-  kill(pid, SIGTERM);
   int status = 0;
-  waitpid(pid, &status, 0);
-  const std::string out = test::readFile(log);
+  const std::string out = stopWithSigterm(scene, stopped, 7, &status);
   ASSERT_TRUE(WIFEXITED(status)) << out;
   ASSERT_EQ(WEXITSTATUS(status), 4) << out;
   EXPECT_NE(out.find("stopped by SIGTERM at step"), std::string::npos) << out;
@@ -240,6 +251,107 @@ paraview = true
   const auto again = test::runIn(dir, "scenarios/collapse", {"--resume", stopped}, 60);
   EXPECT_EQ(again.exit_code, 2) << again.output;
   EXPECT_NE(again.output.find("cannot read the checkpoint"), std::string::npos) << again.output;
+}
+
+// A checkpoint with bytes changed at random offsets (one bit, one byte, or a run of bytes) is
+// refused with exit 2 naming the file, or resumes to the uninterrupted run's files: never a
+// signal, never another result. After every refusal the folder still resumes from its own
+// checkpoint, to the uninterrupted run's files.
+TEST(Checkpoint, RandomlyChangedBytesAreRefusedNeverACrashOrAnotherResult) {
+  const std::string dir = test::tempDir();
+  const std::string scene = test::writeFile(dir + "/column.toml", kStoppableColumn);
+  const auto whole = test::runIn(dir, "scenarios/collapse", {scene, "--out", dir + "/whole"}, 300);
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  const std::string stopped = dir + "/stopped";
+  int status = 0;
+  const std::string out = stopWithSigterm(scene, stopped, 11, &status);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 4) << out;
+  const std::string path = stopped + "/" + kCheckpointFile;
+  const std::string pristine = test::readFile(path);
+  ASSERT_GT(pristine.size(), 1000u);
+  std::mt19937_64 rng(45);
+  int refused = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    std::string bytes = pristine;
+    const std::size_t at = std::uniform_int_distribution<std::size_t>(0, bytes.size() - 1)(rng);
+    switch (trial % 3) {
+      case 0: bytes[at] = static_cast<char>(bytes[at] ^ (1 << (trial % 8))); break;  // one bit
+      case 1: bytes[at] = static_cast<char>(bytes[at] + 1 + trial); break;            // one byte
+      default:                                                                       // a run of bytes
+        for (std::size_t k = at; k < std::min(bytes.size(), at + 16); ++k) bytes[k] = static_cast<char>(0xff);
+    }
+    if (bytes == pristine) continue;
+    {
+      // Written in place as a damaged disk would leave it (the folder's ledger still lists it).
+      std::ofstream f(path, std::ios::binary | std::ios::trunc);
+      f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    }
+    const auto r = test::runIn(dir, "scenarios/collapse", {"--resume", stopped}, 120);
+    ASSERT_EQ(r.signal, 0) << "trial " << trial << " (offset " << at << "): " << r.output;
+    ASSERT_FALSE(r.timed_out) << "trial " << trial;
+    if (r.exit_code == 0) {
+      expectSameResults(dir + "/whole", stopped);
+      FAIL() << "trial " << trial << " resumed from a changed checkpoint (offset " << at << ")";
+    }
+    EXPECT_EQ(r.exit_code, 2) << "trial " << trial << ": " << r.output;
+    EXPECT_NE(r.output.find(path), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(stopped + "/" + schema::kSummaryFile)) << "trial " << trial;
+    ++refused;
+  }
+  EXPECT_GT(refused, 30);
+  {
+    std::ofstream f(path, std::ios::binary | std::ios::trunc);
+    f.write(pristine.data(), static_cast<std::streamsize>(pristine.size()));
+  }
+  const auto resumed = test::runIn(dir, "scenarios/collapse", {"--resume", stopped}, 300);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  expectSameResults(dir + "/whole", stopped);
+}
+
+// A checkpoint whose checksum was made to match again (as a hand could) but whose frame names
+// reach outside the run folder is refused, naming the field; nothing is written outside.
+TEST(Checkpoint, FrameNamesThatLeaveTheRunFolderAreRefused) {
+  const std::string dir = test::tempDir();
+  std::string text = kStoppableColumn;
+  text.replace(text.find("pictures = false"), 16, "pictures = true");
+  const std::string scene = test::writeFile(dir + "/column.toml", text);
+  const std::string stopped = dir + "/runs/stopped";
+  fs::create_directories(dir + "/runs");
+  int status = 0;
+  std::string out;
+  // Stopped early enough that the 0.6 snapshot is still ahead (some machines are fast).
+  for (std::uint32_t seed = 1; seed < 40; ++seed) {
+    fs::remove_all(stopped);
+    out = stopWithSigterm(scene, stopped, seed, &status);
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 4) break;
+  }
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 4) << out;
+  const std::string path = stopped + "/" + kCheckpointFile;
+  const std::string pristine = test::readFile(path);
+  const std::pair<std::string, std::string> edits[] = {
+      {"tau_0.00", "../ESCAP"},                        // a pending snapshot's name
+      {"grains_tau_0.00.vtp", "../../../../ESC.vtp"}};  // a ParaView frame's file
+  for (const auto& [name, escape] : edits) {
+    std::string bytes = pristine;
+    const std::size_t at = bytes.find(name);
+    ASSERT_NE(at, std::string::npos) << name;
+    bytes.replace(at, name.size(), escape);
+    std::uint64_t h = 1469598103934665603ULL;  // the checksum the tool writes (collapse_checkpoint.cpp)
+    for (std::size_t i = 0; i + 8 < bytes.size(); ++i) {
+      h ^= static_cast<unsigned char>(bytes[i]);
+      h *= 1099511628211ULL;
+    }
+    std::memcpy(bytes.data() + bytes.size() - 8, &h, 8);
+    {
+      std::ofstream f(path, std::ios::binary | std::ios::trunc);
+      f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    }
+    const auto r = test::runIn(dir, "scenarios/collapse", {"--resume", stopped}, 120);
+    EXPECT_EQ(r.exit_code, 2) << name << ": " << r.output;
+    EXPECT_NE(r.output.find("named as this tool names them"), std::string::npos) << r.output;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+      EXPECT_EQ(e.path().filename().string().find("ESC"), std::string::npos) << e.path();
+  }
 }
 
 }  // namespace

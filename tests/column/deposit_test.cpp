@@ -2,6 +2,8 @@
 // deposit and which rolled away (a train touching the tip does not move the front), its profile.
 #include <gtest/gtest.h>
 
+#include "engine/guard.hpp"
+
 #include <cmath>
 
 #include "engine/families/registry.hpp"
@@ -298,6 +300,30 @@ TEST(SurfaceProfile, BinsOfOneDiameterHoldTheTopOfTheirGrains) {
   q = p;
   q.first_bin = -2;  // shifted by one bin: the largest change is the bin beyond the old edge
   EXPECT_NEAR(largestDifference_m(p, q), (1 + std::sqrt(0.75)) * d, 1e-12);
+}
+
+// A grain whose coordinate is not finite, or so far out that the profile would need millions of
+// bins, is an instability naming the grain: never an int cast of NaN or an allocation of gigabytes
+// (a run of a far too long time step reached the measurements before the guard did).
+TEST(SurfaceProfile, ARunawayOrNonFiniteGrainIsAnInstabilityNotAHugeProfile) {
+  for (double x : {std::nan(""), 1e300, 1e12, -5e4, 3000.0}) {
+    World w = staticWorld();
+    addHeap(w);
+    w.prepare();
+    std::vector<int> all(15);
+    for (int i = 0; i < 15; ++i) all[i] = i;
+    w.grains().x_m[7] = x;
+    if (x == 3000.0) w.grains().x_m[8] = -x;  // each within the bins' range, the two apart beyond it
+    w.grains().updateShapePositions();
+    try {
+      surfaceProfile(w, all, d);
+      FAIL() << "a profile with a grain at x = " << x;
+    } catch (const InstabilityError& e) {
+      EXPECT_NE(std::string(e.what()).find("numerical instability"), std::string::npos) << e.what();
+      if (x == 3000.0) EXPECT_EQ(e.grain(), -1) << "the spread, not one grain";
+      else EXPECT_EQ(e.grain(), 7) << e.what();
+    }
+  }
 }
 
 }  // namespace

@@ -111,5 +111,37 @@ TEST(StudyTasks, TasksInAnyOrderKilledOrRepeatedGiveTheLocalStudysRows) {
   test::expectMentions(changed.output, {"tasks.csv", "another scene"});
 }
 
+// A run stopped by SIGTERM whose checkpoint this build cannot read (damaged, or another version's)
+// starts again from its packing, and is then this study's run: --collect takes it, and a rerun
+// finds it done.
+TEST(StudyTasks, AStoppedRunWithADamagedCheckpointStartsAgainAsThisStudysRun) {
+  const std::string dir = test::tempDir();
+  const std::string scene = test::writeFile(dir + "/study.toml", kScene);
+  auto study = [&](std::vector<std::string> args, double seconds = 120, int stop = SIGKILL) {
+    args.insert(args.begin(), {scene, "--out", dir + "/tasks"});
+    return test::runProgram("scenarios/gravity_study", args, seconds, dir + "/log.txt", stop);
+  };
+  ASSERT_EQ(study({"--plan"}).exit_code, 0);
+  for (const char* id : {"0", "1", "2", "3", "4"}) ASSERT_EQ(study({"--task", id}).exit_code, 0) << id;
+  const std::string run = dir + "/tasks/runs/a2_mu0.5_g1";
+  const auto term = study({"--task", "5"}, 0.3, SIGTERM);
+  ASSERT_EQ(term.exit_code, 4) << term.output;
+  ASSERT_TRUE(fs::exists(run + "/checkpoint.bin"));
+  // Damage the checkpoint's body, as a rebuilt tool's or a cut-short file would read.
+  std::string bytes = test::readFile(run + "/checkpoint.bin");
+  for (std::size_t i = 64; i < bytes.size(); i += 97) bytes[i] = static_cast<char>(bytes[i] ^ 0x5a);
+  test::writeFile(run + "/checkpoint.bin", bytes);
+  const auto restarted = study({"--task", "5"});
+  ASSERT_EQ(restarted.exit_code, 0) << restarted.output;
+  test::expectMentions(restarted.output, {"starting it again from its packing"});
+  EXPECT_TRUE(fs::exists(run + "/origin.txt"));
+  const auto again = study({"--task", "5"});
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  test::expectMentions(again.output, {"already done"});
+  const auto collected = study({"--collect"});
+  EXPECT_EQ(collected.exit_code, 0) << collected.output;
+  test::expectMentions(collected.output, {"4 of 4 runs"});
+}
+
 }  // namespace
 }  // namespace gc

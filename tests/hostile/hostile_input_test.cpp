@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <csignal>
 #include <sys/resource.h>
+#include <sys/wait.h>
 
 #include <filesystem>
 #include <fstream>
@@ -336,6 +337,32 @@ TEST(Hostile, AColumnBeyondTheMemoryIsRefusedWithItsEstimate) {
     expectMentions(e.what(), {"[column] grains = 10000000", "MB", "available"});
   }
   EXPECT_NEAR(estimatedMemory_bytes(test::smallColumnScene(1000, 2.0).column), 100e6 + 2.048e6, 1);
+}
+
+}  // namespace
+}  // namespace gc
+
+namespace gc {
+namespace {
+
+// A time step 34 times the contact-time bound, forced: the run goes unstable within a few dozen
+// steps and must exit 3 with the step and the grain, within a 4 GB address space (the measurements
+// once binned a runaway position and asked for more than 16 GB).
+TEST(Hostile, AnUnstableRunExitsThreeWithinFourGigabytes) {
+  const std::string dir = test::tempDir();
+  test::writeFile(dir + "/ok.toml", "[column]\ngrains = 60\n[run]\nmax_tau = 1\n[output]\npictures = false\nprogress = false\n");
+  ASSERT_EQ(test::runIn(dir, "scenarios/collapse", {dir + "/ok.toml", "--out", dir + "/ok"}).exit_code, 0);
+  test::writeFile(dir + "/unstable.toml",
+                  "[simulation]\nforce_dt = true\ndt_s = 1e-3\n[column]\ngrains = 60\n[output]\npictures = false\n");
+  const std::string log = dir + "/unstable.log";
+  const std::string command = "ulimit -v 4194304; exec '" + std::string(GC_BINARY_DIR) + "/scenarios/collapse' '" +
+                              dir + "/unstable.toml' --packing '" + dir + "/ok/packing.csv' --out '" + dir +
+                              "/unstable' > '" + log + "' 2>&1";
+  const int status = std::system(("bash -c \"" + command + "\"").c_str());
+  ASSERT_TRUE(WIFEXITED(status)) << test::readFile(log);
+  EXPECT_EQ(WEXITSTATUS(status), 3) << test::readFile(log);
+  expectMentions(test::readFile(log), {"numerical instability at step", "grain"});
+  EXPECT_FALSE(fs::exists(dir + "/unstable/summary.csv"));
 }
 
 }  // namespace

@@ -18,7 +18,8 @@ namespace gc {
 
 namespace {
 
-constexpr const char* kFormat = "granular_collapse checkpoint 1";
+// 2: the body ends with its checksum (checksummed, below).
+constexpr const char* kFormat = "granular_collapse checkpoint 2";
 // A checkpoint holds a world's arrays and, with a movie, its frames: far below this. A larger file
 // is not one of ours.
 constexpr long long kMaxCheckpointBytes = 64LL << 30;
@@ -42,6 +43,18 @@ std::uint64_t packingHash(const World& w) {
 }
 
 std::string path(const std::string& dir) { return dir + "/" + kCheckpointFile; }
+
+// FNV-1a 64 of a checkpoint's body, written as its last 8 bytes: a byte changed on the disk, by a
+// bad sector or a hand, is found before any of it is believed (a changed pair kind or array length
+// would otherwise restore another world, or one that indexes outside its arrays).
+std::uint64_t checksum(const char* bytes, std::size_t n) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= static_cast<unsigned char>(bytes[i]);
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
 
 // The format line and the build that wrote it: another build's steps may differ.
 void checkFormatAndBuild(StateReader& r) {
@@ -88,12 +101,17 @@ void checkCheckpointHeader(StateReader& r, const ColumnScene& scene, const World
 
 void writeCheckpoint(const std::string& dir, const StateWriter& w) {
   // On disk before it replaces the previous checkpoint: a crash then leaves one of the two whole.
-  writeFileAtomically(path(dir), w.bytes(), FileSync::ToDisk);
+  std::string bytes = w.bytes();
+  const std::uint64_t sum = checksum(bytes.data(), bytes.size());
+  bytes.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+  writeFileAtomically(path(dir), bytes, FileSync::ToDisk);
 }
 
 StateReader readCheckpoint(const std::string& dir) {
   const std::string p = path(dir);
-  const int fd = ::open(p.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+  // O_NONBLOCK: a FIFO planted under the checkpoint's name is opened at once (and refused below as
+  // not a regular file) instead of blocking the run until a writer appears.
+  const int fd = ::open(p.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) throw SceneError("cannot read the checkpoint " + p + ": " + std::strerror(errno));
   struct stat st;
   std::string why;
@@ -116,6 +134,13 @@ StateReader readCheckpoint(const std::string& dir) {
   }
   ::close(fd);
   if (!why.empty()) throw SceneError("cannot read the checkpoint " + p + ": " + why);
+  std::uint64_t stored = 0;
+  if (bytes.size() >= sizeof stored) std::memcpy(&stored, bytes.data() + bytes.size() - sizeof stored, sizeof stored);
+  if (bytes.size() < sizeof stored || stored != checksum(bytes.data(), bytes.size() - sizeof stored))
+    throw StateError(p + ": not a checkpoint this build can resume: its checksum does not match its contents "
+                         "(the file was cut short, changed or damaged after it was written); run it again from the "
+                         "start");
+  bytes.resize(bytes.size() - sizeof stored);
   return StateReader(std::move(bytes), p);
 }
 

@@ -154,6 +154,10 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
     return false;
   }));
   parts.push_back(std::make_unique<FunctionPart>(every, [&](World& w) {
+    // The observers' checks (the guard) before a measurement too: the measurements index bins by
+    // the grains' coordinates, which the guard first finds finite and inside the domain.
+    for (CollapseObserver* o : observers)
+      if (o->checkInterval() > 0 && w.steps() % o->checkInterval() != 0) o->check(context);
     last = meter.measure(w, &state);
     emit(last);
     return rest.update(last, std::move(state)) && run.stop_at_rest;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/guard.hpp"
 #include "engine/shape_geometry.hpp"
 
 namespace gc {
@@ -13,6 +14,28 @@ SurfaceProfile surfaceProfile(const World& w, const std::vector<int>& bodies, do
   SurfaceProfile p;
   p.bin_m = bin_m;
   if (bodies.empty()) return p;
+  // The bins are indexed by a coordinate, so the coordinate is checked first: a grain that is not
+  // finite, or so far out that its bin is not an int or the profile would take more than
+  // kMaxBins, is an instability (the guard names its cause), never a cast or an allocation of
+  // gigabytes.
+  constexpr double kMaxBins = 1 << 22;  // 4M bins of d: 3.8 km of floor at d = 0.9 mm, 32 MB
+  double lo_x = 1e300, hi_x = -1e300;
+  for (int b : bodies)
+    for (int s = g.first_shape[b]; s < g.first_shape[b] + g.shape_count[b]; ++s)
+      forEachTopPoint(g, s, [&](double x_m, double) {
+        if (!std::isfinite(x_m) || std::fabs(x_m / bin_m) > kMaxBins)
+          throw InstabilityError("numerical instability at step " + std::to_string(w.steps()) + ", grain " +
+                                     std::to_string(b) + ": at x = " + std::to_string(x_m) +
+                                     " m, beyond any deposit the surface profile can bin",
+                                 w.steps(), b);
+        lo_x = std::min(lo_x, x_m);
+        hi_x = std::max(hi_x, x_m);
+      });
+  if ((hi_x - lo_x) / bin_m > kMaxBins)
+    throw InstabilityError("numerical instability at step " + std::to_string(w.steps()) +
+                               ": the grains spread over more than " + std::to_string(static_cast<long>(kMaxBins)) +
+                               " grain diameters",
+                           w.steps(), -1);
   int lo = 1 << 30, hi = -(1 << 30);
   auto bin = [&](double x) { return static_cast<int>(std::floor(x / bin_m)); };
   for (int pass = 0; pass < 2; ++pass) {

@@ -128,7 +128,18 @@ TaskResult collapseRun(const StudyPlan& plan, const std::string& out_dir, const 
   const bool resume = !fs::exists(dir + "/" + kFailedFile) && hasCheckpoint(dir) &&
                       originMismatch(dir + "/" + kOriginFile, r.scene, FingerprintScope::Collapse).empty();
   std::optional<OutputFolder> folder;
-  folder.emplace(dir, "collapse", resume ? FolderUse::Resume : FolderUse::Fresh);
+  // A run that starts from its packing opens its folder fresh (which removes what an earlier
+  // attempt wrote, its origin.txt included) and then says again what it is made from: without
+  // that line the finished run would not be recognised as this study's.
+  auto startFresh = [&] {
+    folder.reset();
+    folder.emplace(dir, "collapse", FolderUse::Fresh);
+    writeFileAtomically(dir + "/" + kOriginFile, originText(r.scene, FingerprintScope::Collapse));
+  };
+  if (resume)
+    folder.emplace(dir, "collapse", FolderUse::Resume);
+  else
+    startFresh();
   try {
     const int column = columnOf(plan, r);
     if (column >= 0) preparePacking(plan.columns[column], threads);
@@ -146,13 +157,11 @@ TaskResult collapseRun(const StudyPlan& plan, const std::string& out_dir, const 
         // A checkpoint this build cannot read (another version's, or cut short): the run starts
         // again from its packing, as without one.
         std::fprintf(stderr, "run %s: %s; starting it again from its packing\n", r.name.c_str(), e.what());
-        folder.reset();
-        folder.emplace(dir, "collapse", FolderUse::Fresh);
+        startFresh();
         checkpoint.resume = false;
         s = runCollapse(scene, packing, dir, r.name, {}, checkpoint);
       }
     } else {
-      writeFileAtomically(dir + "/" + kOriginFile, originText(r.scene, FingerprintScope::Collapse));
       s = runCollapse(scene, packing, dir, r.name, {}, checkpoint);
     }
     char line[256];

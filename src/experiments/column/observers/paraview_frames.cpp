@@ -116,6 +116,11 @@ void ParaViewFrames::resume(const CollapseContext& c, StateReader& r) {
     e.time_s = r.get<double>();
     e.part = r.get<int>();
     e.file = r.getString();
+    const std::string prefix = e.part == 0 ? "grains_" : "contacts_";
+    const bool ours = (e.part == 0 || e.part == 1) && e.file.rfind(prefix, 0) == 0 && e.file.size() > prefix.size() + 4 &&
+                      e.file.compare(e.file.size() - 4, 4, ".vtp") == 0 &&
+                      schema::isFrameName(e.file.substr(prefix.size(), e.file.size() - prefix.size() - 4));
+    if (!ours) r.fail("ParaView frames named as this tool names them (grains_<frame>.vtp, contacts_<frame>.vtp)");
     entries_.push_back(e);
   }
 }

@@ -90,6 +90,7 @@ void SnapshotFiles::resume(const CollapseContext& c, StateReader& r) {
   for (std::uint64_t i = 0; i < n; ++i) {
     Pending p;
     p.name = r.getString();
+    if (!schema::isFrameName(p.name)) r.fail("a snapshot named as this tool names them (tau_<tau>, step_<n>, final)");
     p.tau = r.get<double>();
     p.t_s = r.get<double>();
     p.moving_fraction = r.get<double>();
