@@ -211,6 +211,11 @@ std::string stopWithSigterm(const std::string& scene, const std::string& stopped
   return test::readFile(log);
 }
 
+void overwrite(const std::string& path, const std::string& bytes) {
+  std::ofstream f(path, std::ios::binary | std::ios::trunc);
+  f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
 constexpr const char* kStoppableColumn = R"(
 [simulation]
 seed = 2
@@ -227,17 +232,22 @@ progress = false
 paraview = true
 )";
 
+// kStoppableColumn run whole into dir/whole, and again into dir/stopped, stopped by SIGTERM
+// (stopWithSigterm's seed); returns what the stopped run printed, its status in *status.
+std::string wholeAndStopped(const std::string& dir, std::uint32_t seed, int* status) {
+  const std::string scene = test::writeFile(dir + "/column.toml", kStoppableColumn);
+  const auto whole = test::runIn(dir, "scenarios/collapse", {scene, "--out", dir + "/whole"}, 300);
+  if (whole.exit_code != 0) return "the whole run failed: " + whole.output;
+  return stopWithSigterm(scene, dir + "/stopped", seed, status);
+}
+
 // The command line as a scheduler meets it: SIGTERM in the middle of a run, exit 4 with a
 // checkpoint and the command to go on, then `collapse --resume DIR` to the uninterrupted files.
 TEST(Checkpoint, SigtermThenResumeOnTheCommandLine) {
   const std::string dir = test::tempDir();
-  const std::string scene = test::writeFile(dir + "/column.toml", kStoppableColumn);
-  const auto whole = test::runIn(dir, "scenarios/collapse", {scene, "--out", dir + "/whole"}, 300);
-  ASSERT_EQ(whole.exit_code, 0) << whole.output;
-
   const std::string stopped = dir + "/stopped";
   int status = 0;
-  const std::string out = stopWithSigterm(scene, stopped, 7, &status);
+  const std::string out = wholeAndStopped(dir, 7, &status);
   ASSERT_TRUE(WIFEXITED(status)) << out;
   ASSERT_EQ(WEXITSTATUS(status), 4) << out;
   EXPECT_NE(out.find("stopped by SIGTERM at step"), std::string::npos) << out;
@@ -259,12 +269,9 @@ TEST(Checkpoint, SigtermThenResumeOnTheCommandLine) {
 // checkpoint, to the uninterrupted run's files.
 TEST(Checkpoint, RandomlyChangedBytesAreRefusedNeverACrashOrAnotherResult) {
   const std::string dir = test::tempDir();
-  const std::string scene = test::writeFile(dir + "/column.toml", kStoppableColumn);
-  const auto whole = test::runIn(dir, "scenarios/collapse", {scene, "--out", dir + "/whole"}, 300);
-  ASSERT_EQ(whole.exit_code, 0) << whole.output;
   const std::string stopped = dir + "/stopped";
   int status = 0;
-  const std::string out = stopWithSigterm(scene, stopped, 11, &status);
+  const std::string out = wholeAndStopped(dir, 11, &status);
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 4) << out;
   const std::string path = stopped + "/" + kCheckpointFile;
   const std::string pristine = test::readFile(path);
@@ -281,11 +288,7 @@ TEST(Checkpoint, RandomlyChangedBytesAreRefusedNeverACrashOrAnotherResult) {
         for (std::size_t k = at; k < std::min(bytes.size(), at + 16); ++k) bytes[k] = static_cast<char>(0xff);
     }
     if (bytes == pristine) continue;
-    {
-      // Written in place as a damaged disk would leave it (the folder's ledger still lists it).
-      std::ofstream f(path, std::ios::binary | std::ios::trunc);
-      f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    }
+    overwrite(path, bytes);  // in place, as a damaged disk would leave it (the ledger still lists it)
     const auto r = test::runIn(dir, "scenarios/collapse", {"--resume", stopped}, 120);
     ASSERT_EQ(r.signal, 0) << "trial " << trial << " (offset " << at << "): " << r.output;
     ASSERT_FALSE(r.timed_out) << "trial " << trial;
@@ -299,10 +302,7 @@ TEST(Checkpoint, RandomlyChangedBytesAreRefusedNeverACrashOrAnotherResult) {
     ++refused;
   }
   EXPECT_GT(refused, 30);
-  {
-    std::ofstream f(path, std::ios::binary | std::ios::trunc);
-    f.write(pristine.data(), static_cast<std::streamsize>(pristine.size()));
-  }
+  overwrite(path, pristine);
   const auto resumed = test::runIn(dir, "scenarios/collapse", {"--resume", stopped}, 300);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   expectSameResults(dir + "/whole", stopped);
@@ -342,10 +342,7 @@ TEST(Checkpoint, FrameNamesThatLeaveTheRunFolderAreRefused) {
       h *= 1099511628211ULL;
     }
     std::memcpy(bytes.data() + bytes.size() - 8, &h, 8);
-    {
-      std::ofstream f(path, std::ios::binary | std::ios::trunc);
-      f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    }
+    overwrite(path, bytes);
     const auto r = test::runIn(dir, "scenarios/collapse", {"--resume", stopped}, 120);
     EXPECT_EQ(r.exit_code, 2) << name << ": " << r.output;
     EXPECT_NE(r.output.find("named as this tool names them"), std::string::npos) << r.output;
