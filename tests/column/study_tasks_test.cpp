@@ -4,7 +4,10 @@
 // through a real Slurm.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <functional>
 #include <filesystem>
 #include <random>
 #include <sstream>
@@ -141,6 +144,55 @@ TEST(StudyTasks, AStoppedRunWithADamagedCheckpointStartsAgainAsThisStudysRun) {
   const auto collected = study({"--collect"});
   EXPECT_EQ(collected.exit_code, 0) << collected.output;
   test::expectMentions(collected.output, {"4 of 4 runs"});
+}
+
+// --collect takes a run only when its summary.csv is the one that run wrote: a regular file with
+// this version's header and exactly one row of that run's mu, g and column. Each damage below is a
+// failed run named in the report (exit 1), never a row missing, doubled, misplaced or a hang.
+TEST(StudyTasks, CollectNamesDamagedSummariesAsFailedRuns) {
+  const std::string dir = test::tempDir();
+  const std::string scene = test::writeFile(dir + "/study.toml", kScene);
+  auto study = [&](std::vector<std::string> args) {
+    args.insert(args.begin(), {scene, "--out", dir + "/tasks"});
+    return test::runProgram("scenarios/gravity_study", args, 120, dir + "/log.txt");
+  };
+  ASSERT_EQ(study({"--threads", "2"}).exit_code, 0);
+  const std::string victim = dir + "/tasks/runs/a1_mu0.5_g1/summary.csv";
+  const std::string other_g = dir + "/tasks/runs/a1_mu0.5_g0.1/summary.csv";
+  const std::string other_a = dir + "/tasks/runs/a2_mu0.5_g1/summary.csv";
+  const std::string good = test::readFile(victim);
+  const std::string header = good.substr(0, good.find('\n') + 1), row = good.substr(header.size());
+  struct Damage {
+    const char* what;
+    std::function<void()> make;
+    const char* said;
+  };
+  const std::vector<Damage> damages = {
+      {"a directory", [&] { fs::remove(victim); fs::create_directory(victim); }, "not a regular file"},
+      {"an empty file", [&] { test::writeFile(victim, ""); }, "columns"},
+      {"a FIFO", [&] { fs::remove(victim); ASSERT_EQ(mkfifo(victim.c_str(), 0600), 0); }, "not a regular file"},
+      {"a row appended", [&] { test::writeFile(victim, good + row); }, "exactly one row"},
+      {"another g's summary", [&] { fs::copy_file(other_g, victim, fs::copy_options::overwrite_existing); }, "another run"},
+      {"another column's summary", [&] { fs::copy_file(other_a, victim, fs::copy_options::overwrite_existing); },
+       "another column"},
+      {"its columns reordered",
+       [&] {
+         std::string h = header;
+         h.replace(h.find("mu,e"), 4, "e,mu");
+         test::writeFile(victim, h + row);
+       },
+       "columns"}};
+  for (const Damage& d : damages) {
+    d.make();
+    const auto collected = study({"--collect"});
+    EXPECT_EQ(collected.exit_code, 1) << d.what << ": " << collected.output;
+    test::expectMentions(collected.output, {"a1_mu0.5_g1", d.said, "3 of 4 runs"});
+    std::string table = test::readFile(dir + "/tasks/summary.csv");
+    EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 4) << d.what << ": the header and three rows";
+    fs::remove_all(victim);
+    test::writeFile(victim, good);
+  }
+  EXPECT_EQ(study({"--collect"}).exit_code, 0);
 }
 
 }  // namespace
