@@ -204,6 +204,10 @@ int main(int argc, char** argv) {
         std::printf("prepared %zu grains: settled after %.3f s simulated (%lld steps, dt = %.3g s) in %.1f s\n",
                     packing.grains.size(), prep.settle_time_s, prep.steps, prep.dt_s, prep.wall_s);
       }
+    } catch (const gc::RunStopped& e) {
+      folder.discard();  // nothing to go on from: the folder holds only the unfinished manifest
+      std::fprintf(stderr, "%s\n", e.what());
+      return gc::kExitStopped;
     } catch (...) {
       folder.discard();  // only the unfinished manifest was written: nothing to keep
       throw;

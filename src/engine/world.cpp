@@ -24,7 +24,11 @@ World::World(const WorldSettings& settings)
       area_wall_(NormalHooke::params(pair_materials_.grain_wall, settings.contact)),
       broadphase_(std::make_unique<Broadphase>(LengthScale{settings.length_unit_m})),
       freezer_(settings.freeze) {
-  if (settings_.threads <= 0) settings_.threads = std::max(1u, std::thread::hardware_concurrency());
+  // 0: every core. More threads than cores only wait on each other (a step of 1024 threads on 2
+  // cores took seconds), and every count gives the same sums (pair_pass.hpp), so the count is
+  // capped at the cores.
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (settings_.threads <= 0 || settings_.threads > cores) settings_.threads = cores;
 }
 
 int World::addGrain(const GrainShape& shape, double x, double y, double angle, double vx, double vy,

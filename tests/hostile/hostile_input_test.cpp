@@ -367,3 +367,29 @@ TEST(Hostile, AnUnstableRunExitsThreeWithinFourGigabytes) {
 
 }  // namespace
 }  // namespace gc
+
+namespace gc {
+namespace {
+
+// SIGTERM while a column is being prepared stops it between two settling steps (exit 4, nothing
+// left behind), with one thread or with far more threads than cores (once, a preparation with
+// --threads 1024 ran on for minutes and ignored the signal). The message says the preparation was
+// stopped, so the stop came before the settling ended, not after.
+TEST(Hostile, SigtermDuringPreparationStopsBetweenTwoSettlingSteps) {
+  const std::string dir = test::tempDir();
+  const std::string scene =
+      test::writeFile(dir + "/big.toml", "[column]\ngrains = 3000\n[output]\npictures = false\nprogress = false\n");
+  for (const char* threads : {"1", "1024"}) {
+    const std::string out = dir + "/run_" + threads;
+    const auto r = test::runProgram("scenarios/collapse", {scene, "--out", out, "--threads", threads}, 1.0,
+                                    dir + "/log.txt", SIGTERM);
+    ASSERT_TRUE(r.timed_out) << "the preparation ended within 1 s: make the column larger\n" << r.output;
+    EXPECT_EQ(r.exit_code, 4) << threads << " threads: " << r.output;
+    expectMentions(r.output, {"stopped by SIGTERM while preparing the column", "the same command prepares it again"});
+    EXPECT_FALSE(fs::exists(out + "/summary.csv"));
+    EXPECT_FALSE(fs::exists(out + "/packing.csv"));
+  }
+}
+
+}  // namespace
+}  // namespace gc

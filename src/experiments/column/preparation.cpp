@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <limits>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +13,8 @@
 #include "engine/families/registry.hpp"
 #include "engine/guard.hpp"
 #include "engine/units.hpp"
+#include "experiments/column/collapse_checkpoint.hpp"
+#include "experiments/column/stop_request.hpp"
 #include "experiments/column/column_world.hpp"
 #include "experiments/column/memory_estimate.hpp"
 #include "experiments/column/random_pour.hpp"
@@ -100,7 +103,21 @@ Packing settle(const ColumnScene& scene, const Packing& pour, PreparationReport*
     return settled;
   });
   FunctionPart time_limit(100, [&](World& w) { return w.time_s() >= c.settle_max_time_s; });
-  runStepLoop(world, std::numeric_limits<long long>::max(), {&guard, &energy, &time_limit});
+  // SIGTERM or SIGINT (stop_request.hpp) after any step: a preparation is not resumable (it is
+  // minutes where a collapse is hours), so it stops cleanly with nothing written, and the same
+  // command prepares it again.
+  FunctionPart stop(1, [&](World& w) -> bool {
+    if (const int signal = stopRequested()) {
+      char what[256];
+      std::snprintf(what, sizeof what,
+                    "stopped by %s while preparing the column, at settling step %lld (t = %.4g s): a preparation "
+                    "has no checkpoint; the same command prepares it again",
+                    signal == SIGINT ? "SIGINT" : "SIGTERM", w.steps(), w.time_s());
+      throw RunStopped(what, w.steps());
+    }
+    return false;
+  });
+  runStepLoop(world, std::numeric_limits<long long>::max(), {&guard, &energy, &time_limit, &stop});
   if (!settled) {
     std::ostringstream s;
     s << "the column did not settle within settle_max_time_s = " << c.settle_max_time_s << " s ("

@@ -1,5 +1,6 @@
 #include "experiments/study/study.hpp"
 #include "experiments/study/study_tasks.hpp"
+#include "experiments/column/collapse_checkpoint.hpp"
 #include "experiments/column/stop_request.hpp"
 #include "experiments/command_errors.hpp"
 
@@ -25,6 +26,8 @@ void parallelFor(int n, int threads, const std::function<void(int)>& task,
     for (int i = next++; i < n && !stopRequested(); i = next++) {
       try {
         task(i);
+      } catch (const RunStopped&) {
+        // Not a failure: a collapse left its checkpoint, a preparation nothing; the same command goes on.
       } catch (const std::exception& e) {
         failed(i, e.what());
       }
