@@ -54,6 +54,22 @@ std::FILE* createNewFile(const std::string& path) {
 }
 
 std::FILE* reopenOwnFile(const std::string& path, long long keep_bytes) {
+  // A run stopped during its last writes (a full disk while summary.csv.part was written) may have
+  // renamed this .part into place already. The checkpoint is older than that rename, and the
+  // finished file begins with the bytes it saw, so the file goes back to being the .part the run
+  // resumes: this tool's own (its ledger lists it, one link, a regular file), never a user's.
+  const std::string suffix = ".part";
+  struct stat placed;
+  if (path.size() > suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0 &&
+      ::lstat(path.c_str(), &placed) != 0 && errno == ENOENT) {
+    const std::string final_path = path.substr(0, path.size() - suffix.size());
+    if (::lstat(final_path.c_str(), &placed) == 0 && S_ISREG(placed.st_mode) && placed.st_nlink == 1 &&
+        ledgerLists(final_path)) {
+      if (::rename(final_path.c_str(), path.c_str()) != 0)
+        throw std::runtime_error("cannot go on writing " + path + ": " + std::strerror(errno));
+      recordCreated(path);
+    }
+  }
   const int fd = ::open(path.c_str(), O_WRONLY | O_NOFOLLOW | O_CLOEXEC);
   if (fd < 0) throw std::runtime_error("cannot go on writing " + path + ": " + std::strerror(errno));
   struct stat st;

@@ -308,6 +308,24 @@ TEST(Checkpoint, RandomlyChangedBytesAreRefusedNeverACrashOrAnotherResult) {
   expectSameResults(dir + "/whole", stopped);
 }
 
+// A run stopped while its last files were written (a full disk while summary.csv.part was
+// written, after timeseries.csv had been renamed into place) goes on from its checkpoint to the
+// uninterrupted run's files: the finished time series goes back to being the .part it resumes.
+TEST(Checkpoint, ARunStoppedDuringItsLastWritesResumesToTheWholeRunsFiles) {
+  const std::string dir = test::tempDir();
+  const std::string stopped = dir + "/stopped";
+  int status = 0;
+  const std::string out = wholeAndStopped(dir, 13, &status);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 4) << out;
+  // What the run's last writes had done before the disk filled: the time series renamed into
+  // place, as the tool records it in the folder's ledger.
+  fs::rename(stopped + "/timeseries.csv.part", stopped + "/timeseries.csv");
+  std::ofstream(stopped + "/.granular_collapse", std::ios::app) << "file timeseries.csv\n";
+  const auto resumed = test::runIn(dir, "scenarios/collapse", {"--resume", stopped}, 300);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  expectSameResults(dir + "/whole", stopped);
+}
+
 // A checkpoint whose checksum was made to match again (as a hand could) but whose frame names
 // reach outside the run folder is refused, naming the field; nothing is written outside.
 TEST(Checkpoint, FrameNamesThatLeaveTheRunFolderAreRefused) {
