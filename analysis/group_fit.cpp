@@ -25,7 +25,9 @@ std::optional<GroupFit> fitGroup(const std::vector<const RunResult*>& members, d
     bool scatter = true;
     for (const ColumnMean& m : columnMeans(in_range, field)) {
       a.push_back(m.a), y.push_back(m.y), se.push_back(m.se);
-      scatter = scatter && m.n > 1 && m.se > 0;
+      // A scatter at round-off (packings that gave the same numbers) is no error bar: it would
+      // weigh its column 1e30 times the others.
+      scatter = scatter && m.n > 1 && m.se > 1e-9 * std::fabs(m.y);
     }
     fit.errors = scatter ? "scatter between packings" : "residuals of the column means";
     if (!scatter) se.clear();

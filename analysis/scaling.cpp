@@ -409,7 +409,8 @@ void writeComparison(const Inputs& in, const std::map<std::string, Group>& by_gr
                      double a_max, const LinesOfMu& m, const FitMap& fitted, const std::string& out_dir) {
   gc::CsvWriter cmp(out_dir + "/comparison.csv", {"quantity", "group", "source", "a_min", "a_max", "n", "runs", "dof",
                                                   "published_beta", "published_beta_se", "our_beta", "our_beta_se",
-                                                  "difference", "difference_in_sigma", "p_value", "verdict", "note"});
+                                                  "difference", "difference_in_sigma", "p_value", "verdict",
+                                                  "published_lambda", "our_lambda", "our_lambda_se", "note"});
   std::printf("\nbeside the published values (each on its own range of a; difference in units of the combined "
               "standard error, Student's t):\n");
   const std::map<std::string, Quantity> quantity_of = [] {
@@ -441,8 +442,10 @@ void writeComparison(const Inputs& in, const std::map<std::string, Group>& by_gr
     else
       std::snprintf(range, sizeof range, "the source's range a >= %g", p.a_min);
     cmp << p.quantity << p.group << p.source << f.a_min << f.a_max << f.n << fit->runs << f.n - 2 << p.beta
-        << p.beta_se << f.beta << f.beta_se << diff << v.t << v.p << v.words
-        << (p.subset + "; " + range + "; errors: " + fit->errors + "; " + p.note);
+        << p.beta_se << f.beta << f.beta_se << diff << v.t << v.p << v.words;
+    // The prefactor beside the source's where it prints one (thesis Table 2.2's 2.2 and 1.9).
+    if (p.lambda > 0) cmp << p.lambda; else cmp.empty();
+    cmp << f.lambda << f.lambda_se << (p.subset + "; " + range + "; errors: " + fit->errors + "; " + p.note);
     cmp.endRow();
     std::printf("  %-23s %-13s a %5.2f-%5.2f n=%2d ours %+.3f +- %.3f   %-40s %+.3f%s   diff %+.3f = %+.1f sigma, "
                 "p = %.2g: %s\n",
@@ -471,7 +474,11 @@ void writeComparison(const Inputs& in, const std::map<std::string, Group>& by_gr
       cmp.empty();
       cmp.empty();
       cmp << l.n << 0 << l.n - 2 << p.slope << 0.0 << l.slope << l.slope_se << l.slope - p.slope << v.t << v.p
-          << v.words << note;
+          << v.words;
+      cmp.empty();
+      cmp.empty();
+      cmp.empty();
+      cmp << note;
       cmp.endRow();
     }
     if (p.law == "beta_of_mu") continue;
@@ -492,7 +499,11 @@ void writeComparison(const Inputs& in, const std::map<std::string, Group>& by_gr
                   f.lambda, f.lambda_se, ln ? "ln" : "log10", published_lambda, v.t, v.p, v.words.c_str());
       cmp << "lambda" << cell << p.source + " (" + (ln ? "ln" : "log10") + " reading of lambda(mu))" << f.a_min
           << f.a_max << f.n << it->second.runs << f.n - 2 << published_lambda << 0.0 << f.lambda << f.lambda_se << diff << v.t
-          << v.p << v.words << reading + "the prefactor of h_inf/h0 = lambda a^beta at one mu, g0";
+          << v.p << v.words;
+      cmp.empty();
+      cmp.empty();
+      cmp.empty();
+      cmp << reading + "the prefactor of h_inf/h0 = lambda a^beta at one mu, g0";
       cmp.endRow();
     }
   }

@@ -1,5 +1,6 @@
 #include "summary_table.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -27,10 +28,16 @@ std::vector<RunResult> readSummaries(const std::vector<std::string>& files) {
       r.source = file;
       r.line = row.line;
       auto num = [&](int i) { return toNumber(row.fields[i], file, row.line, names[i]); };
-      r.a = num(0);
-      if (!(r.a > 0))
-        throw CsvError(file + ", line " + std::to_string(row.line) + ", column 'a': " + row.fields[0] +
-                       " is not > 0 (an aspect ratio)");
+      // A value outside what a collapse can give is a damaged or hand-edited row: refused, naming
+      // the file, the line, the column and the range, before any fit takes it.
+      auto inRange = [&](int i, double v, double lo, double hi, bool lo_open, const char* what) {
+        if (std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi) return v;
+        char range[96];
+        std::snprintf(range, sizeof range, "%s%g, %g]", lo_open ? "(" : "[", lo, hi);
+        throw CsvError(file + ", line " + std::to_string(row.line) + ", column '" + names[i] + "': " + row.fields[i] +
+                       " is outside " + range + " (" + what + ")");
+      };
+      r.a = inRange(0, num(0), 0, 1e4, true, "an aspect ratio");
       if (row.fields[1].empty() && row.fields[2].empty())
         throw CsvError(file + ", line " + std::to_string(row.line) +
                        ": neither h_inf_over_h0 nor h_inf_over_x0 is given (one of them derives the other)");
@@ -46,10 +53,14 @@ std::vector<RunResult> readSummaries(const std::vector<std::string>& files) {
         r.h_inf_over_h0 = num(1);
         r.h_inf_over_x0 = num(2);
       }
-      r.x_star = num(3);
+      // h_inf stands at most a little above h0 (a grain lifted by the release); x* > -1 (a front
+      // inside the column would be x_inf < 0).
+      inRange(1, r.h_inf_over_h0, 0, 10, true, "h_inf / h0 of a deposit");
+      inRange(2, r.h_inf_over_x0, 0, 1e5, true, "h_inf / x0 of a deposit");
+      r.x_star = inRange(3, num(3), -1, 1e6, true, "x* = (x_inf - x0) / x0");
       r.x_inf_over_x0 = 1 + r.x_star;
-      r.mu = num(4);
-      r.g_over_g0 = num(5);
+      r.mu = inRange(4, num(4), 0, 100, false, "a friction coefficient");
+      r.g_over_g0 = inRange(5, num(5), 0, 1000, true, "gravity over g0");
       r.shape = row.fields[6];
       r.run = row.fields[7];
       r.at_rest = row.fields[8].empty() || num(8) != 0;

@@ -3,6 +3,8 @@
 // DIR/packing.csv, DIR/snapshots/, pictures and DIR/manifest.txt. Stopped by SIGTERM or Ctrl-C
 // it writes DIR/checkpoint.bin and exits 4; collapse --resume DIR goes on from there to the files
 // the uninterrupted run writes.
+#include <sys/stat.h>
+
 #include "output/command_line.hpp"
 #include <CLI/CLI.hpp>
 
@@ -112,7 +114,7 @@ int collapseInto(const gc::ColumnScene& scene, const gc::Packing& packing, const
     gc::writeManifestWithText(out_dir, o.scene_file, scene_text, scene.engine.seed, s.time_step, packing_note);
     printResult(scene, s, out_dir);
   } catch (const gc::RunStopped& e) {
-    gc::writeManifestWithText(out_dir, o.scene_file, scene_text, scene.engine.seed, gc::TimeStep{},
+    gc::writeManifestWithText(out_dir, o.scene_file, scene_text, scene.engine.seed, e.time_step(),
                               packing_note + "\nstatus = stopped at step " + std::to_string(e.step()) +
                           " (checkpoint.bin: collapse --resume " + out_dir + " goes on)");
     std::fprintf(stderr, "%s\nresume with: collapse --resume %s\n", e.what(), out_dir.c_str());
@@ -131,7 +133,8 @@ int main(int argc, char** argv) {
   auto* out_opt = app.add_option("--out", out_dir, "output folder (created if needed)");
   auto* packing_opt = app.add_option("--packing", o.packing_file, "start from this packing.csv instead of preparing one "
                                                                   "(overrides [column] packing_file)");
-  auto* seed_opt = app.add_option("--seed", o.seed, "the seed of the packing (overrides [simulation] seed)");
+  auto* seed_opt = app.add_option("--seed", o.seed, "the seed of the packing (overrides [simulation] seed)")
+                       ->check(gc::kDecimalDigits);
   auto* tau_opt = app.add_option("--run-to-tau", o.run_to_tau, "go on to this tau whether or not the deposit is at rest "
                                                                "(overrides [run] max_tau and stop_at_rest)")
                       ->check(CLI::PositiveNumber);
@@ -159,6 +162,14 @@ int main(int argc, char** argv) {
 
   if (!resume_dir.empty()) {
     return gc::runReportingExitCode(resume_dir, [&]() -> int {
+      // Only a folder a collapse wrote: --resume makes nothing (a typo'd path is an error, not a
+      // new empty folder with this tool's marker in it).
+      struct stat st;
+      if (::lstat((resume_dir + "/" + gc::kMarkerFile).c_str(), &st) != 0)
+        throw gc::SceneError("collapse --resume " + resume_dir + ": not the folder of a stopped run (" +
+                             (::stat(resume_dir.c_str(), &st) == 0 ? "it holds no " + std::string(gc::kMarkerFile)
+                                                                   : std::string("no such folder")) +
+                             ")");
       // The folder is held (refused when another process runs in it) and kept as it is.
       gc::OutputFolder folder(resume_dir, "collapse", gc::FolderUse::Resume);
       const std::string source = resume_dir + "/" + gc::kCheckpointFile;

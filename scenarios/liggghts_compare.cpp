@@ -220,7 +220,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", out_dir, "output folder (created if needed)")->required();
   app.add_option("--packing", packing_file, "start from this packing.csv instead of preparing one");
   std::optional<std::uint64_t> seed;
-  app.add_option("--seed", seed, "the seed of the packing (overrides [simulation] seed)");
+  app.add_option("--seed", seed, "the seed of the packing (overrides [simulation] seed)")->check(gc::kDecimalDigits);
   app.add_option("--liggghts", program, "the LIGGGHTS executable (default: liggghts on PATH)");
   app.add_option("--duration-factor", duration_factor,
                  "LIGGGHTS runs this many times this tool's simulated time (default 1.5), so that its deposit "

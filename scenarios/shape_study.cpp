@@ -51,7 +51,11 @@ int main(int argc, char** argv) {
         std::string item = csv.substr(start, comma - start);
         item.erase(0, item.find_first_not_of(' '));
         item.erase(item.find_last_not_of(' ') + 1);
-        if (!item.empty()) shapes.push_back(item);
+        // An empty item ("N3,", "N3,,N5") is a typo, not a list of one: refused, as any other.
+        if (item.empty())
+          throw gc::SceneError(study.name("shapes") + " = \"" + csv +
+                               "\" has an empty item: list grain kinds separated by single commas (\"N1, N3, capsule3\")");
+        shapes.push_back(item);
         start = comma + 1;
       }
     }

@@ -45,7 +45,7 @@ struct StudyCommandLine {
     if (!quick_help.empty()) app.add_flag("--quick", quick, quick_help);
     if (!tasks) return;
     auto* p = app.add_flag("--plan", plan, "write DIR/tasks.csv (one row per preparation and collapse) and DIR/todo.txt, then stop");
-    auto* t = app.add_option("--task", task, "run task ID of DIR/tasks.csv only (0 ... tasks - 1)")->check(CLI::NonNegativeNumber);
+    auto* t = app.add_option("--task", task, "run task ID of DIR/tasks.csv only (0 ... tasks - 1)")->check(gc::kDecimalDigits);
     auto* c = app.add_flag("--collect", collect, "write DIR/summary.csv from the finished runs, naming missing and failed tasks");
     p->excludes(t)->excludes(c);
     t->excludes(c);

@@ -104,36 +104,67 @@ if wanted g_dependence; then
   bash "$results/g_dependence/run.sh" "$out/g_dependence" means "$results/g_dependence/g_dependence.csv"
   made+=(g_dependence)
 fi
-# The README's headline table, from the comparison.csv rows data/results/headline_rows.csv names
-# (each folder's as made here, or as kept where the folder was not made): OUT/headline.md, which
-# --install writes into README.md between its two headline markers and
-# tests/analysis/regenerate_results_test.cpp holds README.md to.
-headline() {
-  local spec=$results/headline_rows.csv row label folder quantity group source table
-  {
-    echo "| published | value | this tool | points (runs), dof | t, p: verdict | from |"
-    echo "|---|---|---|---|---|---|"
-    tail -n +2 "$spec" | while IFS= read -r row; do
-      label=${row%\"*}; label=${label#\"}
-      IFS=, read -r folder quantity group source <<< "${row##*\",}"
-      table=$out/$folder/comparison.csv
-      [ -f "$table" ] || table=$results/$folder/comparison.csv
-      awk -v q="$quantity" -v g="$group" -v src="$source" -v label="$label" -v folder="$folder" '
-        # the first 16 fields of a row: none of them holds a comma (the note, last, is quoted)
-        NR > 1 {
-          n = split($0, f, ",")
-          if (f[1] != q || f[2] != g || index(f[3], src) != 1 || done) next
-          done = 1
+# The tables of README.md and docs/ that cite these results, from the rows that each spec of
+# data/results/tables/ names (each folder's table as made here, or as kept where the folder was not
+# made): OUT/tables/NAME.md for data/results/tables/NAME.csv. --install writes each into the page
+# that holds its markers ("<!-- table NAME: ..." and "<!-- end of table NAME -->"), and
+# tests/analysis/regenerate_results_test.cpp holds every page to them. Spec columns: kind (law: a
+# comparison.csv row; regime: a regimes.csv row; fit: a fits.csv row), label, folder, quantity,
+# group, source (the row's source begins with it; law rows only). A spec holds one kind.
+table_of() {  # spec.csv
+  local spec=$1 row kind label rest folder quantity group source file first=1
+  tail -n +2 "$spec" | while IFS= read -r row; do
+    kind=${row%%,*}
+    rest=${row#*,}
+    label=${rest%\"*}; label=${label#\"}
+    IFS=, read -r folder quantity group source <<< "${rest##*\",}"
+    case $kind in
+      law) file=comparison.csv ;;
+      regime) file=regimes.csv ;;
+      fit) file=fits.csv ;;
+      *) echo "$spec: kind $kind" >&2; exit 1 ;;
+    esac
+    table=$out/$folder/$file
+    [ -f "$table" ] || table=$results/$folder/$file
+    if [ $first = 1 ]; then
+      case $kind in
+        law) echo "| published | value | this tool | points (runs), dof | t, p: verdict | prefactor: published, ours | from |"
+             echo "|---|---|---|---|---|---|---|" ;;
+        regime) echo "| quantity, study | two regimes or one power law | points | from |"
+                echo "|---|---|---|---|" ;;
+        fit) echo "| fit | beta | lambda | points (runs) | errors from | from |"
+             echo "|---|---|---|---|---|---|" ;;
+      esac
+      first=0
+    fi
+    # The first fields of a row: none of them holds a comma (the note, last, is quoted).
+    awk -v kind="$kind" -v q="$quantity" -v g="$group" -v src="$source" -v label="$label" -v from="$folder/$file" '
+      NR > 1 && !done {
+        split($0, f, ",")
+        if (f[1] != q || f[2] != g || (kind == "law" && index(f[3], src) != 1)) next
+        done = 1
+        if (kind == "law") {
           pub = f[10] + 0 > 0 ? sprintf("%.3g +- %.3g", f[9], f[10]) : sprintf("%.3g (no error printed)", f[9])
           runs = f[7] + 0 > 0 && f[7] != f[6] ? sprintf(" (%d)", f[7]) : ""
-          printf "| %s | %s | %.3f +- %.3f | %d%s, %d | %+.1f, %.2g: %s | `%s/comparison.csv` |\n",
-                 label, pub, f[11], f[12], f[6], runs, f[8], f[14], f[15], f[16], folder
+          pre = f[17] != "" ? sprintf("%.3g, %.3g +- %.2g", f[17], f[18], f[19]) : ""
+          printf "| %s | %s | %.3f +- %.3f | %d%s, %d | %+.1f, %.2g: %s | %s | `%s` |\n",
+                 label, pub, f[11], f[12], f[6], runs, f[8], f[14], f[15], f[16], pre, from
+        } else if (kind == "fit") {
+          runs = f[4] + 0 > 0 && f[4] != f[3] ? sprintf(" (%d)", f[4]) : ""
+          printf "| %s | %+.3f +- %.3f | %.3f +- %.3f | %d%s | %s | `%s` |\n", label, f[7], f[8], f[11], f[12], f[3], runs, f[15], from
+        } else {
+          verdict = f[14] == "yes" ? sprintf("break at a = %.2f +- %.2f (%d below, %d above; AICc %.1f below one law)", f[3], f[4], f[5], f[6], f[13]) \
+                                   : sprintf("no break: one power law, exponent %+.3f +- %.3f (AICc of two regimes %+.1f)", f[11], f[12], -f[13])
+          printf "| %s | %s | %d %s | `%s` |\n", label, verdict, f[5] + f[6], f[15] == "" ? "runs" : f[15], from
         }
-        END { if (!done) { printf "no row %s [%s] %s in %s\n", q, g, src, FILENAME > "/dev/stderr"; exit 1 } }' "$table"
-    done
-  } > "$out/headline.md"
+      }
+      END { if (!done) { printf "no row %s [%s] %s in %s\n", q, g, src, FILENAME > "/dev/stderr"; exit 1 } }' "$table"
+  done
 }
-headline
+mkdir -p "$out/tables"
+for spec in "$results"/tables/*.csv; do
+  table_of "$spec" > "$out/tables/$(basename "$spec" .csv).md"
+done
 
 echo "made: ${made[*]} (in $out)"
 
@@ -144,10 +175,16 @@ if [ "$install" = 1 ]; then
       cp "$f" "$results/$folder/$(basename "$f")"
     done
   done
-  # README.md's table between its markers, replaced whole.
-  awk -v table="$out/headline.md" '
-    /<!-- headline table: data\/results\/regenerate.sh writes it -->/ { print; while ((getline l < table) > 0) print l; skip = 1; next }
-    /<!-- end of the headline table -->/ { skip = 0 }
-    !skip' README.md > README.md.part && mv README.md.part README.md
-  echo "installed over the kept files of: ${made[*]}, and README.md's headline table"
+  # Each table into the page that holds its markers, replaced whole.
+  for md in "$out"/tables/*.md; do
+    name=$(basename "$md" .md)
+    for page in README.md docs/*.md; do
+      grep -q "<!-- table $name: data/results/regenerate.sh writes it -->" "$page" || continue
+      awk -v table="$md" -v begin="<!-- table $name: data/results/regenerate.sh writes it -->" -v end="<!-- end of table $name -->" '
+        $0 == begin { print; while ((getline l < table) > 0) print l; skip = 1; next }
+        $0 == end { skip = 0 }
+        !skip' "$page" > "$page.part" && mv "$page.part" "$page"
+    done
+  done
+  echo "installed over the kept files of: ${made[*]}, and the tables of README.md and docs/"
 fi

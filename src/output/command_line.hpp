@@ -14,6 +14,17 @@ namespace gc {
 
 inline constexpr int kExitUsage = 2;
 
+/// A task id or a seed written as decimal digits alone (at most 19, so that it fits a 64-bit
+/// integer). CLI11 itself takes " 1", "0x1" and "1e3" for numbers and, into an unsigned, "-1" as
+/// 2^64 - 1: an id or a seed other than the one typed.
+inline const CLI::Validator kDecimalDigits(
+    [](std::string& text) -> std::string {
+      const bool digits = !text.empty() && text.size() <= 19 &&
+                          text.find_first_not_of("0123456789") == std::string::npos;
+      return digits ? std::string() : "'" + text + "' is not a whole number written in decimal digits (0 ... 10^19 - 1)";
+    },
+    "DIGITS");
+
 }  // namespace gc
 
 #define GC_PARSE(app, argc, argv)                         \

@@ -57,7 +57,7 @@ std::string tableDifference(const std::string& made, const std::string& kept) {
   }
 }
 
-TEST(RegenerateResults, TheKeptTablesOfFiveFoldersAndTheReadmesHeadlineAreWhatTheScriptMakes) {
+TEST(RegenerateResults, TheKeptTablesOfFiveFoldersAndThePagesTablesAreWhatTheScriptMakes) {
   const std::string out = test::tempDir() + "/regenerated";
   const std::string source = GC_SOURCE_DIR;
   const std::vector<std::string> folders = {"friction_g0", "gravity_grid_n5000", "shapes", "packings_random",
@@ -83,14 +83,30 @@ TEST(RegenerateResults, TheKeptTablesOfFiveFoldersAndTheReadmesHeadlineAreWhatTh
     }
     EXPECT_GT(compared, 0) << folder;
   }
-  // The README's headline table is the one the script writes from these folders' comparison.csv.
-  const std::string readme = test::readFile(source + "/README.md");
-  const std::string begin = "<!-- headline table: data/results/regenerate.sh writes it -->\n";
-  const std::size_t from = readme.find(begin), to = readme.find("<!-- end of the headline table -->");
-  ASSERT_NE(from, std::string::npos);
-  ASSERT_NE(to, std::string::npos);
-  EXPECT_EQ(readme.substr(from + begin.size(), to - from - begin.size()), test::readFile(out + "/headline.md"))
-      << "README.md's headline table is not the kept tables': run `bash data/results/regenerate.sh OUT --install`";
+  // Every table of README.md and docs/ between a pair of the script's markers is the one it writes
+  // from the kept tables (data/results/tables/NAME.csv names their rows).
+  int blocks = 0;
+  std::vector<std::string> pages = {source + "/README.md"};
+  for (const auto& e : fs::directory_iterator(source + "/docs"))
+    if (e.path().extension() == ".md") pages.push_back(e.path().string());
+  for (const auto& spec : fs::directory_iterator(source + "/data/results/tables")) {
+    const std::string name = spec.path().stem().string();
+    const std::string begin = "<!-- table " + name + ": data/results/regenerate.sh writes it -->\n";
+    const std::string end = "<!-- end of table " + name + " -->";
+    int found = 0;
+    for (const std::string& page : pages) {
+      const std::string text = test::readFile(page);
+      const std::size_t from = text.find(begin), to = text.find(end);
+      if (from == std::string::npos) continue;
+      ASSERT_NE(to, std::string::npos) << page << ": table " << name << " has no end marker";
+      EXPECT_EQ(text.substr(from + begin.size(), to - from - begin.size()), test::readFile(out + "/tables/" + name + ".md"))
+          << page << "'s table " << name << " is not the kept tables': run `bash data/results/regenerate.sh OUT --install`";
+      ++found;
+    }
+    EXPECT_EQ(found, 1) << "data/results/tables/" << name << ".csv: its table stands on one page";
+    blocks += found;
+  }
+  EXPECT_GE(blocks, 5);
 }
 
 }  // namespace

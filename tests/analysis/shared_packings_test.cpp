@@ -118,5 +118,27 @@ TEST(SharedPackings, IntervalsCoverTheTrueExponentAboutNinetyFivePercentOfTheTim
               static_cast<double>(pooled_x_breaks) / studies);
 }
 
+// Packings that gave the same numbers have a scatter at round-off, which is no error bar: the fit
+// goes through the column means unweighted, not weighting one column 1e30 times the others.
+TEST(SharedPackings, IdenticalPackingsAreNotWeightedByTheirRoundOff) {
+  std::vector<RunResult> runs;
+  const double a_of[] = {1.5, 3, 6, 12};
+  for (double a : a_of)
+    for (int p = 1; p <= 3; ++p) {
+      RunResult r = named("a" + std::to_string(a) + "_p" + std::to_string(p) + "_mu0.5_g1");
+      r.a = a, r.mu = 0.5, r.g_over_g0 = 1;
+      // The same number to round-off in every column (a few units of the last digit).
+      r.h_inf_over_h0 = 0.3 * std::pow(a / 3, -0.8) * (a == 12 ? 1.05 : 1.0) * (1 + p * 2.2e-16);
+      runs.push_back(r);
+    }
+  std::vector<const RunResult*> all;
+  for (const RunResult& r : runs) all.push_back(&r);
+  const auto fit = fitGroup(all, &RunResult::h_inf_over_h0, true, 0, 1e300, "identical packings");
+  ASSERT_TRUE(fit);
+  EXPECT_EQ(fit->errors, "residuals of the column means");
+  EXPECT_EQ(fit->law.n, 4);
+  EXPECT_GT(fit->law.beta_se, 1e-3) << "the a = 12 column's 5% is a real residual";
+}
+
 }  // namespace
 }  // namespace gc::analysis

@@ -393,3 +393,62 @@ TEST(Hostile, SigtermDuringPreparationStopsBetweenTwoSettlingSteps) {
 
 }  // namespace
 }  // namespace gc
+
+namespace gc {
+namespace {
+
+// The smaller refusals: ids and seeds as typed, lists without empty items, a resume of a folder
+// that is not a stopped run's, summary rows a collapse cannot give, and checkpoints too often.
+TEST(Hostile, NumbersAsTypedListsWithoutGapsAndRowsACollapseCanGive) {
+  const std::string dir = test::tempDir();
+  const std::string study = test::writeFile(dir + "/study.toml", "[column]\ngrains = 40\n[study]\naspect_ratios = [1.0]\n"
+                                                                 "friction = [0.5]\ngravity_g0 = [1.0]\n");
+  ASSERT_EQ(runIn(dir, "scenarios/gravity_study", {study, "--out", dir + "/s", "--plan"}).exit_code, 0);
+  for (const char* id : {" 1", "0x1", "-1", "1e0", "+1"}) {
+    const auto r = runIn(dir, "scenarios/gravity_study", {study, "--out", dir + "/s", "--task", id});
+    EXPECT_EQ(r.exit_code, 2) << "--task '" << id << "': " << r.output;
+    expectMentions(r.output, {"--task", "decimal digits"});
+  }
+  const std::string column = test::writeFile(dir + "/column.toml", kTinyColumn);
+  const auto seed = runIn(dir, "scenarios/collapse", {column, "--out", dir + "/c", "--seed", "-1"});
+  EXPECT_EQ(seed.exit_code, 2) << seed.output;
+  expectMentions(seed.output, {"--seed", "decimal digits"});
+  EXPECT_FALSE(fs::exists(dir + "/c"));
+
+  const std::string shapes = test::writeFile(dir + "/shapes.toml", "[study]\nshapes = \"N3,\"\n");
+  const auto list = runIn(dir, "scenarios/shape_study", {shapes, "--out", dir + "/sh", "--plan"});
+  EXPECT_EQ(list.exit_code, 2) << list.output;
+  expectMentions(list.output, {"shapes", "empty item"});
+
+  const auto resume = runIn(dir, "scenarios/collapse", {"--resume", dir + "/no_such_run"});
+  EXPECT_EQ(resume.exit_code, 2) << resume.output;
+  expectMentions(resume.output, {"not the folder of a stopped run", "no such folder"});
+  EXPECT_FALSE(fs::exists(dir + "/no_such_run")) << "--resume made the folder it was given";
+
+  std::string often_text = kTinyColumn;
+  often_text.insert(often_text.find("[run]\n") + 6, "checkpoint_interval_s = 1e-9\n");
+  const std::string often = test::writeFile(dir + "/often.toml", often_text);
+  const auto checkpoints = runIn(dir, "scenarios/collapse", {often, "--out", dir + "/o"});
+  EXPECT_EQ(checkpoints.exit_code, 2) << checkpoints.output;
+  expectMentions(checkpoints.output, {"checkpoint_interval_s", "[1, 1e9]"});
+
+  const std::string header = "run,a,h_inf_over_h0,x_star,mu,g_over_g0,shape,at_rest\n";
+  struct Row {
+    const char *row, *column, *said;
+  };
+  const Row rows[] = {{"a1,1.5,0.8,1.2,0.5,-1,circle,1", "g_over_g0", "is outside"},
+                      {"a1,1.5,1e308,1.2,0.5,1,circle,1", "h_inf_over_h0", "is outside"},
+                      {"a1,1.5,0.8,-3,0.5,1,circle,1", "x_star", "is outside"},
+                      {"a1,1.5,0.8,nan,0.5,1,circle,1", "x_star", "not a finite number"},
+                      {"a1,inf,0.8,1.2,0.5,1,circle,1", "'a'", "not a finite number"}};
+  for (const auto& [row, column_name, said] : rows) {
+    const std::string summary = test::writeFile(dir + "/summary.csv", header + row + "\n");
+    const auto r = runIn(dir, "analysis/scaling", {summary, "--out", dir + "/fit", "--no-pictures"});
+    EXPECT_EQ(r.exit_code, 2) << row << ": " << r.output;
+    expectMentions(r.output, {"summary.csv, line 2", column_name, said});
+    EXPECT_FALSE(fs::exists(dir + "/fit/fits.csv"));
+  }
+}
+
+}  // namespace
+}  // namespace gc

@@ -17,6 +17,7 @@
 #include <string>
 
 #include "engine/state_stream.hpp"
+#include "engine/time_step.hpp"
 #include "engine/world.hpp"
 #include "experiments/column/column_scene.hpp"
 
@@ -41,11 +42,15 @@ struct CheckpointPolicy {
 /// The run stopped after writing its checkpoint (asked to by a signal, or by stop_before_step).
 class RunStopped : public std::runtime_error {
  public:
-  RunStopped(const std::string& what, long long step) : std::runtime_error(what), step_(step) {}
+  RunStopped(const std::string& what, long long step, TimeStep time_step = {})
+      : std::runtime_error(what), step_(step), time_step_(time_step) {}
   long long step() const { return step_; }
+  /// The step the stopped run was taking (unchosen for a preparation), for its manifest.
+  const TimeStep& time_step() const { return time_step_; }
 
  private:
   long long step_;
+  TimeStep time_step_;
 };
 
 /// True when `dir` holds a checkpoint.

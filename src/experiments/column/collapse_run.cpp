@@ -136,7 +136,7 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
         std::snprintf(what, sizeof what, "%s at step %lld (t = %.6g s, tau = %.3f): checkpoint written",
                       signal == SIGTERM ? "stopped by SIGTERM" : signal == SIGINT ? "stopped by SIGINT" : "stopped",
                       world.steps(), world.time_s(), context.tau());
-        throw RunStopped(std::string(what) + " to " + dir + "/" + kCheckpointFile, world.steps());
+        throw RunStopped(std::string(what) + " to " + dir + "/" + kCheckpointFile, world.steps(), dt);
       }
     }
   };

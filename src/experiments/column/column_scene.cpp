@@ -82,6 +82,11 @@ ColumnScene readColumnScene(TableReader& r) {
   u.stop_at_rest = run.flag("stop_at_rest", u.stop_at_rest);
   u.snapshot_tau = run.numbers("snapshot_tau", u.snapshot_tau, Range::nonNegative());
   u.checkpoint_interval_s = run.number("checkpoint_interval_s", u.checkpoint_interval_s, Range::closed(0, 1e9));
+  // A checkpoint is an fsync'd file of the whole state: one every few steps (1e-9 s) made a run
+  // ten times slower. 0 (on a signal only) or at least a second of wall time.
+  if (u.checkpoint_interval_s > 0 && u.checkpoint_interval_s < 1)
+    throw SceneError(run.name("checkpoint_interval_s") + " = " + shortestNumber(u.checkpoint_interval_s) +
+                     " is outside its range: 0 (a checkpoint only on SIGTERM or SIGINT) or [1, 1e9] s of wall time");
   run.rejectUnknownKeys();
   // Rows of timeseries.csv, bounded before anything runs.
   if (u.max_tau / u.output_interval_tau > kMaxOutputRows)
