@@ -588,14 +588,14 @@ int main(int argc, char** argv) {
   std::string out_dir, reference_dir = std::string(GC_SOURCE_DIR) + "/data/reference";
   if (!std::filesystem::is_directory(reference_dir)) reference_dir = GC_INSTALLED_REFERENCE_DIR;
   double a_min = 0, a_max = 1e300, tolerance = 0.05;
-  bool pictures = true, include_not_at_rest = false;
+  bool no_pictures = false, include_not_at_rest = false;
   app.add_option("summaries", files, "summary.csv files (collapse, gravity_study, shape_study)")->required()->check(CLI::ExistingFile);
   app.add_option("--out", out_dir, "output folder")->required();
   app.add_option("--a-min", a_min, "fit only runs with a >= this");
   app.add_option("--a-max", a_max, "fit only runs with a <= this");
   app.add_option("--reference", reference_dir, "folder of the published values")->check(CLI::ExistingDirectory);
   app.add_option("--free-fall-tolerance", tolerance, "|dh* - tau^2| allowed in the free-fall phase");
-  app.add_flag("!--no-pictures", pictures, "CSV tables only");
+  app.add_flag("--no-pictures", no_pictures, "CSV tables only");
   app.add_flag("--include-not-at-rest", include_not_at_rest,
                "fit runs that stopped at max_tau before their deposit came to rest too (left out by default)");
   GC_PARSE(app, argc, argv);
@@ -618,7 +618,7 @@ int main(int argc, char** argv) {
     writeComparison(in, by_group, averaged, a_min, a_max, lines_of_mu, fitted, out_dir);
     const double end_tau = writeTimeSeriesSummary(in.runs, tolerance, out_dir);
     writeFlankAngles(in.runs, out_dir);
-    if (pictures) drawPlots(in, fitted, lines_of_mu, end_tau, out_dir);
+    if (!no_pictures) drawPlots(in, fitted, lines_of_mu, end_tau, out_dir);
     std::printf("tables and plots in %s/\n", out_dir.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -95,6 +95,15 @@ void printResult(const gc::ColumnScene& scene, const gc::CollapseSummary& s, con
   std::printf("outside the deposit: %d grains (%.2f%% of the mass); x* of the main cluster %.4f, of the "
               "farthest grain %.4f\n", s.escaped_grains, 100 * s.escaped_mass_fraction, s.x_star_cluster,
               s.x_star_farthest);
+  // Disks that leave the front roll on the floor for ever without rolling resistance
+  // (docs/end_of_collapse.md): the run-out of the deposit then leaves them out, and a user who
+  // compares it with experiments should know how much.
+  if (s.at_rest && s.escaped_mass_fraction > 0.05 && scene.engine.world.grain.rolling_friction == 0)
+    std::fprintf(stderr,
+                 "warning: %.1f%% of the mass left the deposit (more than 5%%): grains rolling away on the floor, "
+                 "which without rolling resistance never stop. [material] rolling_friction (mu_r, with [contact] "
+                 "rolling = \"elastic_plastic\") stops them; docs/end_of_collapse.md\n",
+                 100 * s.escaped_mass_fraction);
   // What this run wrote, as its options made it.
   std::string files = "summary.csv, timeseries.csv, packing.csv, manifest.txt, snapshots/";
   if (scene.run.pictures) files += ", height_runout.png";

@@ -25,10 +25,17 @@ inline const CLI::Validator kDecimalDigits(
     },
     "DIGITS");
 
+/// The exit codes every tool of the project uses (README.md, "What each executable does").
+inline constexpr const char* kExitCodesHelp =
+    "Exit codes: 0 done; 1 a study with failed runs; 2 bad input (nothing was run); 3 a numerical "
+    "instability (the message names the step and the grain); 4 stopped by SIGTERM or Ctrl-C (a collapse "
+    "after writing its checkpoint: collapse --resume DIR goes on).";
+
 }  // namespace gc
 
 #define GC_PARSE(app, argc, argv)                         \
   (app).set_version_flag("--version", gc::versionText()); \
+  (app).footer(gc::kExitCodesHelp);                       \
   try {                                                   \
     (app).parse((argc), (argv));                          \
   } catch (const CLI::ParseError& parse_error) {          \

@@ -452,3 +452,45 @@ TEST(Hostile, NumbersAsTypedListsWithoutGapsAndRowsACollapseCanGive) {
 
 }  // namespace
 }  // namespace gc
+
+namespace gc {
+namespace {
+
+// Every executable's --help gives the exit codes, and no option shows CLI11's internals.
+TEST(Hostile, EveryHelpGivesTheExitCodes) {
+  const std::string dir = test::tempDir();
+  for (const char* tool : {"scenarios/collapse", "scenarios/dem", "scenarios/swe", "scenarios/gravity_study",
+                           "scenarios/shape_study", "scenarios/liggghts_compare", "scenarios/accuracy_cost",
+                           "analysis/scaling", "analysis/swe_vs_dem"}) {
+    const auto r = runIn(dir, tool, {"--help"});
+    EXPECT_EQ(r.exit_code, 0) << tool << ": " << r.output;
+    expectMentions(r.output, {"Exit codes: 0 done", "2 bad input", "3 a numerical instability", "4 stopped by SIGTERM"});
+    EXPECT_EQ(r.output.find("{false}"), std::string::npos) << tool << ": " << r.output;
+  }
+}
+
+}  // namespace
+}  // namespace gc
+
+namespace gc {
+namespace {
+
+// A deposit at rest that lost more than 5% of its mass to grains rolling away says so, and names
+// the rolling resistance that stops them; with rolling resistance it does not.
+TEST(Hostile, AColumnThatLosesItsRollersNamesRollingFriction) {
+  const std::string dir = test::tempDir();
+  const std::string rollers = test::writeFile(
+      dir + "/rollers.toml", "[column]\ngrains = 200\naspect_ratio = 4\n[output]\npictures = false\nprogress = false\n");
+  const auto r = runIn(dir, "scenarios/collapse", {rollers, "--out", dir + "/rollers"}, 300);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expectMentions(r.output, {"deposit at rest", "warning:", "of the mass left the deposit", "rolling_friction"});
+  const std::string resisted = test::writeFile(
+      dir + "/resisted.toml", "[material]\nrolling_friction = 0.1\n[contact]\nrolling = \"elastic_plastic\"\n"
+                              "[column]\ngrains = 200\naspect_ratio = 4\n[output]\npictures = false\nprogress = false\n");
+  const auto q = runIn(dir, "scenarios/collapse", {resisted, "--out", dir + "/resisted"}, 300);
+  ASSERT_EQ(q.exit_code, 0) << q.output;
+  EXPECT_EQ(q.output.find("left the deposit"), std::string::npos) << q.output;
+}
+
+}  // namespace
+}  // namespace gc
