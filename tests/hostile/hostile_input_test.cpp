@@ -494,3 +494,29 @@ TEST(Hostile, AColumnThatLosesItsRollersNamesRollingFriction) {
 
 }  // namespace
 }  // namespace gc
+
+namespace gc {
+namespace {
+
+// Grains too soft for their column's weight are refused before any step, naming the key and the
+// modulus that would do: Y = 1e4 Pa on a 1000-grain column went unstable while settling (exit 3,
+// "an impact faster than the time step", overlap 0.51 of the radius), where the cause is the
+// stiffness against the weight; Y = 2e4 Pa, just above the bound of 1.8e4 Pa, settles and collapses.
+TEST(Hostile, GrainsTooSoftForTheirWeightAreRefusedUpFront) {
+  const std::string dir = test::tempDir();
+  auto scene = [&](const std::string& y) {
+    return test::writeFile(dir + "/y" + y + ".toml", "[material]\nyoungs_modulus_Pa = " + y +
+                                                         "\n[column]\ngrains = 1000\n[output]\npictures = false\n"
+                                                         "progress = false\n");
+  };
+  for (const char* y : {"1e-308", "1e3", "1e4"}) {
+    const auto r = runIn(dir, "scenarios/collapse", {scene(y), "--out", dir + "/soft"});
+    EXPECT_EQ(r.exit_code, 2) << y << ": " << r.output;
+    expectMentions(r.output, {"[material] youngs_modulus_Pa", "too soft for the column's weight", "at least"});
+  }
+  const auto ok = runIn(dir, "scenarios/collapse", {scene("2e4"), "--out", dir + "/stiff", "--run-to-tau", "0.5"}, 300);
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+}
+
+}  // namespace
+}  // namespace gc

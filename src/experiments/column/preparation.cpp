@@ -144,6 +144,34 @@ Packing settle(const ColumnScene& scene, const Packing& pour, PreparationReport*
   return packed;
 }
 
+// The grains at the base of the column carry its weight: a column of h / d grains above them, each
+// of mass rho pi d^3 / 6 (the thesis's quasi-2D spheres), F = rho g h pi d^2 / 6 per contact. Two
+// spheres of diameter d pressed by F overlap (Hertz) delta = (3 F / (4 E* sqrt(d / 4)))^(2/3), with
+// E* = Y / (2 (1 - nu^2)) (material.hpp). The guard stops a run whose overlap passes half the
+// smaller radius; a grain that sinks a quarter of its smallest radius under the static load alone
+// leaves no room for the collapse's impacts, so such a stiffness is refused before any step, with the
+// Young's modulus that would do (the thesis's 4 MPa is 150 times the bound of a 1000-grain column).
+void refuseGrainsTooSoftForTheirWeight(const ColumnScene& scene, double column_height_m, const std::string& file) {
+  const ColumnSpec& c = scene.column;
+  const Material& m = scene.engine.world.grain;
+  const double g = std::max(c.prepare_gravity_g0, scene.engine.gravity_g0()) * kG0_m_s2;
+  const double d = c.diameter_m;
+  const double load_N = m.density_kg_m3 * g * column_height_m * M_PI * d * d / 6;
+  const double e_star_Pa = m.youngs_modulus_Pa / (2 * (1 - m.poisson_ratio * m.poisson_ratio));
+  const double overlap_m = std::pow(3 * load_N / (4 * e_star_Pa * std::sqrt(d / 4)), 2.0 / 3.0);
+  const double bound_m = 0.25 * 0.5 * d * (1 - c.polydispersity);
+  if (overlap_m <= bound_m) return;
+  // delta scales as 1 / E*^(2/3): the modulus at which delta is the bound.
+  const double needed_Pa = m.youngs_modulus_Pa * std::pow(overlap_m / bound_m, 1.5);
+  std::ostringstream s;
+  s << file << ": [material] youngs_modulus_Pa = " << m.youngs_modulus_Pa << " is too soft for the column's weight: "
+    << "the grains at its base (about " << column_height_m << " m of grains above them at " << g / kG0_m_s2
+    << " g0) would sink " << overlap_m / (0.5 * d) << " of a radius into each other under the static load alone; "
+    << "at least " << needed_Pa << " Pa holds them within a quarter of the smallest radius (fewer grains, a wider "
+    << "column or a lower gravity_g0 lower the bound)";
+  throw SceneError(s.str());
+}
+
 }  // namespace
 
 double columnHalfWidth(const ColumnSpec& c) {
@@ -168,6 +196,7 @@ Packing prepareColumn(const ColumnScene& scene, PreparationReport* report) {
       << ", above max_aspect_ratio = " << c.max_aspect_ratio << " (widen the column or pour fewer grains)";
     throw SceneError(s.str());
   }
+  refuseGrainsTooSoftForTheirWeight(scene, expected_height, file);
   std::mt19937_64 rng(scene.engine.seed);
   Packing pour;
   pour.half_width_m = x0;
