@@ -543,10 +543,18 @@ double writeTimeSeriesSummary(const std::vector<RunResult>& runs, double toleran
 // The PNG plots: each quantity against a with its fit (and the published law), h_inf/h0 against
 // g, beta(mu), and the time series up to `end_tau`.
 void drawPlots(const Inputs& in, const FitMap& fitted, const LinesOfMu& m, double end_tau, const std::string& out_dir) {
+  if (in.runs.empty()) {
+    std::fprintf(stderr, "no pictures: no run to draw\n");
+    return;
+  }
   const StudyAxes axes = studyAxesAgainstA(in.runs);
+  std::string skipped;
   for (const Quantity& q : kQuantities) {
     const auto it = fitted.find({q.name, "all"});
-    if (it == fitted.end()) continue;  // nothing to draw
+    if (it == fitted.end()) {  // no power law: fewer than 3 points, or a quantity no summary has
+      skipped += (skipped.empty() ? "" : ", ") + q.name;
+      continue;
+    }
     ScalingLines lines;
     lines.lambda = it->second.law.lambda;
     lines.beta = it->second.law.beta;
@@ -564,6 +572,9 @@ void drawPlots(const Inputs& in, const FitMap& fitted, const LinesOfMu& m, doubl
       }
     plotScaling(out_dir + "/" + q.name + ".png", out_dir + "/points.csv", q.name, q.label, axes, lines);
   }
+  if (!skipped.empty())
+    std::fprintf(stderr, "not drawn against a (no power law through fewer than 3 points, or no such column): %s\n",
+                 skipped.c_str());
   plotHeightAgainstGravity(out_dir + "/height_vs_gravity.png", out_dir + "/points.csv");
   if (!m.laws.empty()) {
     LineInMu fit, published;

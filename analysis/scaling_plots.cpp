@@ -137,7 +137,7 @@ std::string timeSeriesScript(const std::vector<RunResult>& runs, const std::vect
   const bool by_shape = !axes.shapes.empty();
   std::ostringstream s;
   s << "set datafile separator ','\nset datafile columnheaders\nset grid\n" << kKeyOutside
-    << "set title " << fixedTitle(axes, ylabel + ", " + std::to_string(with.size()) + " runs") << "\n"
+    << "set title " << fixedTitle(axes, ylabel + ", " + std::to_string(with.size()) + (with.size() == 1 ? " run" : " runs")) << "\n"
     << (by_shape ? "unset colorbox\n" : colourScale(axes)) << "set xlabel 'τ = t / √(2 h0 / g)'\nset ylabel '" << ylabel
     << "'\n";
   if (log_y) s << "set logscale xy\nset format x '%g'\nset format y '%g'\n";
@@ -153,6 +153,11 @@ std::string timeSeriesScript(const std::vector<RunResult>& runs, const std::vect
   // The colour range is set from the runs so that the colour bar shows even for one run.
   double lo = 1e300, hi = -1e300;
   for (const RunResult* r : with) lo = std::min(lo, colourValue(axes, *r)), hi = std::max(hi, colourValue(axes, *r));
+  // One value (one run, or runs that share it): a range around it, which a log colour scale needs.
+  if (!by_shape && hi <= lo) {
+    lo = axes.log_colour ? lo / 1.5 : lo - 0.5 * std::max(1.0, std::fabs(lo));
+    hi = axes.log_colour ? hi * 1.5 : hi + 0.5 * std::max(1.0, std::fabs(hi));
+  }
   if (hi > lo && !by_shape) s << "set cbrange [" << lo << ":" << hi << "]\n";
   s << "plot ";
   bool first = true;

@@ -80,12 +80,19 @@ bool runGnuplotTo(const std::string& out_path, const std::string& terminal, cons
   writeFileAtomically(gp, full.str());
   // The picture's .part is made here, as a new file that follows no link; gnuplot writes into it.
   std::fclose(createNewFile(out_path + ".part"));
-  if (runChildProcess({{"gnuplot", "./" + fs::path(gp).filename().string()}, folder, "", gp + ".log"}) != 0) {
-    std::fprintf(stderr, "warning: gnuplot could not draw %s (see %s.log; is gnuplot-nox installed?)\n",
-                 out_path.c_str(), gp.c_str());
+  const int code = runChildProcess({{"gnuplot", "./" + fs::path(gp).filename().string()}, folder, "", gp + ".log"});
+  std::error_code ec;
+  if (code != 0) {
+    // No half-drawn picture is left: the .part is this call's own file.
+    std::filesystem::remove(out_path + ".part", ec);
+    if (code == 127 || code < 0)
+      std::fprintf(stderr, "warning: gnuplot could not be run to draw %s (is gnuplot-nox installed? %s.log)\n",
+                   out_path.c_str(), gp.c_str());
+    else
+      std::fprintf(stderr, "warning: gnuplot did not draw %s from its script (%s.log says why)\n", out_path.c_str(),
+                   gp.c_str());
     return false;
   }
-  std::error_code ec;
   std::filesystem::remove(gp + ".log", ec);
   renameIntoPlace(out_path + ".part", out_path);
   std::string text = full.str();

@@ -520,3 +520,34 @@ TEST(Hostile, GrainsTooSoftForTheirWeightAreRefusedUpFront) {
 
 }  // namespace
 }  // namespace gc
+
+namespace gc {
+namespace {
+
+// scaling on one run draws what one run can show (its time series), says what it skips (no power
+// law through one point) and leaves no .part file: the colour scale of a single value once failed
+// in gnuplot ("cb coord of -10 ... log scale") and left three empty .png.part files.
+TEST(Hostile, ScalingOnOneRunDrawsItsTimeSeriesAndLeavesNoPartFile) {
+  const std::string dir = test::tempDir();
+  const std::string column = test::writeFile(
+      dir + "/column.toml", "[column]\ngrains = 200\naspect_ratio = 4\n[output]\npictures = false\nprogress = false\n");
+  ASSERT_EQ(runIn(dir, "scenarios/collapse", {column, "--out", dir + "/run"}, 300).exit_code, 0);
+  const auto r = runIn(dir, "analysis/scaling", {dir + "/run/summary.csv", "--out", dir + "/fit"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("warning: gnuplot"), std::string::npos) << r.output;
+  for (const char* png : {"energy.png", "inertial_number.png", "dh_star.png"})
+    EXPECT_TRUE(fs::exists(dir + "/fit/" + png)) << png << "\n" << r.output;
+  for (const auto& e : fs::recursive_directory_iterator(dir + "/fit"))
+    EXPECT_NE(e.path().extension(), ".part") << e.path();
+  expectMentions(r.output, {"not drawn against a", "fewer than 3 points", "h_inf_over_h0"});
+  // A run not at rest is left out: nothing to draw, and it says so.
+  const std::string tiny = test::writeFile(dir + "/tiny.toml", kTinyColumn);
+  ASSERT_EQ(runIn(dir, "scenarios/collapse", {tiny, "--out", dir + "/moving"}).exit_code, 0);
+  const auto none = runIn(dir, "analysis/scaling", {dir + "/moving/summary.csv", "--out", dir + "/none"});
+  ASSERT_EQ(none.exit_code, 0) << none.output;
+  expectMentions(none.output, {"not at rest", "no pictures: no run to draw"});
+  EXPECT_EQ(none.output.find("warning: gnuplot"), std::string::npos) << none.output;
+}
+
+}  // namespace
+}  // namespace gc
