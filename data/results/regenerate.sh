@@ -178,7 +178,7 @@ if [ "$install" = 1 ]; then
   # Each table into the page that holds its markers, replaced whole.
   for md in "$out"/tables/*.md; do
     name=$(basename "$md" .md)
-    for page in README.md docs/*.md; do
+    for page in README.md docs/*.md data/results/README.md; do
       grep -q "<!-- table $name: data/results/regenerate.sh writes it -->" "$page" || continue
       awk -v table="$md" -v begin="<!-- table $name: data/results/regenerate.sh writes it -->" -v end="<!-- end of table $name -->" '
         $0 == begin { print; while ((getline l < table) > 0) print l; skip = 1; next }

@@ -83,10 +83,10 @@ TEST(RegenerateResults, TheKeptTablesOfFiveFoldersAndThePagesTablesAreWhatTheScr
     }
     EXPECT_GT(compared, 0) << folder;
   }
-  // Every table of README.md and docs/ between a pair of the script's markers is the one it writes
+  // Every table of README.md, docs/ and data/results/README.md between a pair of the script's markers is the one it writes
   // from the kept tables (data/results/tables/NAME.csv names their rows).
   int blocks = 0;
-  std::vector<std::string> pages = {source + "/README.md"};
+  std::vector<std::string> pages = {source + "/README.md", source + "/data/results/README.md"};
   for (const auto& e : fs::directory_iterator(source + "/docs"))
     if (e.path().extension() == ".md") pages.push_back(e.path().string());
   for (const auto& spec : fs::directory_iterator(source + "/data/results/tables")) {
