@@ -109,7 +109,8 @@ fi
 # made): OUT/tables/NAME.md for data/results/tables/NAME.csv. --install writes each into the page
 # that holds its markers ("<!-- table NAME: ..." and "<!-- end of table NAME -->"), and
 # tests/analysis/regenerate_results_test.cpp holds every page to them. Spec columns: kind (law: a
-# comparison.csv row; regime: a regimes.csv row; fit: a fits.csv row), label, folder, quantity,
+# comparison.csv row; regime: a regimes.csv row; fit: a fits.csv row; series: a
+# timeseries_summary.csv row, its run named in the quantity column), label, folder, quantity,
 # group, source (the row's source begins with it; law rows only). A spec holds one kind.
 table_of() {  # spec.csv
   local spec=$1 row kind label rest folder quantity group source file first=1
@@ -122,6 +123,7 @@ table_of() {  # spec.csv
       law) file=comparison.csv ;;
       regime) file=regimes.csv ;;
       fit) file=fits.csv ;;
+      series) file=timeseries_summary.csv ;;
       *) echo "$spec: kind $kind" >&2; exit 1 ;;
     esac
     table=$out/$folder/$file
@@ -134,6 +136,8 @@ table_of() {  # spec.csv
                 echo "|---|---|---|---|" ;;
         fit) echo "| fit | beta | lambda | points (runs) | errors from | from |"
              echo "|---|---|---|---|---|---|" ;;
+        series) echo "| run | free fall dh* = tau^2 (within 0.05) until tau | I, median over 1 < tau < 3 | I at the end | Ek* peak (at tau) | from |"
+                echo "|---|---|---|---|---|---|" ;;
       esac
       first=0
     fi
@@ -141,7 +145,7 @@ table_of() {  # spec.csv
     awk -v kind="$kind" -v q="$quantity" -v g="$group" -v src="$source" -v label="$label" -v from="$folder/$file" '
       NR > 1 && !done {
         split($0, f, ",")
-        if (f[1] != q || f[2] != g || (kind == "law" && index(f[3], src) != 1)) next
+        if (kind == "series" ? f[1] != q : (f[1] != q || f[2] != g || (kind == "law" && index(f[3], src) != 1))) next
         done = 1
         if (kind == "law") {
           pub = f[10] + 0 > 0 ? sprintf("%.3g +- %.3g", f[9], f[10]) : sprintf("%.3g (no error printed)", f[9])
@@ -149,6 +153,8 @@ table_of() {  # spec.csv
           pre = f[17] != "" ? sprintf("%.3g, %.3g +- %.2g", f[17], f[18], f[19]) : ""
           printf "| %s | %s | %.3f +- %.3f | %d%s, %d | %+.1f, %.2g: %s | %s | `%s` |\n",
                  label, pub, f[11], f[12], f[6], runs, f[8], f[14], f[15], f[16], pre, from
+        } else if (kind == "series") {
+          printf "| %s | %.2f | %.4f | %.4f | %.3f (%.2f) | `%s` |\n", label, f[5], f[8], f[7], f[9], f[10], from
         } else if (kind == "fit") {
           runs = f[4] + 0 > 0 && f[4] != f[3] ? sprintf(" (%d)", f[4]) : ""
           printf "| %s | %+.3f +- %.3f | %.3f +- %.3f | %d%s | %s | `%s` |\n", label, f[7], f[8], f[11], f[12], f[3], runs, f[15], from
