@@ -167,7 +167,61 @@ table_of() {  # spec.csv
       END { if (!done) { printf "no row %s [%s] %s in %s\n", q, g, src, FILENAME > "/dev/stderr"; exit 1 } }' "$table"
   done
 }
+# The LIGGGHTS cross-check's columns (docs/liggghts.md): for each scene (random_a2, random_a6), the
+# mean and sd of h_inf/h0 and x* over its packings, by each code, of the runs at rest, and the mean
+# paired difference (LIGGGHTS minus this tool) over the packings where both came to rest with its
+# standard error. A LIGGGHTS run that ended with its dump, not at rest (end_reason end_of_dump), is
+# counted and named, not averaged: its deposit was still moving.
+liggghts_columns() {
+  local table=$results/liggghts_compare/summary.csv
+  awk -F, '
+    NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
+    {
+      scene = $1; sub(/_s[0-9]+$/, "", scene); seed = $1; sub(/.*_s/, "", seed)
+      code = $c["code"]; rest = $c["at_rest"] == 1
+      key = scene SUBSEP code
+      if (!(scene in seen)) { seen[scene] = 1; order[++scenes] = scene }
+      total[key]++
+      if (!rest) { moving[key] = moving[key] " s" seed; next }
+      n[key]++; h[key] += $c["h_inf_over_h0"]; hh[key] += $c["h_inf_over_h0"] ^ 2
+      x[key] += $c["x_star"]; xx[key] += $c["x_star"] ^ 2
+      value[scene, seed, code, "h"] = $c["h_inf_over_h0"]; value[scene, seed, code, "x"] = $c["x_star"]
+      rested[scene, seed, code] = 1
+      if (!((scene, seed) in listed)) { listed[scene, seed] = 1; seeds[scene] = seeds[scene] " " seed }
+    }
+    function sd(s, ss, k) { return k > 1 ? sqrt((ss - s * s / k) / (k - 1)) : 0 }
+    END {
+      print "| scene | code | at rest | h_inf/h0: mean, sd | x*: mean, sd | not at rest (left out) |"
+      print "|---|---|---|---|---|---|"
+      for (i = 1; i <= scenes; ++i)
+        for (j = 1; j <= 2; ++j) {
+          code = j == 1 ? "this_tool" : "liggghts"; key = order[i] SUBSEP code
+          printf "| %s | %s | %d of %d | %.3f, %.3f | %.2f, %.2f | %s |\n", order[i], code, n[key], total[key],
+                 h[key] / n[key], sd(h[key], hh[key], n[key]), x[key] / n[key], sd(x[key], xx[key], n[key]),
+                 moving[key] == "" ? "none" : "seeds" moving[key]
+        }
+      print ""
+      print "| scene | packings both at rest | h_inf/h0: LIGGGHTS minus this tool | x*: LIGGGHTS minus this tool |"
+      print "|---|---|---|---|"
+      for (i = 1; i <= scenes; ++i) {
+        sc = order[i]; k = 0; dh = dhh = dx = dxx = 0
+        m = split(seeds[sc], list, " ")
+        for (q = 1; q <= m; ++q) {
+          sd_ = list[q]
+          if (!((sc, sd_, "this_tool") in rested) || !((sc, sd_, "liggghts") in rested)) continue
+          a = value[sc, sd_, "liggghts", "h"] - value[sc, sd_, "this_tool", "h"]
+          b = value[sc, sd_, "liggghts", "x"] - value[sc, sd_, "this_tool", "x"]
+          k++; dh += a; dhh += a * a; dx += b; dxx += b * b
+        }
+        if (k == 0) { printf "| %s | 0 | | |\n", sc; continue }
+        printf "| %s | %d | %+.3f +- %.3f | %+.2f +- %.2f |\n", sc, k, dh / k, sd(dh, dhh, k) / sqrt(k),
+               dx / k, sd(dx, dxx, k) / sqrt(k)
+      }
+    }' "$table"
+}
+
 mkdir -p "$out/tables"
+liggghts_columns > "$out/tables/liggghts_columns.md"
 for spec in "$results"/tables/*.csv; do
   table_of "$spec" > "$out/tables/$(basename "$spec" .csv).md"
 done

@@ -89,8 +89,8 @@ TEST(RegenerateResults, TheKeptTablesOfFiveFoldersAndThePagesTablesAreWhatTheScr
   std::vector<std::string> pages = {source + "/README.md", source + "/data/results/README.md"};
   for (const auto& e : fs::directory_iterator(source + "/docs"))
     if (e.path().extension() == ".md") pages.push_back(e.path().string());
-  for (const auto& spec : fs::directory_iterator(source + "/data/results/tables")) {
-    const std::string name = spec.path().stem().string();
+  for (const auto& made : fs::directory_iterator(out + "/tables")) {
+    const std::string name = made.path().stem().string();
     const std::string begin = "<!-- table " + name + ": data/results/regenerate.sh writes it -->\n";
     const std::string end = "<!-- end of table " + name + " -->";
     int found = 0;
@@ -103,10 +103,10 @@ TEST(RegenerateResults, TheKeptTablesOfFiveFoldersAndThePagesTablesAreWhatTheScr
           << page << "'s table " << name << " is not the kept tables': run `bash data/results/regenerate.sh OUT --install`";
       ++found;
     }
-    EXPECT_EQ(found, 1) << "data/results/tables/" << name << ".csv: its table stands on one page";
+    EXPECT_EQ(found, 1) << "the table " << name << " stands on one page";
     blocks += found;
   }
-  EXPECT_GE(blocks, 5);
+  EXPECT_GE(blocks, 8);
 }
 
 }  // namespace
