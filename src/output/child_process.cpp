@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "output/new_file.hpp"
+#include "output/output_folder.hpp"
 
 extern char** environ;
 
@@ -101,7 +102,16 @@ int runChildProcess(const ChildProcess& p) {
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, out_fd, 1);
   posix_spawn_file_actions_adddup2(&actions, err_fd, 2);
-  if (!p.cwd.empty()) posix_spawn_file_actions_addchdir_np(&actions, p.cwd.c_str());
+  // The folder it runs in, reached as the files of an output folder are (new_file.hpp): from the
+  // folder's descriptor, no link followed, so that a folder swapped for a link is not where a
+  // picture lands.
+  int cwd_fd = -1;
+  if (!p.cwd.empty()) {
+    const PathWithin at = openWithin(p.cwd + "/.child");
+    cwd_fd = at.dir >= 0 ? ::dup(at.dir) : ::open(p.cwd.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (cwd_fd >= 0) posix_spawn_file_actions_addfchdir_np(&actions, cwd_fd);
+    else posix_spawn_file_actions_addchdir_np(&actions, p.cwd.c_str());
+  }
   std::vector<std::string> args = p.argv;
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
@@ -110,6 +120,7 @@ int runChildProcess(const ChildProcess& p) {
   const ForwardSignals forward;  // before the child starts: a signal then reaches it
   const int started = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
+  if (cwd_fd >= 0) ::close(cwd_fd);
   ::close(out_fd);
   ::close(err_fd);
   if (started != 0) return -1;

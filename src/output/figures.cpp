@@ -12,6 +12,7 @@
 #include "output/child_process.hpp"
 #include "output/csv_writer.hpp"
 #include "output/new_file.hpp"
+#include "output/output_folder.hpp"
 
 namespace gc {
 
@@ -69,7 +70,26 @@ std::string relativeToFolder(const std::string& script, const std::string& folde
 // Writes the script (terminal line, output to a .part file, then `script`) beside the output,
 // runs gnuplot in the output's folder, and renames the output into place; the script is kept
 // pointing at the final name, with paths relative to its folder.
+bool drawWithGnuplot(const std::string& out_path, const std::string& terminal, const std::string& script);
+
+// A picture is never a run's result: one that cannot be drawn (gnuplot missing or failing, a path
+// too long for the system, a full disk) is a warning, and the run's CSV files, its results, are
+// written all the same.
 bool runGnuplotTo(const std::string& out_path, const std::string& terminal, const std::string& script) {
+  try {
+    return drawWithGnuplot(out_path, terminal, script);
+  } catch (const std::exception& e) {
+    try {
+      removeOwnFile(out_path + ".part");
+    } catch (const std::exception&) {
+      // the folder itself cannot be reached: nothing more to clean
+    }
+    std::fprintf(stderr, "warning: %s was not drawn: %s\n", out_path.c_str(), e.what());
+    return false;
+  }
+}
+
+bool drawWithGnuplot(const std::string& out_path, const std::string& terminal, const std::string& script) {
   namespace fs = std::filesystem;
   const std::string gp = out_path.substr(0, out_path.size() - 4) + ".gp";
   const std::string folder = fs::path(out_path).parent_path().string();
@@ -81,10 +101,9 @@ bool runGnuplotTo(const std::string& out_path, const std::string& terminal, cons
   // The picture's .part is made here, as a new file that follows no link; gnuplot writes into it.
   std::fclose(createNewFile(out_path + ".part"));
   const int code = runChildProcess({{"gnuplot", "./" + fs::path(gp).filename().string()}, folder, "", gp + ".log"});
-  std::error_code ec;
   if (code != 0) {
     // No half-drawn picture is left: the .part is this call's own file.
-    std::filesystem::remove(out_path + ".part", ec);
+    removeOwnFile(out_path + ".part");
     if (code == 127 || code < 0)
       std::fprintf(stderr, "warning: gnuplot could not be run to draw %s (is gnuplot-nox installed? %s.log)\n",
                    out_path.c_str(), gp.c_str());
@@ -93,7 +112,7 @@ bool runGnuplotTo(const std::string& out_path, const std::string& terminal, cons
                    gp.c_str());
     return false;
   }
-  std::filesystem::remove(gp + ".log", ec);
+  removeOwnFile(gp + ".log");
   renameIntoPlace(out_path + ".part", out_path);
   std::string text = full.str();
   const std::string from = gnuplotString(name + ".part");

@@ -14,8 +14,8 @@ namespace gc {
 
 namespace {
 
-int openNew(const std::string& path) {
-  return ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+int openNew(const PathWithin& at) {
+  return ::openat(at.dir, at.name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
 }
 
 [[noreturn]] void refuseForeignFile(const std::string& path) {
@@ -26,15 +26,16 @@ int openNew(const std::string& path) {
 }  // namespace
 
 int createNewFileDescriptor(const std::string& path) {
-  int fd = openNew(path);
+  const PathWithin at = openWithin(path);
+  int fd = openNew(at);
   if (fd < 0 && errno == EEXIST) {
     struct stat st;
-    if (::lstat(path.c_str(), &st) == 0) {
+    if (::fstatat(at.dir, at.name.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0) {
       if (S_ISLNK(st.st_mode))
         throw std::runtime_error("cannot write " + path + ": a symbolic link stands there (refused, not followed)");
       // A leftover of this tool (a stopped run's unfinished file) may go; nothing else does.
-      if (S_ISREG(st.st_mode) && st.st_nlink == 1 && ledgerLists(path) && ::unlink(path.c_str()) == 0)
-        fd = openNew(path);
+      if (S_ISREG(st.st_mode) && st.st_nlink == 1 && ledgerLists(path) && ::unlinkat(at.dir, at.name.c_str(), 0) == 0)
+        fd = openNew(at);
     }
     if (fd < 0 && errno == EEXIST) refuseForeignFile(path);
   }
@@ -59,18 +60,20 @@ std::FILE* reopenOwnFile(const std::string& path, long long keep_bytes) {
   // finished file begins with the bytes it saw, so the file goes back to being the .part the run
   // resumes: this tool's own (its ledger lists it, one link, a regular file), never a user's.
   const std::string suffix = ".part";
+  const PathWithin at = openWithin(path);
   struct stat placed;
   if (path.size() > suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0 &&
-      ::lstat(path.c_str(), &placed) != 0 && errno == ENOENT) {
+      ::fstatat(at.dir, at.name.c_str(), &placed, AT_SYMLINK_NOFOLLOW) != 0 && errno == ENOENT) {
     const std::string final_path = path.substr(0, path.size() - suffix.size());
-    if (::lstat(final_path.c_str(), &placed) == 0 && S_ISREG(placed.st_mode) && placed.st_nlink == 1 &&
-        ledgerLists(final_path)) {
-      if (::rename(final_path.c_str(), path.c_str()) != 0)
+    const std::string final_name = at.name.substr(0, at.name.size() - suffix.size());
+    if (::fstatat(at.dir, final_name.c_str(), &placed, AT_SYMLINK_NOFOLLOW) == 0 && S_ISREG(placed.st_mode) &&
+        placed.st_nlink == 1 && ledgerLists(final_path)) {
+      if (::renameat(at.dir, final_name.c_str(), at.dir, at.name.c_str()) != 0)
         throw std::runtime_error("cannot go on writing " + path + ": " + std::strerror(errno));
       recordCreated(path);
     }
   }
-  const int fd = ::open(path.c_str(), O_WRONLY | O_NOFOLLOW | O_CLOEXEC);
+  const int fd = ::openat(at.dir, at.name.c_str(), O_WRONLY | O_NOFOLLOW | O_CLOEXEC);
   if (fd < 0) throw std::runtime_error("cannot go on writing " + path + ": " + std::strerror(errno));
   struct stat st;
   std::string why;
@@ -89,27 +92,37 @@ std::FILE* reopenOwnFile(const std::string& path, long long keep_bytes) {
 }
 
 void renameIntoPlace(const std::string& part, const std::string& path) {
+  const PathWithin from = openWithin(part), to = openWithin(path);
   struct stat st;
-  if (::lstat(path.c_str(), &st) == 0 && !ledgerLists(path) && holdsOutputFolder(path)) refuseForeignFile(path);
-  if (::rename(part.c_str(), path.c_str()) != 0)
+  if (::fstatat(to.dir, to.name.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0 && !ledgerLists(path) && holdsOutputFolder(path))
+    refuseForeignFile(path);
+  if (::renameat(from.dir, from.name.c_str(), to.dir, to.name.c_str()) != 0)
     throw std::runtime_error("cannot rename " + part + " to " + path + ": " + std::strerror(errno));
   recordCreated(path);
 }
 
 void makeFolder(const std::string& path) {
-  if (::mkdir(path.c_str(), 0755) == 0) {
+  const PathWithin at = openWithin(path);
+  if (::mkdirat(at.dir, at.name.c_str(), 0755) == 0) {
     recordCreated(path);
     return;
   }
   const int error = errno;
   struct stat st;
-  if (error == EEXIST && ::lstat(path.c_str(), &st) == 0) {
+  if (error == EEXIST && ::fstatat(at.dir, at.name.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0) {
     if (S_ISDIR(st.st_mode)) return;
     if (S_ISLNK(st.st_mode))
       throw std::runtime_error("cannot use the folder " + path + ": a symbolic link stands there (refused, not followed)");
     throw std::runtime_error("cannot create the folder " + path + ": a file stands there");
   }
   throw std::runtime_error("cannot create the folder " + path + ": " + std::strerror(error));
+}
+
+void removeOwnFile(const std::string& path) {
+  const PathWithin at = openWithin(path);
+  struct stat st;
+  if (::fstatat(at.dir, at.name.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0 && S_ISREG(st.st_mode) && ledgerLists(path))
+    ::unlinkat(at.dir, at.name.c_str(), 0);
 }
 
 }  // namespace gc

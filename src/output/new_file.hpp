@@ -31,4 +31,9 @@ void renameIntoPlace(const std::string& part, const std::string& path);
 /// symbolic link or a file of that name. A folder it creates goes into the output folder's ledger.
 void makeFolder(const std::string& path);
 
+/// Removes `path` when it is a regular file that the ledger of its output folder lists (reached as
+/// createNewFileDescriptor reaches it: no link followed, no PATH_MAX on the whole path); anything
+/// else is left alone.
+void removeOwnFile(const std::string& path);
+
 }  // namespace gc

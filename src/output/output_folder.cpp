@@ -30,7 +30,8 @@ constexpr const char* kEntry = "file ";
 struct OpenFolder {
   const OutputFolder* folder;
   fs::path abs_dir;
-  int fd;
+  int fd;      // the marker and ledger
+  int dir_fd;  // the folder itself, held from its opening: every file inside is reached from it
 };
 
 std::mutex& registryMutex() {
@@ -222,6 +223,10 @@ OutputFolder::OutputFolder(std::string dir, std::string tool, FolderUse use, Fol
     created_ = true;
   }
   const std::string marker = dir_ + "/" + kMarkerFile;
+  // The folder as it stands now, held for the run: a folder swapped for a link or another folder
+  // under the same name later is not written through (openWithin reaches every file from here).
+  dir_fd_ = ::open(dir_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir_fd_ < 0) throw std::runtime_error("cannot open the output folder " + dir_ + ": " + std::strerror(errno));
   fd_ = ::open(marker.c_str(), O_RDWR | O_APPEND | O_NOFOLLOW | O_CLOEXEC);
   if (fd_ < 0 && errno == ENOENT) {
     if (!folderIsEmpty(dir_))
@@ -277,7 +282,7 @@ OutputFolder::OutputFolder(std::string dir, std::string tool, FolderUse use, Fol
   }
   if (lock == FolderLock::Shared) ::flock(fd_, LOCK_SH);  // converts: other processes of the study may join
   std::lock_guard<std::mutex> g(registryMutex());
-  registry().push_back({this, absoluteNormal(dir_), fd_});
+  registry().push_back({this, absoluteNormal(dir_), fd_, dir_fd_});
 }
 
 OutputFolder::~OutputFolder() {
@@ -287,6 +292,7 @@ OutputFolder::~OutputFolder() {
     r.erase(std::remove_if(r.begin(), r.end(), [&](const OpenFolder& f) { return f.folder == this; }), r.end());
   }
   if (fd_ >= 0) ::close(fd_);  // closing releases the lock
+  if (dir_fd_ >= 0) ::close(dir_fd_);
 }
 
 void OutputFolder::discard() {
@@ -313,6 +319,43 @@ void recordCreated(const std::string& path) {
   const OpenFolder* f = holderOf(abs, &rel);
   if (!f || rel == kMarkerFile) return;
   writeAll(f->fd, std::string(kEntry) + rel + "\n", f->abs_dir.string() + "/" + kMarkerFile);
+}
+
+PathWithin::~PathWithin() {
+  if (dir >= 0) ::close(dir);
+}
+
+PathWithin openWithin(const std::string& path) {
+  const fs::path abs = absoluteNormal(path);
+  PathWithin p;
+  std::string rel;
+  int from = -1;
+  {
+    std::lock_guard<std::mutex> g(registryMutex());
+    const OpenFolder* f = holderOf(abs, &rel);
+    if (!f) {
+      p.name = path;
+      return p;  // inside no output folder: the path as it is
+    }
+    from = ::dup(f->dir_fd);
+  }
+  if (from < 0) throw std::runtime_error("cannot reach " + path + ": " + std::strerror(errno));
+  const fs::path r(rel);
+  std::vector<std::string> parts;
+  for (const auto& c : r) parts.push_back(c.string());
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    const int next = ::openat(from, parts[i].c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    const int error = errno;
+    ::close(from);
+    if (next < 0)
+      throw std::runtime_error("cannot write " + path + ": its folder " + parts[i] +
+                               (error == ELOOP || error == ENOTDIR ? " is a symbolic link or not a folder (refused, not followed)"
+                                                                   : std::string(": ") + std::strerror(error)));
+    from = next;
+  }
+  p.dir = from;
+  p.name = parts.back();
+  return p;
 }
 
 bool holdsOutputFolder(const std::string& path) {

@@ -12,6 +12,8 @@
 // folder and each holds its own run folder alone.
 #pragma once
 
+#include <fcntl.h>
+
 #include <string>
 
 namespace gc {
@@ -51,9 +53,26 @@ class OutputFolder {
  private:
   std::string dir_, tool_, id_;
   int fd_ = -1;
+  int dir_fd_ = -1;
   bool created_ = false;
   int removed_ = 0;
 };
+
+/// A file inside an open output folder, reached from the folder's descriptor (held since the folder
+/// was opened) one folder at a time without following a link: `dir` is the descriptor of the folder
+/// that holds it and `name` its last component, for the *at(2) calls. A path inside no open output
+/// folder is left as it is (dir = AT_FDCWD). Throws std::runtime_error naming the path when one of
+/// its folders is a link, not a folder, or missing.
+struct PathWithin {
+  int dir = AT_FDCWD;
+  std::string name;
+  PathWithin() = default;
+  PathWithin(const PathWithin&) = delete;
+  PathWithin& operator=(const PathWithin&) = delete;
+  PathWithin(PathWithin&& o) noexcept : dir(o.dir), name(std::move(o.name)) { o.dir = AT_FDCWD; }
+  ~PathWithin();
+};
+PathWithin openWithin(const std::string& path);
 
 /// Records `path`, just created, in the ledger of the innermost open OutputFolder that holds it
 /// (none: not recorded). Called by new_file.cpp.

@@ -551,3 +551,38 @@ TEST(Hostile, ScalingOnOneRunDrawsItsTimeSeriesAndLeavesNoPartFile) {
 
 }  // namespace
 }  // namespace gc
+
+namespace gc {
+namespace {
+
+// A run folder whose files' whole paths are longer than the system takes (PATH_MAX, 4096) writes
+// every file, pictures included: each is reached from the folder's descriptor by its own name, and
+// gnuplot runs inside the folder (once, the first picture's failure ended the run without its
+// summary.csv). A picture that cannot be drawn at all is a warning, never the results' loss.
+TEST(Hostile, PathsBeyondPathMaxStillGetEveryFile) {
+  const std::string base = test::tempDir();
+  std::string dir = base;
+  // Folders of up to 200 characters, 4058 in all: the force-chain pictures' paths
+  // (snapshots/force_chains_tau_0.00.png.part adds 41) are beyond PATH_MAX with its NUL.
+  const std::size_t length = 4058;
+  while (dir.size() < length) dir += "/" + std::string(std::min<std::size_t>(200, length - dir.size() - 1), 'd');
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) GTEST_SKIP() << "this file system takes no path of " << dir.size() << " characters: " << ec.message();
+  const std::string file = test::writeFile(base + "/pictures.toml", kTinyColumn);  // pictures on
+  const auto r = runIn(base, "scenarios/collapse", {file, "--out", dir});
+  EXPECT_EQ(r.exit_code, 0) << r.output.substr(0, 2000);
+  EXPECT_TRUE(fs::exists(dir + "/summary.csv")) << r.output.substr(0, 2000);
+  EXPECT_TRUE(fs::exists(dir + "/timeseries.csv"));
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output.substr(0, 2000);
+  // fs::exists takes whole paths: the pictures are looked for by name from inside.
+  const std::string listing = dir + "/../listing.txt";
+  ASSERT_EQ(std::system(("cd '" + dir + "/snapshots' && ls > ../../listing.txt").c_str()), 0);
+  const std::string names = test::readFile(listing);
+  expectMentions(names, {"force_chains_tau_0.00.png", "grains_final.png", "grains_final.csv"});
+  EXPECT_EQ(names.find(".part"), std::string::npos) << names;
+  EXPECT_EQ(names.find(".gp.log"), std::string::npos) << names;
+}
+
+}  // namespace
+}  // namespace gc

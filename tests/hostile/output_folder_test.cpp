@@ -97,6 +97,36 @@ TEST(OutputFolder, APlantedLinkInARunFolderIsNotFollowed) {
   EXPECT_EQ(test::readFile(victim), "precious");
 }
 
+// A folder of a run swapped for a link while the run goes on (snapshots/ moved away and a link to
+// another folder put in its place) is not written through: every file is reached from the run
+// folder's own descriptor, one folder at a time, no link followed; and the run folder itself
+// renamed away and replaced keeps its files going where the run began.
+TEST(OutputFolder, AFolderSwappedForALinkMidRunIsNotWrittenThrough) {
+  const std::string base = test::tempDir();
+  const std::string dir = base + "/run";
+  fs::create_directories(base + "/victim");
+  OutputFolder f(dir, "collapse", FolderUse::Fresh);
+  makeFolder(dir + "/snapshots");
+  std::fclose(createNewFile(dir + "/snapshots/grains_tau_0.00.csv"));
+  fs::rename(dir + "/snapshots", dir + "/snapshots_moved");
+  fs::create_directory_symlink(base + "/victim", dir + "/snapshots");
+  try {
+    std::fclose(createNewFile(dir + "/snapshots/grains_final.csv"));
+    FAIL() << "wrote through a link planted in place of snapshots/";
+  } catch (const std::runtime_error& e) {
+    expectMentions(e.what(), {"snapshots", "symbolic link", "not followed"});
+  }
+  EXPECT_THROW(makeFolder(dir + "/snapshots/deeper"), std::runtime_error);
+  EXPECT_TRUE(fs::is_empty(base + "/victim"));
+  // The run folder renamed and another made under its name: the run's files follow the folder it
+  // holds, not the name.
+  fs::rename(dir, base + "/run_moved");
+  fs::create_directories(dir);
+  std::fclose(createNewFile(dir + "/summary.csv"));
+  EXPECT_TRUE(fs::exists(base + "/run_moved/summary.csv"));
+  EXPECT_FALSE(fs::exists(dir + "/summary.csv"));
+}
+
 TEST(OutputFolder, ASecondProcessIsRefusedWithTheHoldersPid) {
   const std::string base = test::tempDir();
   const std::string dir = base + "/busy";
