@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <mutex>
 #include <random>
@@ -26,6 +27,9 @@ namespace {
 
 constexpr const char* kFormatLine = "granular_collapse output folder, format 1";
 constexpr const char* kEntry = "file ";
+// After an entry, the inode it had when this tool made it: a rerun removes a listed name only while
+// the same file stands there, so a user's own file moved in under a tool output's name is kept.
+constexpr const char* kInode = "inode ";
 
 struct OpenFolder {
   const OutputFolder* folder;
@@ -120,6 +124,7 @@ struct Ledger {
   bool valid = false;
   std::string tool, id;
   std::vector<std::string> entries;
+  std::map<std::string, unsigned long long> inode;  // the last inode recorded for an entry
 };
 
 Ledger parseLedger(const std::string& text) {
@@ -132,7 +137,14 @@ Ledger parseLedger(const std::string& text) {
   if (!std::getline(in, line) || line.rfind("id ", 0) != 0 || !isHex16(line.substr(3))) return l;
   l.id = line.substr(3);
   while (std::getline(in, line))
-    if (line.rfind(kEntry, 0) == 0) l.entries.push_back(line.substr(std::strlen(kEntry)));
+    if (line.rfind(kEntry, 0) == 0) {
+      l.entries.push_back(line.substr(std::strlen(kEntry)));
+    } else if (line.rfind(kInode, 0) == 0) {
+      // "inode N REL"
+      const std::string rest = line.substr(std::strlen(kInode));
+      const std::size_t space = rest.find(' ');
+      if (space != std::string::npos) l.inode[rest.substr(space + 1)] = std::strtoull(rest.c_str(), nullptr, 10);
+    }
   l.valid = true;
   return l;
 }
@@ -153,8 +165,11 @@ int openParentNoFollow(int root_fd, const std::string& rel, std::string* leaf) {
 }
 
 // Removes the ledger's entries below `dir`, deepest first, following no link: a file or link is
-// unlinked, a folder removed only if empty. Returns how many were removed.
-int removeEntries(const std::string& dir, std::vector<std::string> entries) {
+// unlinked, a folder removed only if empty; an entry whose inode is recorded is removed only while
+// that inode stands there (a file moved in under the name since is someone else's). Returns how many
+// were removed.
+int removeEntries(const std::string& dir, std::vector<std::string> entries,
+                  const std::map<std::string, unsigned long long>& inode) {
   const int root = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (root < 0) return 0;
   std::sort(entries.begin(), entries.end());
@@ -169,7 +184,9 @@ int removeEntries(const std::string& dir, std::vector<std::string> entries) {
     const int parent = openParentNoFollow(root, rel, &leaf);
     if (parent < 0) continue;
     struct stat st;
-    if (::fstatat(parent, leaf.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0) {
+    const auto made = inode.find(rel);
+    if (::fstatat(parent, leaf.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0 &&
+        (made == inode.end() || made->second == static_cast<unsigned long long>(st.st_ino))) {
       const bool folder = S_ISDIR(st.st_mode);
       if (::unlinkat(parent, leaf.c_str(), folder ? AT_REMOVEDIR : 0) == 0) ++removed;
     }
@@ -274,7 +291,7 @@ OutputFolder::OutputFolder(std::string dir, std::string tool, FolderUse use, Fol
     id_ = ledger.id;
     if (use == FolderUse::Fresh) {
       if (!locked_alone) fail("the output folder " + dir_ + " is in use by another process: give another --out");
-      removed_ = removeEntries(dir_, ledger.entries);
+      removed_ = removeEntries(dir_, ledger.entries, ledger.inode);
       id_ = newRunId();
       if (::ftruncate(fd_, 0) != 0) fail("cannot rewrite " + marker + ": " + std::strerror(errno));
       writeAll(fd_, markerHeader(tool_, id_), marker);
@@ -301,7 +318,8 @@ void OutputFolder::discard() {
     std::lock_guard<std::mutex> g(registryMutex());
     text = readAll(fd_);
   }
-  removeEntries(dir_, parseLedger(text).entries);
+  const Ledger ledger = parseLedger(text);
+  removeEntries(dir_, ledger.entries, ledger.inode);
   if (::ftruncate(fd_, 0) == 0)
     writeAll(fd_, markerHeader(tool_, id_), dir_ + "/" + kMarkerFile);
   if (!created_) return;
@@ -318,7 +336,15 @@ void recordCreated(const std::string& path) {
   std::string rel;
   const OpenFolder* f = holderOf(abs, &rel);
   if (!f || rel == kMarkerFile) return;
-  writeAll(f->fd, std::string(kEntry) + rel + "\n", f->abs_dir.string() + "/" + kMarkerFile);
+  std::string lines = std::string(kEntry) + rel + "\n";
+  // Its inode, found as it was made: from the folder's descriptor, no link followed.
+  std::string leaf;
+  const int parent = openParentNoFollow(f->dir_fd, rel, &leaf);
+  struct stat st;
+  if (parent >= 0 && ::fstatat(parent, leaf.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0)
+    lines += std::string(kInode) + std::to_string(static_cast<unsigned long long>(st.st_ino)) + " " + rel + "\n";
+  if (parent >= 0) ::close(parent);
+  writeAll(f->fd, lines, f->abs_dir.string() + "/" + kMarkerFile);
 }
 
 PathWithin::~PathWithin() {
@@ -372,7 +398,18 @@ bool ledgerLists(const std::string& path) {
   const OpenFolder* f = holderOf(abs, &rel);
   if (!f) return false;
   const Ledger l = parseLedger(readAll(f->fd));
-  return std::find(l.entries.begin(), l.entries.end(), rel) != l.entries.end();
+  if (std::find(l.entries.begin(), l.entries.end(), rel) == l.entries.end()) return false;
+  // Listed, and still the file this tool made there (not another moved in under its name).
+  const auto made = l.inode.find(rel);
+  if (made == l.inode.end()) return true;  // a ledger of a version that recorded no inodes
+  std::string leaf;
+  const int parent = openParentNoFollow(f->dir_fd, rel, &leaf);
+  if (parent < 0) return false;
+  struct stat st;
+  const bool same = ::fstatat(parent, leaf.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0 &&
+                    static_cast<unsigned long long>(st.st_ino) == made->second;
+  ::close(parent);
+  return same;
 }
 
 }  // namespace gc

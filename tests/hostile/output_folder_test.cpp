@@ -127,6 +127,24 @@ TEST(OutputFolder, AFolderSwappedForALinkMidRunIsNotWrittenThrough) {
   EXPECT_FALSE(fs::exists(dir + "/summary.csv"));
 }
 
+// A user's own file moved in under a tool output's name (the earlier run's summary.csv replaced)
+// is not the file the ledger lists: a rerun keeps it and refuses to write over it, where it once
+// deleted it with the earlier run's files.
+TEST(OutputFolder, AUsersFileMovedInUnderAnOutputNameIsKept) {
+  const std::string base = test::tempDir();
+  const std::string scene = test::writeFile(base + "/tiny.toml", kTinyColumn);
+  const std::string dir = base + "/run";
+  ASSERT_EQ(runIn(base, "scenarios/collapse", {scene, "--out", dir}).exit_code, 0);
+  test::writeFile(base + "/mine.csv", "my own notes\n");
+  fs::rename(base + "/mine.csv", dir + "/summary.csv");
+  const auto again = runIn(base, "scenarios/collapse", {scene, "--out", dir});
+  EXPECT_EQ(again.exit_code, 2) << again.output;
+  expectMentions(again.output, {"summary.csv", "this tool did not write"});
+  EXPECT_EQ(test::readFile(dir + "/summary.csv"), "my own notes\n");
+  // Its own files the rerun did remove and write again.
+  EXPECT_TRUE(fs::exists(dir + "/timeseries.csv"));
+}
+
 TEST(OutputFolder, ASecondProcessIsRefusedWithTheHoldersPid) {
   const std::string base = test::tempDir();
   const std::string dir = base + "/busy";

@@ -18,6 +18,12 @@ namespace gc {
 GrainShape roundedRectangleGrain(double elongation, double rounding, double diameter_m);
 GrainKind roundedRectangleKind(double elongation, double rounding);
 
+/// Its rounding r/d, defaulting to 0.25: at the rounded polygon's 0.1 a rectangle's corners (of
+/// the same radius on a grain 2.5 times as heavy) sink more than half their radius into another
+/// grain on the impacts of the pour (columns of 300 grains at a = 2, seeds 1-3, stopped on the
+/// guard while settling; docs/numerical_stability.md), where 0.25 settles.
+inline constexpr KindParameter kRectangleRoundingKey{"rounding", false, 0.25, 0, 0.5, true, true};
+
 struct RoundedRectangleKind : CornerKindDefaults<RoundedRectangleKind> {
   static constexpr GrainFamily kId = GrainFamily::RoundedRectangle;
   static constexpr ShapeFamily kShape = ShapeFamily::RoundedPolygon;
@@ -25,7 +31,7 @@ struct RoundedRectangleKind : CornerKindDefaults<RoundedRectangleKind> {
   static constexpr const char* kNameForm = "roundrect<e>r<f> (e a number in (1, 64], f in (0, 0.5), e.g. roundrect3r0.1)";
   /// elongation: L / d; rounding: the rounding radius over d.
   static std::vector<KindParameter> parameters() {
-    return {kOpenElongationKey, kRoundingKey};
+    return {kOpenElongationKey, kRectangleRoundingKey};
   }
   static GrainKind make(const std::vector<double>& v) { return roundedRectangleKind(v[0], v[1]); }
   static bool parse(const std::string& name, GrainKind* kind);

@@ -172,6 +172,39 @@ void refuseGrainsTooSoftForTheirWeight(const ColumnScene& scene, double column_h
   throw SceneError(s.str());
 }
 
+// A rounded grain touches through the radius r of its corners. Poured on a lattice, a grain falls
+// about two cells (its length l) onto the one below, v = sqrt(4 g l); two corners then meet with
+// R* = r / 2, m* = m / 2 (m = rho A d, its area A over a slab of depth d) and overlap at most
+// delta = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5) (Hertz). The guard stops a run past half the smaller
+// radius; a corner whose estimated impact overlap passes 0.4 r is refused before any step, naming
+// the rounding that would do. The estimate separates what was measured: rounded rectangles of
+// elongation 2.5 at r = 0.02-0.1 d (0.46 ... 1.5 r estimated) went unstable while settling and at
+// 0.25 d (0.15 r) settle; rounded squares at 0.1 d (0.22 r) settle, at 0.01-0.02 d (1.5 r) do not.
+void refuseCornersTooSharpForThePour(const ColumnScene& scene, const std::string& file) {
+  const ColumnSpec& c = scene.column;
+  const double d = c.diameter_m * (1 - c.polydispersity);
+  double r = 0;
+  for (const ShapePart& p : c.grain.shape(d).parts)
+    if (p.family == ShapeFamily::RoundedPolygon) r = r == 0 ? p.radius_m : std::min(r, p.radius_m);
+  if (!(r > 0)) return;  // no rounded corners: circles, capsules, sharp polygons
+  const Material& m = scene.engine.world.grain;
+  const double g = c.prepare_gravity_g0 * kG0_m_s2;
+  const double v2 = 4 * g * c.grain.lengthInDiameters() * d;
+  const double mass = m.density_kg_m3 * c.grain.planeArea_m2(d) * d;
+  const double e_star_Pa = m.youngs_modulus_Pa / (2 * (1 - m.poisson_ratio * m.poisson_ratio));
+  const double overlap_m = std::pow(15 * 0.5 * mass * v2 / (16 * e_star_Pa * std::sqrt(0.5 * r)), 0.4);
+  if (overlap_m <= 0.4 * r) return;
+  // delta / r goes as r^(-6/5): the rounding at which it is 0.4.
+  const double rounding = r / d;
+  const double needed = rounding * std::pow(overlap_m / (0.4 * r), 1.0 / 1.2);
+  std::ostringstream s;
+  s << file << ": [column] rounding = " << rounding << " is too sharp for these grains: their corners (r = " << r
+    << " m) would sink about " << overlap_m / r << " of their radius into each other on the impacts of the "
+    << "pour (the guard stops a run at 0.5); a rounding of at least " << needed
+    << " holds them, or a stiffer youngs_modulus_Pa or a lower prepare_gravity_g0 (docs/numerical_stability.md)";
+  throw SceneError(s.str());
+}
+
 }  // namespace
 
 double columnHalfWidth(const ColumnSpec& c) {
@@ -197,6 +230,7 @@ Packing prepareColumn(const ColumnScene& scene, PreparationReport* report) {
     throw SceneError(s.str());
   }
   refuseGrainsTooSoftForTheirWeight(scene, expected_height, file);
+  refuseCornersTooSharpForThePour(scene, file);
   std::mt19937_64 rng(scene.engine.seed);
   Packing pour;
   pour.half_width_m = x0;
