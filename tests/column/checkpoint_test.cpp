@@ -334,6 +334,22 @@ TEST(Checkpoint, ARunStoppedDuringItsLastWritesResumesToTheWholeRunsFiles) {
   expectSameResults(dir + "/whole", stopped);
 }
 
+// A sparse file of 60 GB under the checkpoint's name is refused at once, not allocated and read.
+TEST(Checkpoint, ASparseFileOfGigabytesIsRefusedWithoutReadingIt) {
+  const std::string dir = test::tempDir();
+  const std::string stopped = dir + "/stopped";
+  int status = 0;
+  const std::string out = wholeAndStopped(dir, 17, &status);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 4) << out;
+  const std::string path = stopped + "/" + kCheckpointFile;
+  std::error_code ec;
+  fs::resize_file(path, 60LL << 30, ec);
+  if (ec) GTEST_SKIP() << "this file system takes no 60 GB sparse file: " << ec.message();
+  const auto r = test::runIn(dir, "scenarios/collapse", {"--resume", stopped}, 120);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("sparse file"), std::string::npos) << r.output;  // refused before reading
+}
+
 // A checkpoint whose checksum was made to match again (as a hand could) but whose frame names
 // reach outside the run folder is refused, naming the field; nothing is written outside.
 TEST(Checkpoint, FrameNamesThatLeaveTheRunFolderAreRefused) {

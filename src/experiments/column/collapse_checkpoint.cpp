@@ -118,6 +118,11 @@ StateReader readCheckpoint(const std::string& dir) {
   if (::fstat(fd, &st) != 0) why = std::strerror(errno);
   else if (!S_ISREG(st.st_mode)) why = "not a regular file";
   else if (st.st_size > kMaxCheckpointBytes) why = "larger than any checkpoint (" + std::to_string(st.st_size) + " bytes)";
+  // A checkpoint is written whole: a file mostly of holes (a sparse file of gigabytes) is not one,
+  // and is refused before its size is allocated and read.
+  else if (st.st_size > (1 << 20) && static_cast<long long>(st.st_blocks) * 512 < st.st_size / 2)
+    why = "a sparse file (" + std::to_string(st.st_size) + " bytes, " + std::to_string(st.st_blocks * 512LL) +
+          " on the disk): not a checkpoint this tool wrote";
   std::string bytes;
   if (why.empty()) {
     bytes.resize(static_cast<std::size_t>(st.st_size));
