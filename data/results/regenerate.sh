@@ -96,6 +96,11 @@ for folder in friction_g0 friction_g0_this_version gravity_grid gravity_grid_mu0
 done
 if wanted gravity_mu0.5; then subset gravity_mu0.5 fig6 '^a(2.58|5.75|14.63)_'; fi
 if wanted gravity_n5000_mu0.5; then subset gravity_n5000_mu0.5 fig6 '^a(2.58|5.75|14.63)_'; fi
+if wanted shapes_pre_setup && [ -f "$results/shapes_pre_setup/summary.csv" ]; then
+  scale shapes_pre_setup "$results/shapes_pre_setup/summary.csv"
+  scale shapes_pre_setup "$results/shapes_pre_setup/summary_rolling.csv" _rolling
+  made+=(shapes_pre_setup)
+fi
 if wanted preparation_beta; then
   scale preparation_beta "$results/preparation_beta/summary_random.csv" _random
   made+=(preparation_beta)
@@ -126,6 +131,8 @@ table_of() {  # spec.csv
       series) file=timeseries_summary.csv ;;
       *) echo "$spec: kind $kind" >&2; exit 1 ;;
     esac
+    # A folder named with its file ("shapes_pre_setup/comparison_rolling.csv") reads that table.
+    case $folder in */*) file=${folder#*/}; folder=${folder%%/*} ;; esac
     table=$out/$folder/$file
     [ -f "$table" ] || table=$results/$folder/$file
     if [ $first = 1 ]; then
