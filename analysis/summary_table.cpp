@@ -53,11 +53,12 @@ std::vector<RunResult> readSummaries(const std::vector<std::string>& files) {
         r.h_inf_over_h0 = num(1);
         r.h_inf_over_x0 = num(2);
       }
-      // h_inf stands at most a little above h0 (a grain lifted by the release); x* > -1 (a front
-      // inside the column would be x_inf < 0).
-      inRange(1, r.h_inf_over_h0, 0, 10, true, "h_inf / h0 of a deposit");
-      inRange(2, r.h_inf_over_x0, 0, 1e5, true, "h_inf / x0 of a deposit");
-      r.x_star = inRange(3, num(3), -1, 1e6, true, "x* = (x_inf - x0) / x0");
+      // h_inf stands at most a little above h0 (a grain lifted by the release); x* >= -1 (x_inf >= 0).
+      // A run stopped at max_tau may have next to no deposit yet (h_inf = 0, x* < 0: a frictionless
+      // column's few grains at rest): such a row is read, and left out of the fits as not at rest.
+      inRange(1, r.h_inf_over_h0, 0, 10, false, "h_inf / h0 of a deposit");
+      inRange(2, r.h_inf_over_x0, 0, 1e5, false, "h_inf / x0 of a deposit");
+      r.x_star = inRange(3, num(3), -1, 1e6, false, "x* = (x_inf - x0) / x0");
       r.x_inf_over_x0 = 1 + r.x_star;
       r.mu = inRange(4, num(4), 0, 100, false, "a friction coefficient");
       r.g_over_g0 = inRange(5, num(5), 0, 1000, true, "gravity over g0");

@@ -88,7 +88,9 @@ void printResult(const gc::ColumnScene& scene, const gc::CollapseSummary& s, con
   if (s.at_rest)
     std::printf("deposit at rest from %.3f s (tau = %.2f); stopped at %.3f s", s.t_rest_s, s.tau_rest, s.t_end_s);
   else
-    std::printf("NOT at rest: stopped at max_tau (%.3f s)", s.t_end_s);
+    std::printf("NOT at rest: stopped at max_tau (%.3f s; the deposit numbers below are of the %d grains at rest "
+                "so far, the flow's front is the farthest grain's)",
+                s.t_end_s, s.deposit_grains);
   std::printf(", %lld steps in %.1f s (%.3f us per grain-step)\n", s.steps, s.wall_s, s.us_per_grain_step);
   std::printf("h_inf/h0 = %.4f   h_inf/x0 = %.4f   x* = %.4f   Edis* = %.4f\n", s.h_inf_over_h0,
               s.h_inf_over_x0, s.x_star, s.Edis_star);

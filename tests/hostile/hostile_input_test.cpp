@@ -439,6 +439,7 @@ TEST(Hostile, NumbersAsTypedListsWithoutGapsAndRowsACollapseCanGive) {
   const Row rows[] = {{"a1,1.5,0.8,1.2,0.5,-1,circle,1", "g_over_g0", "is outside"},
                       {"a1,1.5,1e308,1.2,0.5,1,circle,1", "h_inf_over_h0", "is outside"},
                       {"a1,1.5,0.8,-3,0.5,1,circle,1", "x_star", "is outside"},
+                      {"a1,1.5,-0.1,1.2,0.5,1,circle,1", "h_inf_over_h0", "is outside"},
                       {"a1,1.5,0.8,nan,0.5,1,circle,1", "x_star", "not a finite number"},
                       {"a1,inf,0.8,1.2,0.5,1,circle,1", "'a'", "not a finite number"}};
   for (const auto& [row, column_name, said] : rows) {
@@ -582,6 +583,28 @@ TEST(Hostile, PathsBeyondPathMaxStillGetEveryFile) {
   expectMentions(names, {"force_chains_tau_0.00.png", "grains_final.png", "grains_final.csv"});
   EXPECT_EQ(names.find(".part"), std::string::npos) << names;
   EXPECT_EQ(names.find(".gp.log"), std::string::npos) << names;
+}
+
+}  // namespace
+}  // namespace gc
+
+namespace gc {
+namespace {
+
+// A frictionless column never comes to rest: at max_tau its "deposit" is the few grains at rest so
+// far (h_inf = 0, x* < 0 once). The run says whose numbers those are, and scaling reads the row and
+// leaves it out of the fits as not at rest, instead of refusing the study's summary.
+TEST(Hostile, AColumnThatNeverComesToRestSaysWhatItsDepositNumbersAre) {
+  const std::string dir = test::tempDir();
+  const std::string scene = test::writeFile(
+      dir + "/frictionless.toml", "[material]\nfriction = 0\n[column]\ngrains = 100\naspect_ratio = 2\n[run]\n"
+                                  "max_tau = 10\n[output]\npictures = false\nprogress = false\n");
+  const auto r = runIn(dir, "scenarios/collapse", {scene, "--out", dir + "/run"}, 300);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expectMentions(r.output, {"NOT at rest", "grains at rest so far", "farthest grain"});
+  const auto fit = runIn(dir, "analysis/scaling", {dir + "/run/summary.csv", "--out", dir + "/fit", "--no-pictures"});
+  EXPECT_EQ(fit.exit_code, 0) << fit.output;
+  expectMentions(fit.output, {"left out of the fits: 1 run not at rest"});
 }
 
 }  // namespace
