@@ -350,6 +350,76 @@ TEST(Checkpoint, ASparseFileOfGigabytesIsRefusedWithoutReadingIt) {
   EXPECT_NE(r.output.find("sparse file"), std::string::npos) << r.output;  // refused before reading
 }
 
+// The bytes of a checkpoint body after its checksum was made to match again (as a hand could).
+void resealed(std::string* bytes) {
+  std::uint64_t h = 1469598103934665603ULL;  // the checksum the tool writes (collapse_checkpoint.cpp)
+  for (std::size_t i = 0; i + 8 < bytes->size(); ++i) {
+    h ^= static_cast<unsigned char>((*bytes)[i]);
+    h *= 1099511628211ULL;
+  }
+  std::memcpy(bytes->data() + bytes->size() - 8, &h, 8);
+}
+
+// Where a tag's string ends in a checkpoint (state_stream.hpp: a u64 length, then the text).
+std::size_t afterTag(const std::string& bytes, const std::string& tag) {
+  std::string framed(8, '\0');
+  const std::uint64_t n = tag.size();
+  std::memcpy(framed.data(), &n, 8);
+  framed += tag;
+  const std::size_t at = bytes.find(framed);
+  return at == std::string::npos ? at : at + framed.size();
+}
+
+// What a resealed checkpoint restores is checked against the world: pair kinds that do not match
+// their shapes' families (once a crash, or a run with other physics) and a step count that is not
+// the clock's (once a run that ended at once) are refused, naming the field.
+TEST(Checkpoint, ResealedButInconsistentStateIsRefusedNamingTheField) {
+  const std::string dir = test::tempDir();
+  const std::string stopped = dir + "/stopped";
+  int status = 0;
+  const std::string out = wholeAndStopped(dir, 23, &status);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 4) << out;
+  const std::string path = stopped + "/" + kCheckpointFile;
+  const std::string pristine = test::readFile(path);
+  {
+    std::string bytes = pristine;
+    std::size_t at = afterTag(bytes, "pairs");
+    ASSERT_NE(at, std::string::npos);
+    at += sizeof(int);  // the history size
+    std::uint64_t n = 0;
+    std::memcpy(&n, bytes.data() + at, 8);
+    ASSERT_GT(n, 0u) << "a stopped column with no contact pairs";
+    at += 8 + 4 * n;  // shape_a
+    at += 8 + 4 * n;  // shape_b
+    at += 8;          // the kinds' count
+    for (std::uint64_t k = 0; k < n; ++k) bytes[at + k] = 1;  // every circle pair called a capsule pair
+    resealed(&bytes);
+    overwrite(path, bytes);
+    const auto r = test::runIn(dir, "scenarios/collapse", {"--resume", stopped}, 120);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("pair kinds that match their two shapes' families"), std::string::npos) << r.output;
+  }
+  {
+    std::string bytes = pristine;
+    std::size_t at = afterTag(bytes, "world");
+    ASSERT_NE(at, std::string::npos);
+    std::uint64_t name = 0;
+    std::memcpy(&name, bytes.data() + at, 8);
+    at += 8 + name + 8 + 8 + 8 + 8;  // the contact law's name, grains, shapes, dt, time
+    const long long steps = 1LL << 62;
+    std::memcpy(bytes.data() + at, &steps, sizeof steps);
+    resealed(&bytes);
+    overwrite(path, bytes);
+    const auto r = test::runIn(dir, "scenarios/collapse", {"--resume", stopped}, 120);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("a time equal to its steps times the time step"), std::string::npos) << r.output;
+  }
+  overwrite(path, pristine);
+  const auto resumed = test::runIn(dir, "scenarios/collapse", {"--resume", stopped}, 300);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  expectSameResults(dir + "/whole", stopped);
+}
+
 // A checkpoint whose checksum was made to match again (as a hand could) but whose frame names
 // reach outside the run folder is refused, naming the field; nothing is written outside.
 TEST(Checkpoint, FrameNamesThatLeaveTheRunFolderAreRefused) {
@@ -378,12 +448,7 @@ TEST(Checkpoint, FrameNamesThatLeaveTheRunFolderAreRefused) {
     const std::size_t at = bytes.find(name);
     ASSERT_NE(at, std::string::npos) << name;
     bytes.replace(at, name.size(), escape);
-    std::uint64_t h = 1469598103934665603ULL;  // the checksum the tool writes (collapse_checkpoint.cpp)
-    for (std::size_t i = 0; i + 8 < bytes.size(); ++i) {
-      h ^= static_cast<unsigned char>(bytes[i]);
-      h *= 1099511628211ULL;
-    }
-    std::memcpy(bytes.data() + bytes.size() - 8, &h, 8);
+    resealed(&bytes);
     overwrite(path, bytes);
     const auto r = test::runIn(dir, "scenarios/collapse", {"--resume", stopped}, 120);
     EXPECT_EQ(r.exit_code, 2) << name << ": " << r.output;
