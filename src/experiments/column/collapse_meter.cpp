@@ -68,6 +68,7 @@ bool RestWatch::update(const CollapseSample& s, DepositState state) {
   if (at_rest_ || s.tau <= 1 || !rest_.update(std::move(state))) return false;
   at_rest_ = true;
   since_s_ = rest_.since_s();
+  at_rest_sample_ = s;
   return true;
 }
 
@@ -135,6 +136,7 @@ void RestWatch::save(StateWriter& w) const {
   rest_.save(w);
   w.put<char>(at_rest_);
   w.put(since_s_);
+  w.put(at_rest_sample_);
 }
 
 void RestWatch::restore(StateReader& r) {
@@ -142,6 +144,7 @@ void RestWatch::restore(StateReader& r) {
   rest_.restore(r);
   at_rest_ = r.get<char>() != 0;
   since_s_ = r.get<double>();
+  at_rest_sample_ = r.get<CollapseSample>();
 }
 
 }  // namespace gc

@@ -51,6 +51,10 @@ class RestWatch {
   /// deposit comes to rest (the loop stops there when [run] stop_at_rest).
   bool update(const CollapseSample& s, DepositState state);
   bool atRest() const { return at_rest_; }
+  /// The sample at which the deposit came to rest: what the summary reports of the deposit (h_inf,
+  /// the run-outs, the energies), so that a run that goes on past its rest (--run-to-tau) reports
+  /// the deposit the rest test saw, not grains that creep or roll in or out later; nullptr before.
+  const CollapseSample* sampleAtRest() const { return at_rest_ ? &at_rest_sample_ : nullptr; }
   /// at_rest, end_reason ("deposit", or `otherwise` for a run that did not come to rest),
   /// t_rest_s (when the deposit took its final shape, or the end t_end_s) and tau_rest.
   void finish(CollapseSummary* s, const std::string& otherwise, double t_end_s) const;
@@ -63,6 +67,7 @@ class RestWatch {
   double t_unit_s_;
   bool at_rest_ = false;
   double since_s_ = 0;
+  CollapseSample at_rest_sample_{};
 };
 
 /// The summary of a run of `packing` whose last sample is `last`, ended at t_end_s after `steps`

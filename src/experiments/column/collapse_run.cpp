@@ -172,7 +172,9 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
   }
   const double wall = elapsed_s();
 
-  CollapseSummary s = summariseCollapse(scene, packing, dt, last, world.time_s(), world.steps());
+  // The deposit as the rest test saw it when it passed (the last sample, unless the run went on).
+  CollapseSummary s = summariseCollapse(scene, packing, dt, rest.sampleAtRest() ? *rest.sampleAtRest() : last,
+                                        world.time_s(), world.steps());
   s.psi6 = psi6;
   rest.finish(&s, "max_tau", world.time_s());
   s.wall_s = wall;
