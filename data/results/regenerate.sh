@@ -179,17 +179,20 @@ table_of() {  # spec.csv
 # paired difference (LIGGGHTS minus this tool) over the packings where both came to rest with its
 # standard error. A LIGGGHTS run that ended with its dump, not at rest (end_reason end_of_dump), is
 # counted and named, not averaged: its deposit was still moving.
+# liggghts_columns TABLE [by_g]: a comparison_summary table's runs grouped by scene (run names
+# SCENE_sSEED), or with by_g by gravity (g_dependence's rows: the column's packing is the seed).
 liggghts_columns() {
-  local table=$results/liggghts_compare/summary.csv
-  awk -F, '
+  local table=$1 by=${2:-scene}
+  awk -F, -v by="$by" '
     NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
     {
-      scene = $1; sub(/_s[0-9]+$/, "", scene); seed = $1; sub(/.*_s/, "", seed)
+      if (by == "by_g") { scene = "g/g0 = " $c["g_over_g0"]; seed = $1 }
+      else { scene = $1; sub(/_s[0-9]+$/, "", scene); seed = $1; sub(/.*_s/, "", seed) }
       code = $c["code"]; rest = $c["at_rest"] == 1
       key = scene SUBSEP code
       if (!(scene in seen)) { seen[scene] = 1; order[++scenes] = scene }
       total[key]++
-      if (!rest) { moving[key] = moving[key] " s" seed; next }
+      if (!rest) { moving[key] = moving[key] (by == "by_g" ? " " : " s") seed; next }
       n[key]++; h[key] += $c["h_inf_over_h0"]; hh[key] += $c["h_inf_over_h0"] ^ 2
       x[key] += $c["x_star"]; xx[key] += $c["x_star"] ^ 2
       value[scene, seed, code, "h"] = $c["h_inf_over_h0"]; value[scene, seed, code, "x"] = $c["x_star"]
@@ -205,7 +208,7 @@ liggghts_columns() {
           code = j == 1 ? "this_tool" : "liggghts"; key = order[i] SUBSEP code
           printf "| %s | %s | %d of %d | %.3f, %.3f | %.2f, %.2f | %s |\n", order[i], code, n[key], total[key],
                  h[key] / n[key], sd(h[key], hh[key], n[key]), x[key] / n[key], sd(x[key], xx[key], n[key]),
-                 moving[key] == "" ? "none" : "seeds" moving[key]
+                 moving[key] == "" ? "none" : (by == "by_g" ? "packings" : "seeds") moving[key]
         }
       print ""
       print "| scene | packings both at rest | h_inf/h0: LIGGGHTS minus this tool | x*: LIGGGHTS minus this tool |"
@@ -221,6 +224,7 @@ liggghts_columns() {
           k++; dh += a; dhh += a * a; dx += b; dxx += b * b
         }
         if (k == 0) { printf "| %s | 0 | | |\n", sc; continue }
+        if (k == 1) { printf "| %s | 1 | %+.3f (one packing: no error) | %+.2f |\n", sc, dh, dx; continue }
         printf "| %s | %d | %+.3f +- %.3f | %+.2f +- %.2f |\n", sc, k, dh / k, sd(dh, dhh, k) / sqrt(k),
                dx / k, sd(dx, dxx, k) / sqrt(k)
       }
@@ -228,7 +232,8 @@ liggghts_columns() {
 }
 
 mkdir -p "$out/tables"
-liggghts_columns > "$out/tables/liggghts_columns.md"
+liggghts_columns "$results/liggghts_compare/summary.csv" > "$out/tables/liggghts_columns.md"
+liggghts_columns "$results/g_dependence/liggghts_summary.csv" by_g > "$out/tables/liggghts_g_dependence.md"
 for spec in "$results"/tables/*.csv; do
   table_of "$spec" > "$out/tables/$(basename "$spec" .csv).md"
 done
