@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "output/child_process.hpp"
+#include "output/csv_reader.hpp"
 #include "output/csv_writer.hpp"
 #include "output/new_file.hpp"
 #include "output/output_folder.hpp"
@@ -327,19 +328,43 @@ bool plotForceChains(const std::string& png_path, const GrainPicture& p, const s
   return runGnuplot(png_path, s.str(), l.canvas_width_px, l.canvas_height_px);
 }
 
+// The tau from which h* stays within 0.01 of its final value (NaN when the series cannot be read):
+// the h* panel ends a little after it, so that the panel shows the fall and not mostly a flat line.
+double heightSettledTau(const std::string& csv) {
+  try {
+    io::CSVReader<2, io::trim_chars<' '>, io::double_quote_escape<',', '"'>> in(csv);
+    in.read_header(io::ignore_extra_column, "tau", "h_star");
+    std::vector<std::pair<double, double>> series;
+    double tau = 0, h = 0;
+    while (in.read_row(tau, h)) series.emplace_back(tau, h);
+    if (series.empty()) return std::nan("");
+    const double last = series.back().second;
+    double settled = series.back().first;
+    for (auto it = series.rbegin(); it != series.rend() && std::fabs(it->second - last) <= 0.01; ++it)
+      settled = it->first;
+    return settled;
+  } catch (const std::exception&) {
+    return std::nan("");
+  }
+}
+
 bool plotHeightAndRunout(const std::string& png_path, const std::string& csv, const std::string& title) {
   // h* is the top at the axis over the highest grain's height h0, so it starts a little below 1 (a
   // grain at the axis is rarely the highest); the label says so. The keys go under the plots, where
-  // no curve runs.
+  // no curve runs. The h* panel ends where the top has settled (with a margin); the x* panel goes on
+  // to the end, where the run-outs still move.
   const std::string data = gnuplotString(csv);
+  const double settled = heightSettledTau(csv);
+  char h_range[64] = "set xrange [0:*]\n";
+  if (std::isfinite(settled)) std::snprintf(h_range, sizeof h_range, "set xrange [0:%.3g]\n", 1.5 * settled + 1);
   std::ostringstream s;
   s << "set datafile separator ','\nset datafile columnheaders\n"
     << "set multiplot layout 1,2 title " << gnuplotString(title) << "\n"
     << "set xlabel 'τ = t / √(2 h0 / g)'\nset grid\nset key outside bottom center horizontal\nset bmargin 7\n"
-    << "set ylabel 'h* = h_m / h0 (h_m the top at the axis, h0 the highest grain)'\nset yrange [0:1.05]\n"
+    << "set ylabel 'h* = h_m / h0 (h_m the top at the axis, h0 the highest grain)'\nset yrange [0:1.05]\n" << h_range
     << "plot " << data << " using (column('tau')):(column('h_star')) with lines lw 2 lc rgb '" << viridisColour(0, 3)
     << "' title 'h*', 1 - x**2 with lines dt 2 lc rgb 'gray' title 'free fall 1 - τ²'\n"
-    << "set ylabel 'x* = (x_f - x0) / x0'\nset yrange [*:*]\n"
+    << "set ylabel 'x* = (x_f - x0) / x0'\nset yrange [*:*]\nset xrange [0:*]\n"
     << "plot " << data << " using (column('tau')):(column('x_star')) with lines lw 2 lc rgb '" << viridisColour(0, 3)
     << "' title 'front of the deposit', " << data << " using (column('tau')):(column('x_star_thickness')) with lines lw 2 lc rgb '"
     << viridisColour(1, 3) << "' title 'thickness below one diameter', " << data
