@@ -293,20 +293,24 @@ bool plotGrains(const std::string& png_path, const GrainPicture& p) {
   return runGnuplot(png_path, s.str(), l.canvas_width_px, l.canvas_height_px);
 }
 
-bool plotForceChains(const std::string& png_path, const GrainPicture& p, const std::vector<ContactSegment>& contacts) {
+bool plotForceChains(const std::string& png_path, const GrainPicture& p, const std::vector<ContactSegment>& contacts,
+                     double scale_N) {
   const FrameLayout l = frameLayout(p.frame, p.margin_m);
   double mean_N = 0;
   int n = 0;
   for (const ContactSegment& c : contacts)
     if (c.fn_N > 0) mean_N += c.fn_N, ++n;
-  mean_N = n > 0 ? mean_N / n : 1;
+  mean_N = scale_N > 0 ? scale_N : n > 0 ? mean_N / n : 1;
   std::ostringstream s;
-  s << "set title " << gnuplotString(p.title + "  |  " + std::to_string(n) + " contacts, line width by fn / <fn>") << "\n"
+  char scale[96];
+  std::snprintf(scale, sizeof scale, "line width by fn, F = %.3g N", mean_N);
+  s << "set title " << gnuplotString(p.title + "  |  " + std::to_string(n) + " contacts (grains and walls), " + scale)
+    << "\n"
     << grainPlotSetup(l, p.max_speed_m_s) << "unset colorbox\n";
   s << "$grains << EOD\n" << grainData(p.grains.circles, l.box) << "EOD\n";
   const std::string polygons = polygonData(p.grains.polygons, l.box);
   if (!polygons.empty()) s << "$polygons << EOD\n" << polygons << "EOD\n";
-  // Five classes of fn / <fn>, each its own data block and line width.
+  // Five classes of fn / F, each its own data block and line width.
   const double edges[] = {0, 0.5, 1, 2, 4, 1e300};
   const double widths[] = {0.4, 0.9, 1.8, 3.2, 5.0};
   for (int k = 0; k < 5; ++k) {
@@ -320,10 +324,14 @@ bool plotForceChains(const std::string& png_path, const GrainPicture& p, const s
   }
   s << "plot $grains using (1e3*$1):(1e3*$2):(1e3*$3) with circles lc rgb '#c8c8c8' fs solid 0.5 noborder notitle";
   if (!polygons.empty()) s << ", $polygons using (1e3*$1):(1e3*$2) with filledcurves closed fc rgb '#c8c8c8' notitle";
-  const char* names[] = {"< 0.5", "0.5-1", "1-2", "2-4", "> 4"};
-  for (int k = 0; k < 5; ++k)
+  for (int k = 0; k < 5; ++k) {
+    char name[80];
+    if (k == 0) std::snprintf(name, sizeof name, "fn < %.2g N", edges[1] * mean_N);
+    else if (k == 4) std::snprintf(name, sizeof name, "fn > %.2g N", edges[4] * mean_N);
+    else std::snprintf(name, sizeof name, "fn %.2g-%.2g N", edges[k] * mean_N, edges[k + 1] * mean_N);
     s << ", $chains" << k << " using 1:2:3:4 with vectors nohead lw " << widths[k] << " lc rgb '#101010' title "
-      << gnuplotString(std::string("fn / <fn> ") + names[k]);
+      << gnuplotString(name);
+  }
   s << "\n";
   return runGnuplot(png_path, s.str(), l.canvas_width_px, l.canvas_height_px);
 }

@@ -50,10 +50,12 @@ struct ContactSegment {
 };
 
 /// The force chains of a picture's grains (drawn pale, without colour): each contact a line whose
-/// width grows with its normal force over the mean, in five classes (below 0.5, 0.5-1, 1-2, 2-4
-/// and above 4 times the mean), the strong chains standing out as in photoelastic experiments.
+/// width grows with its normal force, in five classes of fn / F (below 0.5, 0.5-1, 1-2, 2-4 and
+/// above 4), the strong chains standing out as in photoelastic experiments. F is `scale_N`, one
+/// force for every frame of a run so that they compare (the key gives the classes in N); 0 takes
+/// this frame's mean.
 bool plotForceChains(const std::string& png_path, const GrainPicture& picture,
-                     const std::vector<ContactSegment>& contacts);
+                     const std::vector<ContactSegment>& contacts, double scale_N = 0);
 
 /// The grains with a circle (or a polygon's centre) beyond the frame's x range: how many, and the
 /// farthest |x| of those circles and centres (0 when none).

@@ -47,6 +47,14 @@ void SnapshotFiles::finish(const CollapseContext& c, const CollapseSummary& s) {
   char column[200];
   std::snprintf(column, sizeof column, "%s: a = %.2f, N = %d %s, mu = %.2f, g = %.3g g0", c.label.c_str(), s.a, s.grains,
                 c.scene.column.grain.name().c_str(), s.mu, s.g_over_g0);
+  // One force scale for every frame of the run, so that their chains compare: the mean normal
+  // force over the contacts of all of them.
+  double sum_N = 0;
+  long long forces = 0;
+  for (const Pending& p : pending_)
+    for (const ContactSegment& k : p.contacts)
+      if (k.fn_N > 0) sum_N += k.fn_N, ++forces;
+  const double scale_N = forces > 0 ? sum_N / forces : 0;
   for (const Pending& p : pending_) {
     char state[96];
     if (p.name == "final")
@@ -62,7 +70,7 @@ void SnapshotFiles::finish(const CollapseContext& c, const CollapseSummary& s) {
     pic.max_speed_m_s = speedScale_m_s(c);
     const std::string folder = c.dir + "/" + schema::kSnapshotsFolder + "/";
     plotGrains(folder + "grains_" + p.name + ".png", pic);
-    if (!p.contacts.empty()) plotForceChains(folder + "force_chains_" + p.name + ".png", pic, p.contacts);
+    if (!p.contacts.empty()) plotForceChains(folder + "force_chains_" + p.name + ".png", pic, p.contacts, scale_N);
   }
 }
 
