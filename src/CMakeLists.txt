@@ -18,7 +18,8 @@ target_link_libraries(gc_engine PUBLIC box2d::box2d OpenMP::OpenMP_CXX)
 # gnuplot pictures, the output schema): shared by the experiments and analysis/, which must not
 # link the engine.
 add_library(gc_output output/csv_writer.cpp output/progress.cpp output/figures.cpp output/grain_frame.cpp
-  output/paraview_writer.cpp output/child_process.cpp output/new_file.cpp output/output_folder.cpp output/version.cpp)
+  output/paraview_writer.cpp output/child_process.cpp output/new_file.cpp output/output_folder.cpp output/version.cpp
+  output/whole_file.cpp)
 target_include_directories(gc_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(gc_output SYSTEM PUBLIC ${FCCP_INCLUDE_DIR})
 

@@ -150,18 +150,35 @@ Ledger parseLedger(const std::string& text) {
 }
 
 // Opens the folder holding `rel` below `root_fd`, one component at a time and following no link;
-// -1 when a component is missing or is not a real folder.
-int openParentNoFollow(int root_fd, const std::string& rel, std::string* leaf) {
+// -1 when a component is missing or is not a real folder, with that component in *failed (when
+// given) and errno its open's.
+int openParentNoFollow(int root_fd, const std::string& rel, std::string* leaf, std::string* failed = nullptr) {
   std::vector<std::string> parts;
   for (const auto& p : fs::path(rel)) parts.push_back(p.string());
   int fd = ::dup(root_fd);
   for (std::size_t i = 0; fd >= 0 && i + 1 < parts.size(); ++i) {
     const int next = ::openat(fd, parts[i].c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    const int error = errno;
     ::close(fd);
+    if (next < 0 && failed) *failed = parts[i];
+    errno = error;
     fd = next;
   }
   *leaf = parts.empty() ? "" : parts.back();
   return fd;
+}
+
+// The inode of `rel` in the open folder `f`, reached from its descriptor without following a
+// link; false when nothing stands there.
+bool inodeWithin(const OpenFolder& f, const std::string& rel, unsigned long long* inode) {
+  std::string leaf;
+  const int parent = openParentNoFollow(f.dir_fd, rel, &leaf);
+  if (parent < 0) return false;
+  struct stat st;
+  const bool found = ::fstatat(parent, leaf.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0;
+  ::close(parent);
+  if (found) *inode = static_cast<unsigned long long>(st.st_ino);
+  return found;
 }
 
 // Removes the ledger's entries below `dir`, deepest first, following no link: a file or link is
@@ -337,13 +354,8 @@ void recordCreated(const std::string& path) {
   const OpenFolder* f = holderOf(abs, &rel);
   if (!f || rel == kMarkerFile) return;
   std::string lines = std::string(kEntry) + rel + "\n";
-  // Its inode, found as it was made: from the folder's descriptor, no link followed.
-  std::string leaf;
-  const int parent = openParentNoFollow(f->dir_fd, rel, &leaf);
-  struct stat st;
-  if (parent >= 0 && ::fstatat(parent, leaf.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0)
-    lines += std::string(kInode) + std::to_string(static_cast<unsigned long long>(st.st_ino)) + " " + rel + "\n";
-  if (parent >= 0) ::close(parent);
+  unsigned long long inode = 0;  // as it was made
+  if (inodeWithin(*f, rel, &inode)) lines += std::string(kInode) + std::to_string(inode) + " " + rel + "\n";
   writeAll(f->fd, lines, f->abs_dir.string() + "/" + kMarkerFile);
 }
 
@@ -366,21 +378,14 @@ PathWithin openWithin(const std::string& path) {
     from = ::dup(f->dir_fd);
   }
   if (from < 0) throw std::runtime_error("cannot reach " + path + ": " + std::strerror(errno));
-  const fs::path r(rel);
-  std::vector<std::string> parts;
-  for (const auto& c : r) parts.push_back(c.string());
-  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-    const int next = ::openat(from, parts[i].c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
-    const int error = errno;
-    ::close(from);
-    if (next < 0)
-      throw std::runtime_error("cannot write " + path + ": its folder " + parts[i] +
-                               (error == ELOOP || error == ENOTDIR ? " is a symbolic link or not a folder (refused, not followed)"
-                                                                   : std::string(": ") + std::strerror(error)));
-    from = next;
-  }
-  p.dir = from;
-  p.name = parts.back();
+  std::string failed;
+  p.dir = openParentNoFollow(from, rel, &p.name, &failed);
+  const int error = errno;
+  ::close(from);
+  if (p.dir < 0)
+    throw std::runtime_error("cannot write " + path + ": its folder " + failed +
+                             (error == ELOOP || error == ENOTDIR ? " is a symbolic link or not a folder (refused, not followed)"
+                                                                 : std::string(": ") + std::strerror(error)));
   return p;
 }
 
@@ -402,14 +407,8 @@ bool ledgerLists(const std::string& path) {
   // Listed, and still the file this tool made there (not another moved in under its name).
   const auto made = l.inode.find(rel);
   if (made == l.inode.end()) return true;  // a ledger of a version that recorded no inodes
-  std::string leaf;
-  const int parent = openParentNoFollow(f->dir_fd, rel, &leaf);
-  if (parent < 0) return false;
-  struct stat st;
-  const bool same = ::fstatat(parent, leaf.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0 &&
-                    static_cast<unsigned long long>(st.st_ino) == made->second;
-  ::close(parent);
-  return same;
+  unsigned long long inode = 0;
+  return inodeWithin(*f, rel, &inode) && inode == made->second;
 }
 
 }  // namespace gc

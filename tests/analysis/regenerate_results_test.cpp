@@ -11,22 +11,13 @@
 #include <string>
 #include <vector>
 
+#include "output/csv_reader.hpp"
 #include "support/temp_files.hpp"
 
 namespace gc {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<std::string> cells(const std::string& line) {
-  std::vector<std::string> out(1);
-  bool quoted = false;
-  for (char c : line) {
-    if (c == '"') quoted = !quoted;
-    if (c == ',' && !quoted) out.emplace_back(); else out.back() += c;
-  }
-  return out;
-}
 
 bool number(const std::string& s, double* v) {
   if (s.empty()) return false;
@@ -44,7 +35,7 @@ std::string tableDifference(const std::string& made, const std::string& kept) {
     const bool ga = static_cast<bool>(std::getline(a, la)), gb = static_cast<bool>(std::getline(b, lb));
     if (!ga && !gb) return "";
     if (ga != gb) return "line " + std::to_string(line) + ": one file ends before the other";
-    const auto ca = cells(la), cb = cells(lb);
+    const auto ca = csvLineFields(la), cb = csvLineFields(lb);
     if (ca.size() != cb.size()) return "line " + std::to_string(line) + ": other number of columns";
     for (std::size_t i = 0; i < ca.size(); ++i) {
       double x = 0, y = 0;

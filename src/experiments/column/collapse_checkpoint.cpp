@@ -12,6 +12,7 @@
 #include "output/csv_writer.hpp"
 #include "output/output_folder.hpp"
 #include "output/version.hpp"
+#include "output/whole_file.hpp"
 #include "scene/table_reader.hpp"
 
 namespace gc {
@@ -109,35 +110,8 @@ void writeCheckpoint(const std::string& dir, const StateWriter& w) {
 
 StateReader readCheckpoint(const std::string& dir) {
   const std::string p = path(dir);
-  // O_NONBLOCK: a FIFO planted under the checkpoint's name is opened at once (and refused below as
-  // not a regular file) instead of blocking the run until a writer appears.
-  const int fd = ::open(p.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC | O_NONBLOCK);
-  if (fd < 0) throw SceneError("cannot read the checkpoint " + p + ": " + std::strerror(errno));
-  struct stat st;
-  std::string why;
-  if (::fstat(fd, &st) != 0) why = std::strerror(errno);
-  else if (!S_ISREG(st.st_mode)) why = "not a regular file";
-  else if (st.st_size > kMaxCheckpointBytes) why = "larger than any checkpoint (" + std::to_string(st.st_size) + " bytes)";
-  // A checkpoint is written whole: a file mostly of holes (a sparse file of gigabytes) is not one,
-  // and is refused before its size is allocated and read.
-  else if (st.st_size > (1 << 20) && static_cast<long long>(st.st_blocks) * 512 < st.st_size / 2)
-    why = "a sparse file (" + std::to_string(st.st_size) + " bytes, " + std::to_string(st.st_blocks * 512LL) +
-          " on the disk): not a checkpoint this tool wrote";
   std::string bytes;
-  if (why.empty()) {
-    bytes.resize(static_cast<std::size_t>(st.st_size));
-    std::size_t done = 0;
-    while (done < bytes.size()) {
-      const ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) {
-        why = n < 0 ? std::strerror(errno) : "shorter than its size";
-        break;
-      }
-      done += static_cast<std::size_t>(n);
-    }
-  }
-  ::close(fd);
+  const std::string why = readWholeFile(p, kMaxCheckpointBytes, "checkpoint", &bytes);
   if (!why.empty()) throw SceneError("cannot read the checkpoint " + p + ": " + why);
   std::uint64_t stored = 0;
   if (bytes.size() >= sizeof stored) std::memcpy(&stored, bytes.data() + bytes.size() - sizeof stored, sizeof stored);

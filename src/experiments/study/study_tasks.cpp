@@ -1,14 +1,8 @@
 #include "experiments/study/study_tasks.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -22,11 +16,13 @@
 #include "experiments/column/scene_fingerprint.hpp"
 #include "experiments/run_directory.hpp"
 #include "experiments/study/file_lock.hpp"
+#include "output/csv_reader.hpp"
 #include "output/csv_writer.hpp"
 #include "output/number_format.hpp"
 #include "output/new_file.hpp"
 #include "output/output_folder.hpp"
 #include "output/output_schema.hpp"
+#include "output/whole_file.hpp"
 
 namespace gc {
 
@@ -187,45 +183,18 @@ TaskResult collapseRun(const StudyPlan& plan, const std::string& out_dir, const 
   }
 }
 
-// The fields of one CSV line (a quoted field keeps its commas and quotes).
-std::vector<std::string> csvFields(const std::string& line) {
-  std::vector<std::string> out(1);
-  bool quoted = false;
-  for (char c : line) {
-    if (c == '"') quoted = !quoted;
-    if (c == ',' && !quoted) out.emplace_back(); else out.back() += c;
-  }
-  return out;
-}
-
 // The one row of a run's summary.csv, or "" with *why saying why the file is not the summary this
 // study's run writes: a regular file (opened without following a link or blocking on a FIFO) of
 // at most 1 MB, this version's header, exactly one row of as many fields, whose mu and g/g0 are
 // the plan's for the run. A damaged or foreign file is then a failed run, named, never a missing
 // or misplaced row.
 std::string summaryRow(const std::string& path, const StudyRun& r, std::string* why) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC | O_NONBLOCK);
-  if (fd < 0) {
-    *why = std::string("cannot be opened: ") + std::strerror(errno);
+  std::string text;
+  const std::string unread = readWholeFile(path, 1 << 20, "run's summary", &text);
+  if (!unread.empty()) {
+    *why = "cannot be read: " + unread;
     return "";
   }
-  struct stat st;
-  std::string text;
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) *why = "is not a regular file";
-  else if (st.st_size > (1 << 20)) *why = "is larger than any run's summary (" + std::to_string(st.st_size) + " bytes)";
-  else {
-    text.resize(static_cast<std::size_t>(st.st_size));
-    std::size_t done = 0;
-    while (done < text.size()) {
-      const ssize_t n = ::read(fd, text.data() + done, text.size() - done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) break;
-      done += static_cast<std::size_t>(n);
-    }
-    if (done != text.size()) *why = "could not be read whole";
-  }
-  ::close(fd);
-  if (!why->empty()) return "";
   std::string header;
   for (const std::string& c : schema::summaryColumns()) header += (header.empty() ? "" : ",") + c;
   std::istringstream in(text);
@@ -233,19 +202,18 @@ std::string summaryRow(const std::string& path, const StudyRun& r, std::string* 
   std::getline(in, first);
   std::getline(in, row);
   const bool more = static_cast<bool>(std::getline(in, extra));
+  const std::vector<std::string> f = csvLineFields(row);
   if (first != header) *why = "does not have this version's columns (another version's run, or a changed file)";
   else if (row.empty() || more) *why = "does not hold exactly one row";
-  else if (csvFields(row).size() != schema::summaryColumns().size()) *why = "has a row of another number of fields";
+  else if (f.size() != schema::summaryColumns().size()) *why = "has a row of another number of fields";
   if (!why->empty()) return "";
-  const std::vector<std::string> f = csvFields(row);
   auto field = [&](const char* name) {
     const auto& c = schema::summaryColumns();
     return f[static_cast<std::size_t>(std::find(c.begin(), c.end(), name) - c.begin())];
   };
   auto differs = [](const std::string& text, double want) {
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    return end == text.c_str() || *end != '\0' || !(std::fabs(v - want) <= 1e-9 * std::max(1.0, std::fabs(want)));
+    double v = 0;
+    return !parseFiniteNumber(text, &v) || !(std::fabs(v - want) <= 1e-9 * std::max(1.0, std::fabs(want)));
   };
   if (differs(field("mu"), r.scene.engine.world.grain.friction) || differs(field("g_over_g0"), r.scene.engine.gravity_g0()))
     *why = "is of another run (mu " + field("mu") + ", g/g0 " + field("g_over_g0") + ")";
@@ -253,7 +221,7 @@ std::string summaryRow(const std::string& path, const StudyRun& r, std::string* 
   std::ifstream packing(r.packing_path);
   std::string packing_header, packing_row;
   if (why->empty() && std::getline(packing, packing_header) && std::getline(packing, packing_row)) {
-    const std::vector<std::string> names = csvFields(packing_header), values = csvFields(packing_row);
+    const std::vector<std::string> names = csvLineFields(packing_header), values = csvLineFields(packing_row);
     const auto at = std::find(names.begin(), names.end(), "x0_m");
     if (at != names.end() && static_cast<std::size_t>(at - names.begin()) < values.size() &&
         differs(field("x0_m"), std::strtod(values[static_cast<std::size_t>(at - names.begin())].c_str(), nullptr)))
