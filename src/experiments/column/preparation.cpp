@@ -157,7 +157,7 @@ void refuseGrainsTooSoftForTheirWeight(const ColumnScene& scene, double column_h
   const double g = std::max(c.prepare_gravity_g0, scene.engine.gravity_g0()) * kG0_m_s2;
   const double d = c.diameter_m;
   const double load_N = m.density_kg_m3 * g * column_height_m * M_PI * d * d / 6;
-  const double e_star_Pa = m.youngs_modulus_Pa / (2 * (1 - m.poisson_ratio * m.poisson_ratio));
+  const double e_star_Pa = combine(m, m).Ystar_Pa;  // Y / (2 (1 - nu^2)) for two grains alike
   const double overlap_m = std::pow(3 * load_N / (4 * e_star_Pa * std::sqrt(d / 4)), 2.0 / 3.0);
   const double bound_m = 0.25 * 0.5 * d * (1 - c.polydispersity);
   if (overlap_m <= bound_m) return;
@@ -191,7 +191,7 @@ void refuseCornersTooSharpForThePour(const ColumnScene& scene, const std::string
   const double g = c.prepare_gravity_g0 * kG0_m_s2;
   const double v2 = 4 * g * c.grain.lengthInDiameters() * d;
   const double mass = m.density_kg_m3 * c.grain.planeArea_m2(d) * d;
-  const double e_star_Pa = m.youngs_modulus_Pa / (2 * (1 - m.poisson_ratio * m.poisson_ratio));
+  const double e_star_Pa = combine(m, m).Ystar_Pa;  // Y / (2 (1 - nu^2)) for two grains alike
   const double overlap_m = std::pow(15 * 0.5 * mass * v2 / (16 * e_star_Pa * std::sqrt(0.5 * r)), 0.4);
   if (overlap_m <= 0.4 * r) return;
   // delta / r goes as r^(-6/5): the rounding at which it is 0.4.
