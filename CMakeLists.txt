@@ -41,6 +41,7 @@ add_subdirectory(analysis)
 install(TARGETS collapse dem swe gravity_study shape_study accuracy_cost liggghts_compare scaling swe_vs_dem
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY scenarios/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granular_collapse/scenes)
+install(FILES scenarios/paraview/frame_picture.py DESTINATION ${CMAKE_INSTALL_DATADIR}/granular_collapse/paraview)
 install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granular_collapse/examples)
 install(DIRECTORY data/reference/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granular_collapse/reference)
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -39,7 +39,8 @@ add_library(gc_column
   experiments/column/rest_test.cpp experiments/column/collapse_meter.cpp experiments/column/collapse_run.cpp
   experiments/column/collapse_summary.cpp experiments/column/observers/timeseries_csv.cpp
   experiments/column/observers/snapshot_files.cpp experiments/column/observers/paraview_frames.cpp
-  experiments/column/observers/grain_outlines.cpp experiments/column/observers/movie_frames.cpp
+  experiments/column/observers/grain_outlines.cpp experiments/column/observers/shape_boundary.cpp
+  experiments/column/observers/movie_frames.cpp
   experiments/column/observers/progress_report.cpp experiments/column/observers/guard_check.cpp
   experiments/column/observers/summary_files.cpp experiments/column/scene_fingerprint.cpp experiments/column/collapse_checkpoint.cpp experiments/column/stop_request.cpp experiments/column/memory_estimate.cpp
 )

@@ -8,7 +8,8 @@ if(NOT rc EQUAL 0)
 endif()
 foreach(f bin/collapse bin/gravity_study bin/scaling bin/dem bin/swe bin/shape_study bin/liggghts_compare
           share/granular_collapse/scenes/default_column.toml share/granular_collapse/examples/first_column.toml
-          share/granular_collapse/reference/published_scaling.csv share/doc/granular_collapse/validation.md
+          share/granular_collapse/reference/published_scaling.csv
+          share/granular_collapse/paraview/frame_picture.py share/doc/granular_collapse/validation.md
           share/doc/granular_collapse/README.md share/doc/granular_collapse/LICENSE)
   if(NOT EXISTS "${PREFIX}/${f}")
     message(FATAL_ERROR "not installed: ${f}")

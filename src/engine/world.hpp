@@ -50,9 +50,13 @@ struct ContactRecord {
   int grain_j = -1;     // -1 for a wall
   std::string wall;     // wall name when grain_j == -1
   double overlap_m = 0, fn_N = 0, ft_N = 0;
-  // The line it acts along: from the centre of grain i's shape (a capsule's core end or centre)
-  // to that of grain j's, or to the wall.
+  // The branch it joins: from the centre of grain i's shape (a capsule's core end or centre)
+  // to that of grain j's, or to the wall (what a force-chain picture draws).
   double ax_m = 0, ay_m = 0, bx_m = 0, by_m = 0;
+  // Where it acts and its unit normal from i to j (or into the wall), as the force pass found them
+  // (contact_frame.hpp): the normal force on j is fn_N (nx, ny), the tangential force on i
+  // ft_N (-ny, nx).
+  double px_m = 0, py_m = 0, nx = 0, ny = 0;
 };
 
 class World {

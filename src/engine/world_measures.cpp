@@ -2,6 +2,9 @@
 // energies and the touching contacts of the last force evaluation.
 #include "engine/world.hpp"
 
+#include <cmath>
+
+#include "engine/contact/contact_frame.hpp"
 #include "engine/shape_geometry.hpp"
 
 namespace gc {
@@ -28,9 +31,31 @@ double World::potentialEnergy_J() const {
   return e;
 }
 
+namespace {
+
+// A contact the last force pass found touching whose shapes have since moved apart (a frame taken
+// after the last kick) keeps its branch's midpoint and direction.
+void setFrame(bool found, const ContactFrame& f, ContactRecord* r) {
+  if (!found) {
+    const double dx = r->bx_m - r->ax_m, dy = r->by_m - r->ay_m, len = std::hypot(dx, dy);
+    r->px_m = 0.5 * (r->ax_m + r->bx_m);
+    r->py_m = 0.5 * (r->ay_m + r->by_m);
+    r->nx = len > 0 ? dx / len : 0.0;
+    r->ny = len > 0 ? dy / len : 0.0;
+    return;
+  }
+  r->px_m = f.point.x;
+  r->py_m = f.point.y;
+  r->nx = f.normal.x;
+  r->ny = f.normal.y;
+}
+
+}  // namespace
+
 std::vector<ContactRecord> World::contacts() const {
   const GrainStore& g = grains_;
   std::vector<ContactRecord> out;
+  ContactFrame frame;
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
     if (pairs_.overlap_m[k] <= 0) continue;
     ContactRecord r;
@@ -44,6 +69,7 @@ std::vector<ContactRecord> World::contacts() const {
     r.ay_m = g.shape_y_m[sa];
     r.bx_m = g.shape_x_m[sb];
     r.by_m = g.shape_y_m[sb];
+    setFrame(pairContactFrame(g, pairs_.kind[k], sa, sb, area_grain_, &frame), frame, &r);
     out.push_back(r);
   }
   for (std::size_t wi = 0; wi < walls_.walls.size(); ++wi) {
@@ -65,6 +91,7 @@ std::vector<ContactRecord> World::contacts() const {
         r.ay_m = p.y;
         r.bx_m = r.ax_m - w.nx * dist;
         r.by_m = r.ay_m - w.ny * dist;
+        setFrame(wallContactFrame(g, w, s, end, area_wall_, &frame), frame, &r);
         out.push_back(r);
       }
   }

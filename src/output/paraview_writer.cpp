@@ -65,17 +65,32 @@ std::string array(AppendedData& out, const VtpArray& a, std::size_t count) {
   return out.add("Float64", a.name, 3, v);
 }
 
+// A String array: the strings one after another, each ended by a zero byte, as VTK's XML writer
+// lays them out.
+std::string strings(AppendedData& out, const VtpStrings& a, std::size_t count) {
+  if (a.values.size() != count)
+    throw std::logic_error("ParaView array " + a.name + ": " + std::to_string(a.values.size()) + " names for " +
+                           std::to_string(count) + " entries");
+  std::vector<char> bytes;
+  for (const std::string& v : a.values) {
+    bytes.insert(bytes.end(), v.begin(), v.end());
+    bytes.push_back('\0');
+  }
+  return out.add("String", a.name, 1, bytes);
+}
+
 }  // namespace
 
 void writeVtp(const std::string& path, const VtpData& d) {
-  const std::size_t n = d.x_m.size(), lines = d.line_from.size();
+  const std::size_t n = d.x_m.size(), lines = d.line_from.size(), polygons = d.polygon_sizes.size();
+  if (lines && polygons) throw std::logic_error("a ParaView frame holds lines or polygons, not both");
   AppendedData data;
   std::ostringstream s;
   s << "<?xml version=\"1.0\"?>\n"
     << "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"" << (littleEndian() ? "LittleEndian" : "BigEndian")
     << "\" header_type=\"UInt64\">\n  <PolyData>\n"
-    << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfVerts=\"" << (lines ? 0 : n) << "\" NumberOfLines=\"" << lines
-    << "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
+    << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfVerts=\"" << (lines || polygons ? 0 : n)
+    << "\" NumberOfLines=\"" << lines << "\" NumberOfStrips=\"0\" NumberOfPolys=\"" << polygons << "\">\n"
     << "      <Points>\n";
   VtpArray points{"Points", 2, {}};
   points.values.reserve(2 * n);
@@ -85,7 +100,9 @@ void writeVtp(const std::string& path, const VtpData& d) {
   for (const VtpArray& a : d.point_data) s << array(data, a, n);
   s << "      </PointData>\n";
   std::vector<std::int64_t> connectivity, offsets;
+  const char* cells = "Verts";
   if (lines) {
+    cells = "Lines";
     for (std::size_t k = 0; k < lines; ++k) {
       connectivity.push_back(d.line_from[k]);
       connectivity.push_back(d.line_to[k]);
@@ -93,15 +110,29 @@ void writeVtp(const std::string& path, const VtpData& d) {
     }
     s << "      <CellData>\n";
     for (const VtpArray& a : d.line_data) s << array(data, a, lines);
-    s << "      </CellData>\n      <Lines>\n";
+    s << "      </CellData>\n";
+  } else if (polygons) {
+    cells = "Polys";
+    std::int64_t next = 0;
+    for (int size : d.polygon_sizes) {
+      for (int v = 0; v < size; ++v) connectivity.push_back(next + v);
+      next += size;
+      offsets.push_back(next);
+    }
+    if (static_cast<std::size_t>(next) != n)
+      throw std::logic_error("ParaView polygons of " + std::to_string(next) + " points for " + std::to_string(n));
+    s << "      <CellData>\n";
+    for (const VtpArray& a : d.polygon_data) s << array(data, a, polygons);
+    for (const VtpStrings& a : d.polygon_names) s << strings(data, a, polygons);
+    s << "      </CellData>\n";
   } else {
     // Each point its own vertex cell, so that ParaView draws the points without a filter.
     for (std::size_t i = 0; i < n; ++i)
       connectivity.push_back(static_cast<std::int64_t>(i)), offsets.push_back(static_cast<std::int64_t>(i + 1));
-    s << "      <Verts>\n";
   }
-  s << data.add("Int64", "connectivity", 1, connectivity) << data.add("Int64", "offsets", 1, offsets);
-  s << (lines ? "      </Lines>\n" : "      </Verts>\n") << "    </Piece>\n  </PolyData>\n"
+  s << "      <" << cells << ">\n"
+    << data.add("Int64", "connectivity", 1, connectivity) << data.add("Int64", "offsets", 1, offsets)
+    << "      </" << cells << ">\n    </Piece>\n  </PolyData>\n"
     << "  <AppendedData encoding=\"raw\">\n   _" << data.bytes() << "\n  </AppendedData>\n</VTKFile>\n";
   writeFileAtomically(path, s.str());
 }
@@ -110,9 +141,15 @@ void writePvd(const std::string& path, const std::vector<PvdEntry>& entries) {
   std::ostringstream s;
   s << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
     << "  <Collection>\n";
-  for (const PvdEntry& e : entries)
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    const PvdEntry& e = entries[k];
+    bool later = false;  // a later entry of the same time and part replaces this one
+    for (std::size_t j = k + 1; j < entries.size() && !later; ++j)
+      later = entries[j].time_s == e.time_s && entries[j].part == e.part;
+    if (later) continue;
     s << "    <DataSet timestep=\"" << shortestNumber(e.time_s) << "\" part=\"" << e.part << "\" file=\"" << e.file
       << "\"/>\n";
+  }
   s << "  </Collection>\n</VTKFile>\n";
   writeFileAtomically(path, s.str());
 }

@@ -1,7 +1,6 @@
 // ParaView files (VTK XML, the arrays appended as raw binary): a .vtp PolyData per frame and a .pvd
-// collection that ParaView opens as a time series (File > Open collapse.pvd, Apply; the grains as
-// points, shown as discs with the Point Gaussian representation scaled by radius_m, or with a Glyph
-// filter).
+// collection that ParaView opens as a time series (File > Open collapse.pvd, Apply). A PolyData
+// holds points with one kind of cell: each point a vertex, or lines, or polygons.
 // No physics here: the experiments fill the arrays.
 #pragma once
 
@@ -17,12 +16,22 @@ struct VtpArray {
   bool integer = false;        // ids and kinds: written as Int32, not Float64
 };
 
-/// Points in the plane (z = 0), optionally joined by lines (pairs of point indices).
+/// Text per entry (a kind's name): a VTK String array, which ParaView colours by category.
+struct VtpStrings {
+  std::string name;
+  std::vector<std::string> values;  // one per point (or line, or polygon)
+};
+
+/// Points in the plane (z = 0), each its own vertex, or joined by lines (pairs of point indices),
+/// or into polygons (polygon k the next polygon_sizes[k] points, counter-clockwise).
 struct VtpData {
   std::vector<double> x_m, y_m;
   std::vector<VtpArray> point_data;  // one value (or vector) per point
   std::vector<int> line_from, line_to;
   std::vector<VtpArray> line_data;   // one value (or vector) per line
+  std::vector<int> polygon_sizes;
+  std::vector<VtpArray> polygon_data;  // one value (or vector) per polygon
+  std::vector<VtpStrings> polygon_names;
 };
 
 /// Writes `data` to path (atomically, via path.part).
@@ -34,7 +43,8 @@ struct PvdEntry {
   std::string file;  // relative to the .pvd
 };
 
-/// Writes the collection of frames (atomically).
+/// Writes the collection of frames (atomically), one entry per time and part: of entries sharing a
+/// time and a part, the last written is listed (ParaView would read each as a block of that time).
 void writePvd(const std::string& path, const std::vector<PvdEntry>& entries);
 
 }  // namespace gc

@@ -2,7 +2,9 @@
 // ParaView frames read back as a time series of the grains and contacts of the run.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "engine/units.hpp"
 
@@ -85,18 +87,24 @@ TEST(CollapseObservers, ParaViewFramesAtAnIntervalMakeAnEvenTimeSeries) {
   const auto files = attributes(pvd, "DataSet", "file");
   const auto times = attributes(pvd, "DataSet", "timestep");
   const double t_unit_s = std::sqrt(2 * sum.h0_m / (sum.g_over_g0 * kG0_m_s2));  // tau = t / t_unit
-  std::vector<double> interval_tau;
+  const auto parts = attributes(pvd, "DataSet", "part");
+  std::vector<double> frame_tau;
+  std::set<std::pair<std::string, std::string>> listed;
   for (std::size_t k = 0; k < files.size(); ++k) {
+    EXPECT_TRUE(listed.insert({times[k], parts[k]}).second) << "one entry per time and part: " << files[k];
     EXPECT_TRUE(std::filesystem::exists(dir + "/paraview/" + files[k])) << files[k];
-    if (files[k].rfind("grains_step_", 0) == 0) interval_tau.push_back(std::stod(times[k]) / t_unit_s);
+    if (files[k].rfind("grains_", 0) == 0) frame_tau.push_back(std::stod(times[k]) / t_unit_s);
   }
-  // tau = 0, 0.5, ..., up to the end of the run (stop at rest or max_tau 3).
+  // A frame at the first sample past each of tau = 0, 0.5, ..., up to the end of the run (stop at
+  // rest or max_tau 3): an interval frame, or the snapshot frame that fell on that sample.
   const double end_tau = sum.t_end_s / t_unit_s;
-  ASSERT_EQ(interval_tau.size(), static_cast<std::size_t>(std::floor(end_tau / 0.5 + 1e-9)) + 1) << pvd;
-  for (std::size_t i = 0; i < interval_tau.size(); ++i) {
-    EXPECT_GE(interval_tau[i], 0.5 * i - 1e-9);
-    EXPECT_LT(interval_tau[i], 0.5 * i + 0.05) << "the first sample past " << 0.5 * i;
+  const int intervals = static_cast<int>(std::floor(end_tau / 0.5 + 1e-9)) + 1;
+  for (int i = 0; i < intervals; ++i) {
+    const bool found = std::any_of(frame_tau.begin(), frame_tau.end(),
+                                   [&](double t) { return t >= 0.5 * i - 1e-9 && t < 0.5 * i + 0.05; });
+    EXPECT_TRUE(found) << "no frame at the first sample past tau = " << 0.5 * i << "\n" << pvd;
   }
+  EXPECT_LE(frame_tau.size(), static_cast<std::size_t>(intervals) + s.run.snapshot_tau.size() + 1) << pvd;
 }
 
 TEST(CollapseObservers, ParaViewFramesReadBackAsATimeSeries) {
@@ -109,12 +117,12 @@ TEST(CollapseObservers, ParaViewFramesReadBackAsATimeSeries) {
   const auto files = attributes(pvd, "DataSet", "file");
   const auto times = attributes(pvd, "DataSet", "timestep");
   const auto parts = attributes(pvd, "DataSet", "part");
-  ASSERT_EQ(files.size(), 2 * record.frames.size()) << "grains and contacts for every frame";
+  ASSERT_EQ(files.size(), 3 * record.frames.size()) << "grains, contacts and outlines for every frame";
   for (std::size_t k = 0; k < files.size(); ++k) {
     ASSERT_TRUE(std::filesystem::exists(pv + files[k])) << files[k];
-    EXPECT_EQ(parts[k], k % 2 ? "1" : "0");
-    if (k >= 2) {
-      EXPECT_GE(std::stod(times[k]), std::stod(times[k - 2])) << "times increase";
+    EXPECT_EQ(parts[k], std::to_string(k % 3));
+    if (k >= 3) {
+      EXPECT_GT(std::stod(times[k]), std::stod(times[k - 3])) << "one frame per time, times increase";
     }
   }
   // The final grains: one point per shape, with the arrays the header promises.

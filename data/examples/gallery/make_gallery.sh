@@ -45,8 +45,8 @@ if [ "$which" = small ] || [ "$which" = all ]; then
   "$bin"/collapse "$out/small.toml" --out "$out/small" --quiet
   cp "$out/small/collapse.gif" "$gallery/small_collapse.gif"
   if command -v pvbatch > /dev/null && command -v xvfb-run > /dev/null; then
-    xvfb-run -a pvbatch scenarios/paraview/frame_picture.py "$out/small/paraview/grains_tau_0.60.vtp" \
-      "$out/small/paraview/contacts_tau_0.60.vtp" "$gallery/paraview_tau_0.60.png"
+    xvfb-run -a pvbatch scenarios/paraview/frame_picture.py "$out/small/paraview/collapse.pvd" tau_0.60 \
+      "$gallery/paraview_tau_0.60.png"
   else
     echo "pvbatch or xvfb-run not installed: $gallery/paraview_tau_0.60.png not remade" >&2
   fi

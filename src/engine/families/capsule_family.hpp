@@ -52,6 +52,7 @@ struct CapsuleFamily {
   static constexpr ShapeFamily kId = ShapeFamily::Capsule;
   static constexpr ContactKind kContact = ContactKind::Capsule;
   static constexpr int kParaviewKind = 2;
+  static constexpr const char* kParaviewName = "capsule";
 
   /// Mass and moment of inertia about the body origin (with the parallel-axis term m |r|^2), Lc the
   /// core length, both the circle's values for Lc = 0:

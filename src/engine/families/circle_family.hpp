@@ -113,8 +113,9 @@ struct GluedKind : KindDefaults {
 struct CircleFamily {
   static constexpr ShapeFamily kId = ShapeFamily::Circle;
   static constexpr ContactKind kContact = ContactKind::Circle;
-  /// ParaView's kind code (paraview_frames.hpp); a circle of a glued grain is told apart there.
+  /// ParaView's kind code and name (paraview_frames.hpp); a circle of a glued grain is told apart there.
   static constexpr int kParaviewKind = 0;
+  static constexpr const char* kParaviewName = "circle";
 
   /// A part's mass and moment of inertia about the body origin (the parallel-axis term m |r|^2
   /// included): a sphere of diameter d (m = rho pi d^3 / 6, I = m d^2 / 10) or a disk of thickness d.

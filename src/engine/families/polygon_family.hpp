@@ -96,7 +96,8 @@ struct RectangleKind : CornerKindDefaults<RectangleKind> {
 struct PolygonFamily {
   static constexpr ShapeFamily kId = ShapeFamily::Polygon;
   static constexpr ContactKind kContact = ContactKind::Area;
-  static constexpr int kParaviewKind = 0;
+  static constexpr int kParaviewKind = 4;
+  static constexpr const char* kParaviewName = "polygon";
 
   /// A prism over its area (prismMass), its vertices already about the body origin.
   static MassProperties partMass(const ShapePart& p, double rho, MassModel model) {

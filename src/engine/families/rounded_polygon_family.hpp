@@ -59,6 +59,7 @@ struct RoundedPolygonFamily {
   static constexpr ShapeFamily kId = ShapeFamily::RoundedPolygon;
   static constexpr ContactKind kContact = ContactKind::Segments;
   static constexpr int kParaviewKind = 3;
+  static constexpr const char* kParaviewName = "rounded_polygon";
 
   /// A prism over its exact area and polar moment (rounded_polygon.hpp).
   static MassProperties partMass(const ShapePart& p, double rho, MassModel model) {

@@ -5,17 +5,36 @@
 
 #include "engine/families/registry.hpp"
 #include "engine/units.hpp"
+#include "experiments/column/observers/shape_boundary.hpp"
 #include "output/new_file.hpp"
 #include "output/output_schema.hpp"
 
 namespace gc {
+
+namespace {
+
+// A shape's kind: its family's code and name, a circle of a glued grain told apart.
+struct ShapeKind {
+  int code;
+  const char* name;
+};
+
+ShapeKind shapeKind(const GrainStore& g, std::size_t s) {
+  const ShapeKind k = visitFamily(g.shape_family[s], [](auto f) {
+    return ShapeKind{decltype(f)::kParaviewKind, decltype(f)::kParaviewName};
+  });
+  if (k.code == CircleFamily::kParaviewKind && g.shape_count[g.shape_body[s]] > 1) return {kGluedCircleKind, "glued_circle"};
+  return k;
+}
+
+}  // namespace
 
 VtpData grainPoints(const World& world) {
   const GrainStore& g = world.grains();
   VtpData d;
   VtpArray radius{"radius_m", 1, {}}, half{"half_length_m", 1, {}}, axis{"axis_rad", 1, {}},
       grain{"grain", 1, {}, true}, kind{"kind", 1, {}, true}, velocity{"velocity_m_s", 2, {}},
-      omega{"omega_rad_s", 1, {}}, speed{"speed_m_s", 1, {}};
+      omega{"omega_rad_s", 1, {}}, speed{"speed_m_s", 1, {}}, force{"force_N", 2, {}}, torque{"torque_N_m", 1, {}};
   for (std::size_t s = 0; s < g.shapeCount(); ++s) {
     const int b = g.shape_body[s];
     d.x_m.push_back(g.shape_x_m[s]);
@@ -25,25 +44,58 @@ VtpData grainPoints(const World& world) {
     // The axis direction in (-pi, pi]: a grain that has turned many times reads as its direction.
     axis.values.push_back(std::remainder(g.angle_rad[b] + g.shape_axis_rad[s], 2 * kPi));
     grain.values.push_back(b);
-    // The family's code, and 1 for a circle of a glued grain.
-    const int code = visitFamily(g.shape_family[s], [](auto f) { return decltype(f)::kParaviewKind; });
-    kind.values.push_back(code == 0 && g.shape_count[b] > 1 ? 1 : code);
+    kind.values.push_back(shapeKind(g, s).code);
     velocity.values.push_back(g.vx_m_s[b]);
     velocity.values.push_back(g.vy_m_s[b]);
     omega.values.push_back(g.omega_rad_s[b]);
     speed.values.push_back(std::hypot(g.vx_m_s[b], g.vy_m_s[b]));
+    // The grain's total force and torque of the last force pass, gravity included (LIGGGHTS's
+    // f and tq of dump custom): equal on every shape of a glued grain.
+    force.values.push_back(g.fx_N[b]);
+    force.values.push_back(g.fy_N[b]);
+    torque.values.push_back(g.torque_N_m[b]);
   }
-  d.point_data = {radius, half, axis, grain, kind, velocity, omega, speed};
+  d.point_data = {radius, half, axis, grain, kind, velocity, omega, speed, force, torque};
+  return d;
+}
+
+VtpData grainBoundaries(const World& world) {
+  const GrainStore& g = world.grains();
+  VtpData d;
+  VtpArray grain{"grain", 1, {}, true}, kind{"kind", 1, {}, true}, velocity{"velocity_m_s", 2, {}},
+      speed{"speed_m_s", 1, {}}, omega{"omega_rad_s", 1, {}};
+  VtpStrings kind_name{"kind_name", {}};
+  std::vector<double> x, y;
+  for (std::size_t s = 0; s < g.shapeCount(); ++s) {
+    const int b = g.shape_body[s];
+    shapeBoundary(g, s, &x, &y);
+    d.x_m.insert(d.x_m.end(), x.begin(), x.end());
+    d.y_m.insert(d.y_m.end(), y.begin(), y.end());
+    d.polygon_sizes.push_back(static_cast<int>(x.size()));
+    const ShapeKind k = shapeKind(g, s);
+    grain.values.push_back(b);
+    kind.values.push_back(k.code);
+    kind_name.values.push_back(k.name);
+    velocity.values.push_back(g.vx_m_s[b]);
+    velocity.values.push_back(g.vy_m_s[b]);
+    speed.values.push_back(std::hypot(g.vx_m_s[b], g.vy_m_s[b]));
+    omega.values.push_back(g.omega_rad_s[b]);
+  }
+  d.polygon_data = {grain, kind, velocity, speed, omega};
+  d.polygon_names = {kind_name};
   return d;
 }
 
 VtpData contactLines(const World& world) {
   VtpData d;
-  // Per contact: both grains' ids (grain_j -1 for a wall), the forces, the unit normal from i to j
-  // (or the wall), the normal force vector fn n and the branch vector from i's shape to j's: what a
-  // force-chain picture draws (docs/outputs.md, "ParaView").
+  // Per contact (LIGGGHTS's dump local of pair/gran/local): both grains' ids (grain_j -1 for a
+  // wall), the forces, the overlap, the unit normal from i to j (or into the wall), the point it
+  // acts at, the forces i exerts on j (or on the wall) as vectors, fn n and -ft t with t = (-n_y,
+  // n_x) (ContactRecord), and the branch vector from i's shape to j's: what a force-chain picture
+  // draws (docs/outputs.md, "ParaView").
   VtpArray fn{"fn_N", 1, {}}, ft{"ft_N", 1, {}}, overlap{"overlap_m", 1, {}}, normal{"normal", 2, {}};
-  VtpArray gi{"grain_i", 1, {}, true}, gj{"grain_j", 1, {}, true}, force{"normal_force_N", 2, {}}, branch{"branch_m", 2, {}};
+  VtpArray gi{"grain_i", 1, {}, true}, gj{"grain_j", 1, {}, true}, force{"normal_force_N", 2, {}},
+      tangential{"tangential_force_N", 2, {}}, point{"contact_point_m", 2, {}}, branch{"branch_m", 2, {}};
   for (const ContactRecord& r : world.contacts()) {
     const int first = static_cast<int>(d.x_m.size());
     d.x_m.push_back(r.ax_m);
@@ -55,18 +107,15 @@ VtpData contactLines(const World& world) {
     fn.values.push_back(r.fn_N);
     ft.values.push_back(r.ft_N);
     overlap.values.push_back(r.overlap_m);
-    const double len = std::hypot(r.bx_m - r.ax_m, r.by_m - r.ay_m);
-    const double nx = len > 0 ? (r.bx_m - r.ax_m) / len : 0.0, ny = len > 0 ? (r.by_m - r.ay_m) / len : 0.0;
-    normal.values.push_back(nx);
-    normal.values.push_back(ny);
+    normal.values.insert(normal.values.end(), {r.nx, r.ny});
     gi.values.push_back(r.grain_i);
     gj.values.push_back(r.grain_j);
-    force.values.push_back(r.fn_N * nx);
-    force.values.push_back(r.fn_N * ny);
-    branch.values.push_back(r.bx_m - r.ax_m);
-    branch.values.push_back(r.by_m - r.ay_m);
+    force.values.insert(force.values.end(), {r.fn_N * r.nx, r.fn_N * r.ny});
+    tangential.values.insert(tangential.values.end(), {r.ft_N * r.ny, -r.ft_N * r.nx});
+    point.values.insert(point.values.end(), {r.px_m, r.py_m});
+    branch.values.insert(branch.values.end(), {r.bx_m - r.ax_m, r.by_m - r.ay_m});
   }
-  d.line_data = {fn, ft, overlap, normal, gi, gj, force, branch};
+  d.line_data = {fn, ft, overlap, normal, gi, gj, force, tangential, point, branch};
   return d;
 }
 
@@ -76,18 +125,30 @@ void ParaViewFrames::start(const CollapseContext& c) {
 
 void ParaViewFrames::sample(const CollapseContext& c, const CollapseSample& s) {
   if (interval_tau_ <= 0 || s.tau + 1e-9 < next_tau_) return;
-  write(c, "step_" + std::to_string(c.world.steps()));
+  // A snapshot frame of this very time already stands for it: one frame per time.
+  if (entries_.empty() || entries_.back().time_s != c.world.time_s()) write(c, "step_" + std::to_string(c.world.steps()));
   while (next_tau_ <= s.tau + 1e-9) next_tau_ += interval_tau_;  // frames on a fixed grid of tau
 }
 
-void ParaViewFrames::frame(const CollapseContext& c, const std::string& name) { write(c, name); }
+void ParaViewFrames::frame(const CollapseContext& c, const std::string& name) {
+  // An interval frame of this very time (the sample came first) gives way to the named one: its
+  // files, which this run wrote, are removed, so that each time has one frame.
+  if (entries_.size() >= static_cast<std::size_t>(kParts) && entries_.back().time_s == c.world.time_s() &&
+      entries_.back().file.find("_step_") != std::string::npos) {
+    for (int part = 0; part < kParts; ++part) {
+      removeOwnFile(c.dir + "/" + schema::kParaViewFolder + "/" + entries_.back().file);
+      entries_.pop_back();
+    }
+  }
+  write(c, name);
+}
 
 void ParaViewFrames::write(const CollapseContext& c, const std::string& name) {
   const std::string dir = c.dir + "/" + schema::kParaViewFolder + "/";
   writeVtp(dir + "grains_" + name + ".vtp", grainPoints(c.world));
   writeVtp(dir + "contacts_" + name + ".vtp", contactLines(c.world));
-  entries_.push_back({c.world.time_s(), 0, "grains_" + name + ".vtp"});
-  entries_.push_back({c.world.time_s(), 1, "contacts_" + name + ".vtp"});
+  writeVtp(dir + "outlines_" + name + ".vtp", grainBoundaries(c.world));
+  for (int part = 0; part < kParts; ++part) entries_.push_back({c.world.time_s(), part, kPartPrefix[part] + name + ".vtp"});
 }
 
 void ParaViewFrames::finish(const CollapseContext& c, const CollapseSummary&) {
@@ -116,11 +177,12 @@ void ParaViewFrames::resume(const CollapseContext& c, StateReader& r) {
     e.time_s = r.get<double>();
     e.part = r.get<int>();
     e.file = r.getString();
-    const std::string prefix = e.part == 0 ? "grains_" : "contacts_";
-    const bool ours = (e.part == 0 || e.part == 1) && e.file.rfind(prefix, 0) == 0 && e.file.size() > prefix.size() + 4 &&
+    const bool known = e.part >= 0 && e.part < kParts;
+    const std::string prefix = known ? kPartPrefix[e.part] : "";
+    const bool ours = known && e.file.rfind(prefix, 0) == 0 && e.file.size() > prefix.size() + 4 &&
                       e.file.compare(e.file.size() - 4, 4, ".vtp") == 0 &&
                       schema::isFrameName(e.file.substr(prefix.size(), e.file.size() - prefix.size() - 4));
-    if (!ours) r.fail("ParaView frames named as this tool names them (grains_<frame>.vtp, contacts_<frame>.vtp)");
+    if (!ours) r.fail("ParaView frames named as this tool names them (grains_, contacts_, outlines_<frame>.vtp)");
     entries_.push_back(e);
   }
 }

@@ -1,11 +1,17 @@
-// [output] paraview = true: paraview/grains_<frame>.vtp and contacts_<frame>.vtp at every
-// snapshot time and at the end, and with [output] paraview_interval_tau > 0 one frame that often
-// besides (named step_<step>, at the first sample past each multiple), collected in paraview/collapse.pvd (a time series; the grains are
-// part 0, the contacts part 1). Grains are points, one per shape (circle or capsule core centre),
-// with radius_m, half_length_m, axis_rad (a capsule's core direction), grain, kind (0 circle,
-// 1 sphere of a glued grain, 2 capsule, 3 rounded polygon: radius_m its bounding radius; polygons
-// read as 0), velocity_m_s, omega_rad_s, speed_m_s; contacts are lines
-// between the shapes (or from a shape to the wall) with fn_N, ft_N, overlap_m and normal.
+// [output] paraview = true: at every snapshot time and at the end, and with [output]
+// paraview_interval_tau > 0 one frame that often besides (named step_<step>, at the first sample
+// past each multiple), three files in paraview/, collected in paraview/collapse.pvd (a time series,
+// one entry per time and part):
+//   grains_<frame>.vtp (part 0): a point per shape (a circle's centre, a capsule's or polygon's
+//     centre) with radius_m, half_length_m, axis_rad (a capsule's core direction), grain, kind,
+//     velocity_m_s, omega_rad_s, speed_m_s, force_N and torque_N_m (the grain's, gravity included);
+//   contacts_<frame>.vtp (part 1): a line per contact between the shapes (or from a shape to the
+//     wall) with fn_N, ft_N, overlap_m, normal, contact_point_m, normal_force_N and
+//     tangential_force_N (vectors), branch_m, grain_i and grain_j;
+//   outlines_<frame>.vtp (part 2): each shape's boundary as a polygon (shape_boundary.hpp) with
+//     grain, kind, kind_name, velocity_m_s, speed_m_s and omega_rad_s per polygon.
+// kind: 0 circle, 1 circle of a glued grain, 2 capsule, 3 rounded polygon, 4 polygon (each
+// family's kParaviewKind), kind_name its name.
 #pragma once
 
 #include <vector>
@@ -32,8 +38,13 @@ class ParaViewFrames : public CollapseObserver {
   std::vector<PvdEntry> entries_;
 };
 
-/// The grains and contacts of a world as ParaView data (also used by tests).
+inline constexpr int kGluedCircleKind = 1;
+inline constexpr int kParts = 3;
+inline const char* const kPartPrefix[kParts] = {"grains_", "contacts_", "outlines_"};
+
+/// The grains, contacts and grain boundaries of a world as ParaView data (also used by tests).
 VtpData grainPoints(const World& world);
 VtpData contactLines(const World& world);
+VtpData grainBoundaries(const World& world);
 
 }  // namespace gc
