@@ -38,8 +38,28 @@ add_subdirectory(analysis)
 # cmake --install build --prefix P: the executables in P/bin, the shipped scenes, the starter
 # examples and the published values (which scaling reads) in P/share/granular_collapse, the docs
 # in P/share/doc/granular_collapse.
-install(TARGETS collapse dem swe gravity_study shape_study accuracy_cost liggghts_compare scaling swe_vs_dem
-        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set(GC_TOOLS collapse dem swe gravity_study shape_study accuracy_cost liggghts_compare scaling swe_vs_dem)
+install(TARGETS ${GC_TOOLS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Man pages made from each tool's --help and --version at build time (help2man), so that they say
+# what the tool says; installed in P/share/man/man1 (man -M P/share/man collapse).
+find_program(HELP2MAN help2man REQUIRED)  # help2man
+set(GC_MAN_PAGES)
+foreach(tool ${GC_TOOLS})
+  set(page "${PROJECT_BINARY_DIR}/man/man1/${tool}.1")
+  # The page is named for the tool, not for the project --version names first.
+  add_custom_command(OUTPUT "${page}" VERBATIM
+    COMMAND "${CMAKE_COMMAND}" -E make_directory "${PROJECT_BINARY_DIR}/man/man1"
+    COMMAND "${HELP2MAN}" --no-info --no-discard-stderr --section=1 --source=granular_collapse
+            "--version-string=${tool} ${PROJECT_VERSION}"
+            "--name=a tool of granular_collapse, the 2D granular column collapse in DEM" --output=${page}
+            $<TARGET_FILE:${tool}>
+    DEPENDS ${tool}
+    COMMENT "man page of ${tool}")
+  list(APPEND GC_MAN_PAGES "${page}")
+endforeach()
+add_custom_target(gc_man_pages ALL DEPENDS ${GC_MAN_PAGES})
+install(FILES ${GC_MAN_PAGES} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(DIRECTORY scenarios/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granular_collapse/scenes)
 install(FILES scenarios/paraview/frame_picture.py DESTINATION ${CMAKE_INSTALL_DATADIR}/granular_collapse/paraview)
 install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granular_collapse/examples)

@@ -9,7 +9,7 @@ endif()
 foreach(f bin/collapse bin/gravity_study bin/scaling bin/dem bin/swe bin/shape_study bin/liggghts_compare
           share/granular_collapse/scenes/default_column.toml share/granular_collapse/examples/first_column.toml
           share/granular_collapse/reference/published_scaling.csv
-          share/granular_collapse/paraview/frame_picture.py share/doc/granular_collapse/validation.md
+          share/granular_collapse/paraview/frame_picture.py share/man/man1/collapse.1 share/man/man1/scaling.1 share/doc/granular_collapse/validation.md
           share/doc/granular_collapse/README.md share/doc/granular_collapse/LICENSE)
   if(NOT EXISTS "${PREFIX}/${f}")
     message(FATAL_ERROR "not installed: ${f}")
