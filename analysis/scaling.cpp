@@ -575,7 +575,22 @@ void drawPlots(const Inputs& in, const FitMap& fitted, const LinesOfMu& m, doubl
   if (!skipped.empty())
     std::fprintf(stderr, "not drawn against a (no power law through fewer than 3 points, or no such column): %s\n",
                  skipped.c_str());
-  plotHeightAgainstGravity(out_dir + "/height_vs_gravity.png", out_dir + "/points.csv");
+  {
+    // The article's law at the study's mu (Eqs. 9-11, lambda read as ln: published_linear_laws.csv),
+    // drawn when the study holds one mu.
+    LawAtMu law;
+    const PublishedLine *beta = nullptr, *ln_lambda = nullptr;
+    for (const PublishedLine& p : in.published_lines) {
+      if (p.law == "beta_of_mu") beta = &p;
+      if (p.law == "ln_lambda_of_mu" && p.preferred) ln_lambda = &p;
+    }
+    if (beta && ln_lambda && !in.runs.empty()) {
+      const double mu = in.runs.front().mu;
+      law = {std::exp(ln_lambda->slope * mu + ln_lambda->intercept), beta->slope * mu + beta->intercept,
+             "article Eqs. 9-11"};
+    }
+    plotHeightAgainstGravity(out_dir + "/height_vs_gravity.png", out_dir + "/points.csv", in.runs, law);
+  }
   if (!m.laws.empty()) {
     LineInMu fit, published;
     if (const auto it = m.lines.find({"beta_of_mu", m.all_at_g0 ? "1" : "all"}); it != m.lines.end())

@@ -191,13 +191,65 @@ void plotTimeSeries(const std::string& png, const std::vector<RunResult>& runs,
   if (!script.empty()) runGnuplot(png, script);
 }
 
-void plotHeightAgainstGravity(const std::string& png, const std::string& points_csv) {
-  std::ostringstream s;
+void plotHeightAgainstGravity(const std::string& png, const std::string& points_csv, const std::vector<RunResult>& runs,
+                              const LawAtMu& published) {
+  if (runs.empty()) return;
+  // The columns: runs whose a lie within 3% of the smallest a of their group (one packing
+  // collapsed at several g keeps its a; packings of one target a scatter by about 1%).
+  std::vector<double> as;
+  for (const RunResult& r : runs) as.push_back(r.a);
+  std::sort(as.begin(), as.end());
+  std::vector<std::pair<double, double>> columns;  // [lo, hi] of each column's a
+  for (double a : as)
+    if (columns.empty() || a > 1.03 * columns.back().first) columns.push_back({a, a});
+    else columns.back().second = a;
+  double mu_lo = runs.front().mu, mu_hi = mu_lo;
+  for (const RunResult& r : runs) mu_lo = std::min(mu_lo, r.mu), mu_hi = std::max(mu_hi, r.mu);
+  char held[120];
+  if (mu_hi - mu_lo <= 1e-9 * mu_hi) std::snprintf(held, sizeof held, "μ = %g", mu_lo);
+  else std::snprintf(held, sizeof held, "every μ from %g to %g", mu_lo, mu_hi);
+  std::ostringstream s, plot;
   s << "set datafile separator ','\nset datafile columnheaders\nset logscale x\nset grid\n"
-    << "set title 'h∞ / h0 against g (the gravity article, Fig. 6)'\n"
-    << "set xlabel 'g / g0'\nset ylabel 'h∞ / h0'\nset cblabel 'a = h0 / x0'\n" << viridisPalette() << kKeyOutside
-    << "plot " << gnuplotString(points_csv) << " using (column('g_over_g0')):(column('h_inf_over_h0')):(column('a')) "
-    << "with points pt 7 ps 1.2 lc palette title 'runs (colour: a)'\n";
+    << "set title " << gnuplotString(std::string("h∞ / h0 against g, one colour per column (") + held +
+                                     "; the gravity article, Fig. 6)")
+    << "\nset xlabel 'g / g0'\nset ylabel 'h∞ / h0'\n" << kKeyOutside
+    // A margin round the points, so that none sits on the frame.
+    << "set autoscale fix\nset offsets graph 0.06, graph 0.06, graph 0.08, graph 0.08\n"
+    << "set xtics (0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100)\n";
+  const bool law = published.lambda > 0 && mu_hi - mu_lo <= 1e-9 * mu_hi;
+  if (columns.size() > 12) {
+    s << "set cblabel 'a = h0 / x0'\n" << viridisPalette();
+    plot << gnuplotString(points_csv)
+         << " using (column('g_over_g0')):(column('h_inf_over_h0')):(column('a')) with points pt 7 ps 1.2 lc palette "
+            "notitle";
+  } else {
+    s << "unset colorbox\n";
+    for (std::size_t i = 0; i < columns.size(); ++i) {
+      const auto [lo, hi] = columns[i];
+      const double a = 0.5 * (lo + hi);
+      const std::string colour = viridisColour(i, columns.size());
+      char clause[400];
+      std::snprintf(clause, sizeof clause,
+                    " using (column('a') >= %.10g && column('a') <= %.10g ? column('g_over_g0') : NaN):"
+                    "(column('h_inf_over_h0')) with points pt 7 ps 1.3 lc rgb '%s' title 'a = %.3g'",
+                    lo * (1 - 1e-9), hi * (1 + 1e-9), colour.c_str(), a);  // bounds that printing cannot round past
+      plot << (i ? ", " : "") << gnuplotString(points_csv) << clause;
+      if (law) {
+        // The article's law at the column's a: a horizontal line across the plot.
+        char line[240];
+        std::snprintf(line, sizeof line, ", %.10g with lines lw 1.5 dt 2 lc rgb '%s' notitle",
+                      published.lambda * std::pow(a, published.beta), colour.c_str());
+        plot << line;
+      }
+    }
+  }
+  if (law) {
+    char key[200];
+    std::snprintf(key, sizeof key, "%s (every g): %.3g a^%+.3f", published.source.c_str(), published.lambda,
+                  published.beta);
+    plot << ", NaN with lines lw 1.5 dt 2 lc rgb 'black' title " << gnuplotString(key);
+  }
+  s << "plot " << plot.str() << "\n";
   runGnuplot(png, s.str());
 }
 

@@ -10,14 +10,15 @@ void ProgressReport::sample(const CollapseContext& c, const CollapseSample& s) {
   if (s.tau <= first_tau_) return;
   const double max_tau = c.max_time_s / c.t_unit_s;
   const double per_tau_s = progress_.elapsed_s() / (s.tau - first_tau_);  // wall time per unit of tau so far
-  char left[160];
-  if (s.tau < kLatestMeasuredRestTau && kLatestMeasuredRestTau < max_tau)
-    std::snprintf(left, sizeof left, "estimated %.0f s left if it comes to rest by tau %.0f as the measured columns did, "
-                  "at most %.0f s (max_tau %.3g)", per_tau_s * (kLatestMeasuredRestTau - s.tau),
-                  kLatestMeasuredRestTau, per_tau_s * (max_tau - s.tau), max_tau);
-  else if (s.tau >= kLatestMeasuredRestTau)
-    std::snprintf(left, sizeof left, "past the latest measured rest (tau %.0f): at most %.0f s left (max_tau %.3g)",
-                  kLatestMeasuredRestTau, per_tau_s * (max_tau - s.tau), max_tau);
+  const double rest_tau = typicalRestTau(c.scene.column.grain);
+  char left[200];
+  if (s.tau < rest_tau && rest_tau < max_tau)
+    std::snprintf(left, sizeof left, "estimated %.0f s left if it comes to rest by tau %.0f as 9 in 10 measured columns "
+                  "of its shape did, at most %.0f s (max_tau %.3g)", per_tau_s * (rest_tau - s.tau), rest_tau,
+                  per_tau_s * (max_tau - s.tau), max_tau);
+  else if (s.tau >= rest_tau)
+    std::snprintf(left, sizeof left, "past tau %.0f, when 9 in 10 measured columns of its shape were at rest: at most "
+                  "%.0f s left (max_tau %.3g)", rest_tau, per_tau_s * (max_tau - s.tau), max_tau);
   else
     std::snprintf(left, sizeof left, "at most %.0f s left (max_tau %.3g)", per_tau_s * (max_tau - s.tau), max_tau);
   char line[400];
