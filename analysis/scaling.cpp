@@ -558,6 +558,11 @@ void drawPlots(const Inputs& in, const FitMap& fitted, const LinesOfMu& m, doubl
     ScalingLines lines;
     lines.lambda = it->second.law.lambda;
     lines.beta = it->second.law.beta;
+    for (double v : axes.colour_values) {
+      const auto of = fitted.find({q.name, groupName(axes.colour_column == "mu" ? "mu" : "g", v)});
+      lines.of_colour_lambda.push_back(of == fitted.end() ? 0.0 : of->second.law.lambda);
+      lines.of_colour_beta.push_back(of == fitted.end() ? 0.0 : of->second.law.beta);
+    }
     for (const std::string& shape : axes.shapes) {
       const auto of = fitted.find({q.name, "shape=" + shape});
       lines.of_shape.push_back({shape, of == fitted.end() ? 0.0 : of->second.law.lambda,

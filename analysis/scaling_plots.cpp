@@ -103,11 +103,23 @@ void plotScaling(const std::string& png, const std::string& points_csv, const st
                     axes.colour_column.c_str(), v, v, quantity.c_str(), viridisColour(i, n).c_str(), axes.colour_label.c_str(), v);
       s << (i ? ", " : "") << gnuplotString(points_csv) << clause;
     }
+    // Each value's own fit in its colour, one key entry for them all.
+    bool any = false;
+    for (std::size_t i = 0; i < n && i < lines.of_colour_lambda.size(); ++i) {
+      if (!(lines.of_colour_lambda[i] > 0)) continue;
+      char fit[200];
+      std::snprintf(fit, sizeof fit, ", %.6g * x**%.6g with lines lw 1.2 lc rgb '%s' notitle", lines.of_colour_lambda[i],
+                    lines.of_colour_beta[i], viridisColour(i, n).c_str());
+      s << fit;
+      any = true;
+    }
+    if (any) s << ", NaN with lines lw 1.2 lc rgb 'gray50' title " << gnuplotString("fit at each " + axes.colour_label);
   }
   char line[200];
   if (lines.lambda > 0) {
-    std::snprintf(line, sizeof line, ", %.6g * x**%.6g with lines lw 2 lc rgb 'black' title 'fit: %.3g a^%+.3f'",
-                  lines.lambda, lines.beta, lines.lambda, lines.beta);
+    const bool several = !lines.of_colour_lambda.empty();
+    std::snprintf(line, sizeof line, ", %.6g * x**%.6g with lines lw 2.5 lc rgb 'black' title '%s: %.3g a^%+.3f'",
+                  lines.lambda, lines.beta, several ? "fit over all" : "fit", lines.lambda, lines.beta);
     s << line;
   }
   if (lines.published_lambda > 0) {

@@ -23,6 +23,9 @@ struct ScalingLines {
     double lambda = 0, beta = 0;
   };
   std::vector<OfShape> of_shape;
+  // A study whose colour takes a few values (study_axes.hpp: mu or g): each value's own fit, in
+  // its colour (lambda 0: none), beside the fit over all, which is then marked as such.
+  std::vector<double> of_colour_lambda, of_colour_beta;
 };
 
 /// `quantity` of every run against a, log-log, coloured by what varies (study_axes.hpp), or by
