@@ -4,7 +4,7 @@
 // A pair exists while the fat AABBs of its two shapes overlap; it touches while the shapes
 // overlap. Its kind (narrow_phase.hpp) is fixed when it is added. Its history holds
 // history_size doubles, as many as the contact law's slots declare (contact_law.hpp), and is
-// reset when the pair stops touching.
+// forgotten when the pair stops touching (contact_memory.hpp: the only way to mark it apart).
 #pragma once
 
 #include <algorithm>
@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/contact/narrow_phase.hpp"
+#include "engine/contact_memory.hpp"
 #include "engine/state_stream.hpp"
 
 namespace gc {
@@ -36,6 +37,8 @@ struct PairList {
   /// Sets the doubles of history per pair; only before the first pair is added.
   void setHistorySize(int n);
   double* historyOf(std::size_t k) { return history_size_ ? &history[k * history_size_] : nullptr; }
+  /// The pairs' memory as the pair pass writes it (contact_memory.hpp).
+  ContactMemory memory() { return {history.data(), overlap_m.data(), fn_N.data(), ft_N.data()}; }
 
   /// Adds the pair (a, b) unless it is already listed. Returns true when added.
   bool add(int a, int b, PairKind kind);

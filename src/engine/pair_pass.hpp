@@ -71,7 +71,8 @@ template <class Law, bool kRotation, class Out>
 }
 
 // Grain pair k through the narrow phase of its kind: its forces go to `out` (body_forces.hpp) and
-// it returns whether it pushes. It touches only pair k's own slots (history, overlap, fn, ft), so
+// it returns whether it pushes; it is marked touching or apart (contact_memory.hpp, which forgets
+// the history of a pair that parts). It touches only pair k's own slots (history, overlap, fn, ft), so
 // pairs can be computed on several threads at once. A free function, not a lambda of the kernel:
 // a lambda shared with an OpenMP loop makes the serial loop keep its captures in memory (4% more
 // instructions per circle step, measured with callgrind).
@@ -110,15 +111,13 @@ template <class Law, bool kRotation, class Out>
   } else {
     f = segmentPairForce<Law, kRotation>(assemble, gp, g, sa, sb, history, &overlap, out);
   }
-  if (overlap == 0) {
-    // Not touching (fat AABBs still overlap): forget the history of this contact, once.
-    if (p.overlap_m[k] == 0) return false;
-    for (int h = 0; h < H; ++h) history[h] = 0;
+  const ContactMemory memory = p.memory();
+  if (overlap == 0) {  // not touching (the fat AABBs still overlap)
+    markApart<H>(memory, k);
+    return false;
   }
-  p.overlap_m[k] = overlap;
-  p.fn_N[k] = f.fn_N;
-  p.ft_N[k] = f.ft_N;
-  return overlap > 0;
+  markTouching(memory, k, overlap, f.fn_N, f.ft_N);
+  return true;
 }
 
 // The pairs on several threads, each into its own slot (KeepInSlot); the caller then adds them

@@ -20,34 +20,25 @@
 
 namespace gc::pass {
 
-// Wall slot `slot` found apart: its overlap set to 0 and its history forgotten, once.
-template <int H>
-[[gnu::always_inline]] inline void forgetWallSlot(std::size_t slot, double* history, double* overlap_out) {
-  if (overlap_out[slot] == 0) return;
-  overlap_out[slot] = 0;
-  for (int h = 0; h < H; ++h) history[slot * H + h] = 0;
-}
-
 // An end of shape s (a disk of radius_m) at wall slot `slot`: when `hit`, the contact cp's forces on
-// the grain and the slot's overlap and forces recorded; otherwise the slot forgotten. Always
+// the grain and the slot marked touching; otherwise marked apart (contact_memory.hpp). Always
 // inlined: g++ compiled it out of line, and its call for every shape end and wall was 11% of a
 // settled N3 column's instructions (callgrind).
 template <class Law, bool kRotation>
 [[gnu::always_inline]] inline void endWallContact(const ContactAssembler<Law, kRotation>& assemble,
                                                   const typename Law::Params& wp, GrainStore& g, std::size_t s,
                                                   std::size_t slot, bool hit, const SingleContact& cp, double radius_m,
-                                                  double* history, double* overlap_out, double* fn_out, double* ft_out) {
+                                                  const ContactMemory& memory) {
   constexpr int H = Law::kHistory;
   if (!hit) {
-    forgetWallSlot<H>(slot, history, overlap_out);
+    markApart<H>(memory, slot);
     return;
   }
   const int body = g.shape_body[s];
-  const ContactForce f = assemble.template apply<true>(wp, body, -1, radius_m, 0.0, cp, H ? history + slot * H : nullptr,
+  const ContactForce f = assemble.template apply<true>(wp, body, -1, radius_m, 0.0, cp,
+                                                       H ? memory.history + slot * H : nullptr,
                                                        AddToBodies<kRotation, true>{g, body, -1});
-  overlap_out[slot] = cp.point[0].overlap_m;
-  fn_out[slot] = f.fn_N;
-  ft_out[slot] = f.ft_N;
+  markTouching(memory, slot, cp.point[0].overlap_m, f.fn_N, f.ft_N);
 }
 
 // A polygon against a wall: the area law against the half-plane behind it, one slot per polygon.
@@ -55,24 +46,21 @@ template <class Law, bool kRotation>
 // the wall loop of other shapes stays small.
 template <class Law, bool kRotation>
 [[gnu::noinline]] void polygonWallContact(GrainStore& g, const NormalHooke::Params& area, const typename Law::Params& wp,
-                                          double dt_s, std::size_t s, const Wall& wall, double* history,
-                                          double* overlap_out, double* fn_out, double* ft_out) {
+                                          double dt_s, std::size_t s, const Wall& wall, const ContactMemory& memory) {
   constexpr int H = Law::kHistory;
   const std::size_t slot = g.wallSlot(s, 0);
   PolygonContactResult r;
   if (planeOverlap(wall, g.shape_x_m[s], g.shape_y_m[s], g.shape_radius_m[s]) > 0) {
     const int body = g.shape_body[s];
     r = polygonContact<typename Law::Tangential, typename Law::Rolling, kRotation>(
-        g, area, wp.friction, wp.rolling_friction, dt_s, s, s, &wall, H ? history + slot * H : nullptr,
+        g, area, wp.friction, wp.rolling_friction, dt_s, s, s, &wall, H ? memory.history + slot * H : nullptr,
         AddToBodies<kRotation, true>{g, body, -1});
   }
   if (r.depth_m <= 0) {
-    forgetWallSlot<H>(slot, history, overlap_out);
+    markApart<H>(memory, slot);
     return;
   }
-  overlap_out[slot] = r.depth_m;
-  fn_out[slot] = r.fn_N;
-  ft_out[slot] = r.ft_N;
+  markTouching(memory, slot, r.depth_m, r.fn_N, r.ft_N);
 }
 
 // A core of segments (a rounded polygon) against a wall: each end (a rounded polygon's core
@@ -81,16 +69,14 @@ template <class Law, bool kRotation>
 // capsules stays as small as it was.
 template <class Law, bool kRotation>
 [[gnu::noinline]] void endsWallContact(const ContactAssembler<Law, kRotation>& assemble, const typename Law::Params& wp,
-                                       GrainStore& g, std::size_t s, const Wall& wall, double* history,
-                                       double* overlap_out, double* fn_out, double* ft_out) {
+                                       GrainStore& g, std::size_t s, const Wall& wall, const ContactMemory& memory) {
   const bool near = planeOverlap(wall, g.shape_x_m[s], g.shape_y_m[s], g.shape_radius_m[s]) > 0;
   const int ends = endCount(g, s);
   const double radius_m = contactRadius_m(g, s);
   for (int v = 0; v < ends; ++v) {
     SingleContact cp;
     const bool hit = near && planeContact(wall, g, s, v, &cp);
-    endWallContact<Law, kRotation>(assemble, wp, g, s, g.wallSlot(s, v), hit, cp, radius_m, history, overlap_out,
-                                   fn_out, ft_out);
+    endWallContact<Law, kRotation>(assemble, wp, g, s, g.wallSlot(s, v), hit, cp, radius_m, memory);
   }
 }
 
@@ -101,16 +87,13 @@ void wallPass(const ContactAssembler<Law, kRotation>& assemble, const typename L
   for (std::size_t w = 0; w < walls.walls.size(); ++w) {
     const Wall& wall = walls.walls[w];
     if (!wall.active) continue;
-    double* history = walls.history[w].data();
-    double* overlap_out = walls.overlap_m[w].data();
-    double* fn_out = walls.fn_N[w].data();
-    double* ft_out = walls.ft_N[w].data();
+    const ContactMemory memory = walls.memory(w);
     double* apart_out = walls.apart_m[w].data();
     // One end per shape, slot wallSlot(s, 0) (= s with circles alone); a capsule's two ends in
     // slots wallSlot(s, 0) and (s, 1).
     auto touch = [&](std::size_t s, std::size_t slot, bool hit, const SingleContact& cp, double radius_m)
                      __attribute__((always_inline)) {
-      endWallContact<Law, kRotation>(assemble, wp, g, s, slot, hit, cp, radius_m, history, overlap_out, fn_out, ft_out);
+      endWallContact<Law, kRotation>(assemble, wp, g, s, slot, hit, cp, radius_m, memory);
     };
     if (!g.has_capsules && !g.has_polygons && !g.has_segment_cores) {
       for (std::size_t j = 0; j < shapes.size(); ++j) {
@@ -130,11 +113,11 @@ void wallPass(const ContactAssembler<Law, kRotation>& assemble, const typename L
       // loop reads anyway: a family test per shape here cost a capsule column's wall pass 12%).
       if (has_polygons || has_segment_cores) {
         if (g.isPolygon(s)) {
-          polygonWallContact<Law, kRotation>(g, area_wall, wp, dt_s, s, wall, history, overlap_out, fn_out, ft_out);
+          polygonWallContact<Law, kRotation>(g, area_wall, wp, dt_s, s, wall, memory);
           continue;
         }
         if (contactKind(g, s) == ContactKind::Segments) {
-          endsWallContact<Law, kRotation>(assemble, wp, g, s, wall, history, overlap_out, fn_out, ft_out);
+          endsWallContact<Law, kRotation>(assemble, wp, g, s, wall, memory);
           continue;
         }
       }

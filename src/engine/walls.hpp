@@ -6,6 +6,7 @@
 // (narrow_phase.hpp); they are not in the broadphase, and a removed wall costs nothing.
 #pragma once
 
+#include "engine/contact_memory.hpp"
 #include "engine/state_stream.hpp"
 
 #include <string>
@@ -57,6 +58,8 @@ struct WallSet {
   /// Every shape computed against every wall at the next step (the motion bounds were reset).
   void forgetSeparations();
   int historySize() const { return history_size_; }
+  /// Wall w's slots as the wall pass writes them (contact_memory.hpp).
+  ContactMemory memory(std::size_t w) { return {history[w].data(), overlap_m[w].data(), fn_N[w].data(), ft_N[w].data()}; }
 
   /// Checkpoints (world_state.cpp): which walls are active and every slot's history and last
   /// evaluation; restore() takes a saved set of the same walls and slots.

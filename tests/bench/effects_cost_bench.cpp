@@ -58,7 +58,7 @@ void BM_ColumnStep(benchmark::State& state) {
   static const Packing packing = prepareColumn(scene(kHertzHistory));
   const ColumnScene s = scene(v);
   const TimeStep dt = sceneTimeStep(s.engine, s.column.diameter_m, std::sqrt(2 * kG0_m_s2 * packing.height_m()));
-  World w = makeColumnWorld(s, packing, dt.dt_s, kG0_m_s2, true);
+  World w = makeColumnWorld(s, packing, dt.dt_s, true);
   w.prepare();
   // Let freezing take hold (a no-op for the other variants) before timing.
   if (v == kFrozen)

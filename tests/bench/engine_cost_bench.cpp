@@ -43,7 +43,7 @@ std::unique_ptr<World> settledWorld(int grains, bool released, int threads = 1) 
   s.engine.world.threads = threads;
   const Packing& p = settled(grains);
   const TimeStep dt = sceneTimeStep(s.engine, s.column.diameter_m, std::sqrt(2 * kG0_m_s2 * p.height_m()));
-  auto w = std::make_unique<World>(makeColumnWorld(s, p, dt.dt_s, kG0_m_s2, !released));
+  auto w = std::make_unique<World>(makeColumnWorld(s, p, dt.dt_s, !released));
   w->prepare();
   if (released)
     for (int i = 0; i < 200; ++i) w->step();  // flowing, not resting

@@ -55,7 +55,7 @@ void BM_SettledColumnStep(benchmark::State& state) {
   const ColumnScene s = scene(base);
   const TimeStep dt = sceneTimeStep(s.engine, s.column.diameter_m, std::sqrt(2 * kG0_m_s2 * p.height_m()),
                                     s.column.grain.isPolygon());
-  World w = makeColumnWorld(s, p, dt.dt_s, kG0_m_s2, true);
+  World w = makeColumnWorld(s, p, dt.dt_s, true);
   if (shape == kCirclesAndOneCapsule)
     w.addGrain(capsuleKind(3).shape(s.column.diameter_m), 0.0, p.height_m() + s.column.diameter_m, 0.0);
   w.prepare();

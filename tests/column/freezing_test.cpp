@@ -26,7 +26,7 @@ TEST(Freezing, ASettledColumnFreezesAndStaysPut) {
   const ColumnScene s = smallColumn();
   const Packing p = prepareColumn(s);
   const TimeStep dt = sceneTimeStep(s.engine, s.column.diameter_m, std::sqrt(2 * kG0_m_s2 * p.height_m()));
-  World w = makeColumnWorld(s, p, dt.dt_s, kG0_m_s2, true);
+  World w = makeColumnWorld(s, p, dt.dt_s, true);
   w.prepare();
   for (int i = 0; i < 30000; ++i) w.step();
   EXPECT_GT(w.frozenCount(), 0.8 * s.column.grains) << "most of a settled column rests";
@@ -44,7 +44,7 @@ World frozenColumnWithAFallingGrain(int* frozen_before) {
   const ColumnScene s = smallColumn();
   const Packing p = prepareColumn(s);
   const TimeStep dt = sceneTimeStep(s.engine, s.column.diameter_m, 1.0);
-  World w = makeColumnWorld(s, p, dt.dt_s, kG0_m_s2, true);
+  World w = makeColumnWorld(s, p, dt.dt_s, true);
   w.prepare();
   for (int i = 0; i < 30000; ++i) w.step();
   *frozen_before = w.frozenCount();

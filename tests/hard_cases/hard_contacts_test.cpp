@@ -89,7 +89,7 @@ TEST(HardContacts, ASettledColumnLeftForAMillionStepsStaysPut) {
   const ColumnScene s = test::smallColumnScene(40, 1.0);
   const Packing p = prepareColumn(s);
   const TimeStep dt = sceneTimeStep(s.engine, s.column.diameter_m, std::sqrt(2 * kG0_m_s2 * p.height_m()));
-  World w = makeColumnWorld(s, p, dt.dt_s, kG0_m_s2, /*walls_up=*/true);
+  World w = makeColumnWorld(s, p, dt.dt_s, /*walls_up=*/true);
   runGuarded(w, 20000, 1e-3);  // the packing starts at rest without contact history: let it take the load
   const std::vector<double> x = w.grains().x_m, y = w.grains().y_m;
   runGuarded(w, 1000000, 1e-3);

@@ -8,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "experiments/dimensionless_time.hpp"
 #include "scene/table_reader.hpp"
 #include "experiments/column/collapse_meter.hpp"
 #include "output/output_schema.hpp"
@@ -34,12 +35,12 @@ CollapseSummary runCollapse(const ColumnScene& scene, const Packing& packing, co
   refuseColumnsBeyondMemory(c, scene.engine.file);
   const double g = scene.engine.world.gravity_m_s2;
   const double h0 = packing.height_m(), x0 = packing.half_width_m;
-  const double t_unit = std::sqrt(2 * h0 / g);  // tau = t / sqrt(2 h0 / g) (gravity article Eq. 5)
+  const double t_unit = tauUnit_s(h0, g);
   double dmin = 1e300;
   for (const PackedGrain& p : packing.grains) dmin = std::min(dmin, p.diameter_m);
   const TimeStep dt = sceneTimeStep(scene.engine, dmin, std::sqrt(2 * g * h0), scene.column.grain.isPolygon());
 
-  World world = makeColumnWorld(scene, packing, dt.dt_s, g, /*walls_up=*/false);
+  World world = makeColumnWorld(scene, packing, dt.dt_s, /*walls_up=*/false);
   world.prepare();
   const double psi6 = bondOrientationalOrder(world.contacts(), static_cast<int>(packing.grains.size()));
   const CollapseContext context{scene, packing, world, dir, label, h0, x0, t_unit, run.max_tau * t_unit};

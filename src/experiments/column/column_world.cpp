@@ -4,11 +4,9 @@
 
 namespace gc {
 
-World makeColumnWorld(const ColumnScene& scene, const Packing& packing, double dt_s, double g_m_s2,
-                      bool walls_up) {
+World makeColumnWorld(const ColumnScene& scene, const Packing& packing, double dt_s, bool walls_up) {
   WorldSettings w = scene.engine.world;
   w.dt_s = dt_s;
-  w.gravity_m_s2 = g_m_s2;
   w.length_unit_m = scene.column.diameter_m;
   World world(w);
   world.addWall(floorWall(0.0, kFloor));

@@ -13,9 +13,9 @@ inline constexpr const char* kFloor = "floor";
 inline constexpr const char* kLeftWall = "left";    // at -x0 (both_walls) or the back wall at 0 (gate)
 inline constexpr const char* kRightWall = "right";  // at +x0: a side wall or the gate
 
-/// Grains at the packing's positions, at rest and without contact history; `g_m_s2` is gravity.
-World makeColumnWorld(const ColumnScene& scene, const Packing& packing, double dt_s, double g_m_s2,
-                      bool walls_up);
+/// Grains at the packing's positions, at rest and without contact history, in the scene's world
+/// (its gravity, materials and contact law: a preparation passes a scene with its own gravity).
+World makeColumnWorld(const ColumnScene& scene, const Packing& packing, double dt_s, bool walls_up);
 
 /// The walls removed at release: both side walls, or only the gate.
 void releaseColumn(World& world, Release release);

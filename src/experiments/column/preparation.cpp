@@ -68,11 +68,15 @@ std::vector<PackedGrain> latticePour(const ColumnSpec& c, const ColumnGeometry& 
 Packing settle(const ColumnScene& scene, const Packing& pour, PreparationReport* report) {
   const ColumnSpec& c = scene.column;
   const std::string& file = scene.engine.file;
-  const double g_prepare = c.prepare_gravity_g0 * kG0_m_s2;
+  // The pour settles under its own gravity ([column] prepare_gravity_g0), which the world takes
+  // from the scene as every world does.
+  ColumnScene settling = scene;
+  settling.engine.world.gravity_m_s2 = c.prepare_gravity_g0 * kG0_m_s2;
+  const double g_prepare = settling.engine.world.gravity_m_s2;
   const double pour_top = pour.height_m();
   const TimeStep dt = sceneTimeStep(scene.engine, c.diameter_m * (1 - c.polydispersity),
                                     std::sqrt(2 * g_prepare * pour_top), c.grain.isPolygon());
-  World world = makeColumnWorld(scene, pour, dt.dt_s, g_prepare, /*walls_up=*/true);
+  World world = makeColumnWorld(settling, pour, dt.dt_s, /*walls_up=*/true);
   GuardLimits limits = columnGuardLimits(pour, dt.bound_s);
 
   double mass = 0;

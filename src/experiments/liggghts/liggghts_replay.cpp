@@ -7,6 +7,7 @@
 #include "experiments/column/collapse_meter.hpp"
 #include "experiments/column/column_world.hpp"
 #include "experiments/column/packing_structure.hpp"
+#include "experiments/dimensionless_time.hpp"
 
 namespace gc {
 
@@ -20,7 +21,7 @@ World frameWorld(const ColumnScene& scene, const Packing& packing, const TimeSte
     at.grains[i].x_m = f.x_m[i];
     at.grains[i].y_m = f.y_m[i];
   }
-  World w = makeColumnWorld(scene, at, dt.dt_s, scene.engine.world.gravity_m_s2, /*walls_up=*/false);
+  World w = makeColumnWorld(scene, at, dt.dt_s, /*walls_up=*/false);
   GrainStore& g = w.grains();
   for (std::size_t i = 0; i < at.grains.size(); ++i) {
     g.vx_m_s[i] = f.vx_m_s[i];
@@ -59,10 +60,9 @@ LiggghtsMeasurement measureLiggghtsFrames(const ColumnScene& scene, const Packin
       throw std::runtime_error("grain id " + std::to_string(i + 1) +
                                " of the LIGGGHTS dump's first frame is not the packing's grain at rest");
   }
-  const double g = scene.engine.world.gravity_m_s2;
-  const double t_unit = std::sqrt(2 * packing.height_m() / g);  // gravity article Eq. 5
+  const double t_unit = tauUnit_s(packing.height_m(), scene.engine.world.gravity_m_s2);
   // The initial energy is this tool's packing at rest, as in runCollapse.
-  World initial = makeColumnWorld(scene, packing, dt.dt_s, g, /*walls_up=*/false);
+  World initial = makeColumnWorld(scene, packing, dt.dt_s, /*walls_up=*/false);
   initial.prepare();
   CollapseMeter meter(scene, packing, initial, t_unit);
   RestWatch rest(scene, t_unit);  // as runCollapse's

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "experiments/dimensionless_time.hpp"
 #include "output/csv_writer.hpp"
 
 namespace gc::swe {
@@ -39,7 +40,7 @@ RunResult runColumn(const Parameters& p, double h0, double x0, const RunOptions&
   const Solver solver(p, grid);
   State s = solver.column(h0, x0);
   const double volume0 = solver.volume(s);
-  const double t_unit = std::sqrt(2 * h0 / p.g_m_s2);
+  const double t_unit = tauUnit_s(h0, p.g_m_s2);
   auto top = [&]() {
     double m = 0;
     for (double h : s.h_m) m = std::max(m, h);
