@@ -38,6 +38,41 @@ TEST(Freezing, ASettledColumnFreezesAndStaysPut) {
   EXPECT_LT(worst, 1e-3 * s.column.diameter_m);
 }
 
+// Grains freezing and waking while the pair forces are gathered on two threads: the walked pairs
+// change with the frozen set, and the gather's index with them (pair_gather.hpp), so the
+// trajectory stays the one thread's to the last bit.
+TEST(Freezing, TwoThreadsFreezeAndWakeAsOneDoes) {
+  std::vector<World> worlds;
+  for (int threads : {1, 2}) {
+    ColumnScene s = smallColumn();
+    s.engine.world.threads = threads;
+    const Packing p = prepareColumn(s);
+    const TimeStep dt = sceneTimeStep(s.engine, s.column.diameter_m, std::sqrt(2 * kG0_m_s2 * p.height_m()));
+    worlds.push_back(makeColumnWorld(s, p, dt.dt_s, true));
+    worlds.back().prepare();
+  }
+  int frozen = 0;
+  for (int i = 0; i < 20000; ++i) {
+    for (World& w : worlds) w.step();
+    if (i == 12000) {
+      // A knock: the column's top grains sent down fast, so that frozen grains wake.
+      for (World& w : worlds) {
+        GrainStore& g = w.grains();
+        for (std::size_t b = 0; b < g.bodyCount(); ++b)
+          if (g.y_m[b] > 0.8 * g.y_m[g.bodyCount() - 1]) g.vy_m_s[b] = -0.05;
+      }
+    }
+    frozen = std::max(frozen, worlds[0].frozenCount());
+  }
+  ASSERT_GT(frozen, 0) << "grains must have frozen for the test to mean anything";
+  const GrainStore &a = worlds[0].grains(), &b = worlds[1].grains();
+  for (std::size_t i = 0; i < a.bodyCount(); ++i) {
+    ASSERT_EQ(a.x_m[i], b.x_m[i]) << "grain " << i;
+    ASSERT_EQ(a.y_m[i], b.y_m[i]) << "grain " << i;
+  }
+  EXPECT_EQ(worlds[0].frozenCount(), worlds[1].frozenCount());
+}
+
 // The small column settled for 30000 steps (most of it frozen: *frozen_before), then a grain
 // released two diameters above its top at 0.5 m/s downwards.
 World frozenColumnWithAFallingGrain(int* frozen_before) {
