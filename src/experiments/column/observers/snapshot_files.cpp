@@ -63,9 +63,7 @@ void SnapshotFiles::finish(const CollapseContext& c, const CollapseSummary& s) {
       std::snprintf(state, sizeof state, "%.0f%% of the deposit moving", 100 * p.moving_fraction);
     GrainPicture pic;
     pic.grains = p.grains;
-    // On the run's frame, so that the snapshots compare; the deposit at rest keeps the run's width
-    // but only its own height (a tall column's final picture was nine tenths sky).
-    pic.frame = !one_frame_ ? p.deposit : p.name == "final" ? FrameBox{box.x_lo_m, box.x_hi_m, 0.0, p.deposit.y_hi_m} : box;
+    pic.frame = one_frame_ ? box : p.deposit;
     pic.margin_m = frameMargin_m(c);
     pic.title = std::string(column) + "  |  tau = " + shortestNumber(std::round(100 * p.tau) / 100) + " (t = " +
                 shortestNumber(std::round(1e4 * p.t_s) / 1e4) + " s), " + state;

@@ -19,8 +19,7 @@ namespace gc {
 
 class SnapshotFiles : public CollapseObserver {
  public:
-  /// one_frame: every picture on the run's frame (the final one of the run's width and the deposit's
-  /// height); else each on its own deposit.
+  /// one_frame: every picture on the run's frame; else each on its own deposit.
   SnapshotFiles(bool pictures, bool one_frame) : pictures_(pictures), one_frame_(one_frame) {}
   void start(const CollapseContext& c) override;
   void sample(const CollapseContext&, const CollapseSample& s) override { last_ = s; }
