@@ -38,7 +38,6 @@ void Freezer::refresh(const GrainStore& g, const PairList& p) {
       if (!frozen_[g.shape_body[p.shape_a[k]]] || !frozen_[g.shape_body[p.shape_b[k]]])
         active_pairs_.push_back(static_cast<int>(k));
     pair_generation_ = p.generation();
-    ++active_generation_;
   }
   set_changed_ = false;
 }

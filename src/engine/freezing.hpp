@@ -61,8 +61,6 @@ class Freezer {
   /// The pairs with at least one grain not frozen (ascending); null when freezing is off. Throws
   /// std::logic_error when `pairs` changed since the last refresh (a phase forgot to call it).
   const std::vector<int>* activePairs(const PairList& pairs) const;
-  /// Changes whenever refresh() rebuilt the active pairs (lists of them built elsewhere are stale).
-  std::uint64_t activePairsGeneration() const { return active_generation_; }
 
   static constexpr int kInterval = 10;
 
@@ -83,7 +81,6 @@ class Freezer {
   // builds every list once.
   bool set_changed_ = true;
   std::uint64_t pair_generation_ = 0;  // PairList::generation() the pair list was built at
-  std::uint64_t active_generation_ = 0;
 };
 
 }  // namespace gc

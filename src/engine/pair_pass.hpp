@@ -136,4 +136,36 @@ template <class Law, bool kRotation>
   }
 }
 
+// The kept pair forces added to the bodies on several threads, each thread owning a contiguous
+// range of bodies and walking every pair in pair order: a body's sum takes its pairs in the order
+// the serial loop does, so the forces are bit for bit those of one thread. Each thread reads the
+// whole pair list but adds only to its own bodies; no two threads write one body.
+template <bool kRotation>
+[[gnu::noinline]] void parallelGather(GrainStore& g, const PairList& p, IndexList walk, int threads,
+                                      const BodyForces* forces, const char* pushes) {
+  const std::size_t bodies = g.bodyCount();
+#pragma omp parallel num_threads(threads)
+  {
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num()), nt = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t lo = bodies * t / nt, hi = bodies * (t + 1) / nt;
+    for (std::size_t j = 0; j < walk.size(); ++j) {
+      const std::size_t k = walk[j];
+      if (!pushes[k]) continue;
+      const std::size_t a = static_cast<std::size_t>(g.shape_body[p.shape_a[k]]);
+      const std::size_t b = static_cast<std::size_t>(g.shape_body[p.shape_b[k]]);
+      const BodyForces& f = forces[k];
+      if (a >= lo && a < hi) {
+        g.fx_N[a] += f.fx_N;
+        g.fy_N[a] += f.fy_N;
+        if constexpr (kRotation) g.torque_N_m[a] += f.torque_a_N_m;
+      }
+      if (b >= lo && b < hi) {
+        g.fx_N[b] -= f.fx_N;
+        g.fy_N[b] -= f.fy_N;
+        if constexpr (kRotation) g.torque_N_m[b] -= f.torque_b_N_m;
+      }
+    }
+  }
+}
+
 }  // namespace gc::pass

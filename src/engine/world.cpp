@@ -170,8 +170,7 @@ void World::forceKernel() {
     pair_pushes_.resize(p.size());
     pass::parallelPairContacts(assemble, gp, area_grain_, g, p, motion_m, walk, threads, pair_forces_.data(),
                                pair_pushes_.data());
-    gather_.update(g, p, walk, freezer_.activePairsGeneration());
-    gather_.gather<kRotation>(g, pair_forces_.data(), pair_pushes_.data(), threads);
+    pass::parallelGather<kRotation>(g, p, walk, threads, pair_forces_.data(), pair_pushes_.data());
   }
 
   // Walls: every end of every shape not frozen (wall_pass.hpp), shared out by whole grains on

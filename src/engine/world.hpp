@@ -19,7 +19,6 @@
 #include "engine/grain_store.hpp"
 #include "engine/material.hpp"
 #include "engine/motion_bound.hpp"
-#include "engine/pair_gather.hpp"
 #include "engine/pair_list.hpp"
 #include "engine/shapes.hpp"
 #include "engine/state_stream.hpp"
@@ -152,7 +151,6 @@ class World {
   MotionBound motion_;  // scenes with capsules: skips the pairs known to be apart (world.cpp)
   std::vector<BodyForces> pair_forces_;  // per pair, when threads > 1 (world.cpp)
   std::vector<char> pair_pushes_;
-  PairGather gather_;  // adds them to the bodies, each thread its own (pair_gather.hpp)
   bool rotation_ = false;
   bool ready_ = false;
   double time_s_ = 0;

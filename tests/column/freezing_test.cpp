@@ -38,9 +38,8 @@ TEST(Freezing, ASettledColumnFreezesAndStaysPut) {
   EXPECT_LT(worst, 1e-3 * s.column.diameter_m);
 }
 
-// Grains freezing and waking while the pair forces are gathered on two threads: the walked pairs
-// change with the frozen set, and the gather's index with them (pair_gather.hpp), so the
-// trajectory stays the one thread's to the last bit.
+// Grains freezing and waking while the pair forces are computed and gathered on two threads: the
+// walked pairs change with the frozen set, and the trajectory stays the one thread's to the last bit.
 TEST(Freezing, TwoThreadsFreezeAndWakeAsOneDoes) {
   std::vector<World> worlds;
   for (int threads : {1, 2}) {
