@@ -1,8 +1,9 @@
 // Narrow phase, one function per pair of shape kinds (as Box2D registers a collide function per
-// pair of shape types): circle-circle, pairs with a capsule (a circle is a capsule of zero
-// length there), and a shape end against a wall. The pair list records each pair's kind when
-// the broadphase first reports it, so a scene with one capsule sends only that capsule's pairs
-// down the capsule path.
+// pair of shape types): circle-circle and pairs with a capsule (a circle is a capsule of zero
+// length there) here, pairs with a polygon in polygon_contact.hpp, pairs with a core of segments
+// (rounded polygons and rectangles) in segment_core_contact.hpp, and a shape end against a wall.
+// The pair list records each pair's kind when the broadphase first reports it, so a scene with
+// one capsule sends only that capsule's pairs down the capsule path.
 #pragma once
 
 #include <cmath>
@@ -63,7 +64,7 @@ inline bool capsuleBoundsApart(const GrainStore& g, int sa, int sb, double* sepa
 }
 
 /// A pair with at least one capsule (capsule_contact.hpp) whose bounding circles overlap.
-/// Inlined into world.cpp's capsulePairForce (and the energy), so that the points stay in its frame
+/// Inlined into pair_pass.hpp's capsulePairForce (and the energy), so that the points stay in its frame
 /// (2% of a settled capsule column's step, shape_cost_bench).
 /// When they do not touch, *separation_m gets a lower bound on their gap. `likely_touching`
 /// (they touched at the last step) skips the quick tests for pairs apart.

@@ -1,7 +1,8 @@
 // The names of the families, one line each: the grain kinds a scene can ask for (GrainFamily), the
 // families of shapes a grain store holds (ShapeFamily) and how shapes touch (ContactKind). Each
 // family answers every question about its kinds and shapes in a unit of its own
-// (circle_family.hpp, capsule_family.hpp, polygon_family.hpp, rounded_polygon_family.hpp), found
+// (circle_family.hpp, capsule_family.hpp, polygon_family.hpp, rounded_polygon_family.hpp and
+// rounded_rectangle_family.hpp, a rounded polygon's grain kind), found
 // by visitKind and visitFamily (registry.hpp). A new family is its unit, its names here and its
 // cases in registry.hpp.
 #pragma once
