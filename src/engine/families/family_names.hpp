@@ -19,6 +19,9 @@ enum class GrainFamily : unsigned char {
   RoundedPolygon,   // a regular polygon of k sides swept by a disk, with the circle's area
   RoundedRectangle, // a rectangle of the capsule's length and width with round corners
 };
+/// How many GrainFamily names there are: a new family raises it, and registry.hpp's static_assert
+/// then asks for its unit.
+inline constexpr int kGrainFamilies = 7;
 
 /// What the engine computes a shape's contacts and geometry as (the parts of a grain).
 enum class ShapeFamily : unsigned char {
@@ -27,6 +30,8 @@ enum class ShapeFamily : unsigned char {
   Polygon,         // a sharp convex polygon (the area law, polygon_contact.hpp)
   RoundedPolygon,  // a convex core polygon swept by shape_rounding_m (rounded_polygon.hpp)
 };
+/// How many ShapeFamily names there are (as kGrainFamilies).
+inline constexpr int kShapeFamilies = 4;
 
 /// How shapes of a family touch, declared by each family's unit (kContact): the pair kind of two
 /// shapes follows from their two kinds (narrow_phase.hpp's pairKind), so a new family that touches

@@ -27,7 +27,24 @@ using ShapeUnits = UnitList<CircleFamily, CapsuleFamily, PolygonFamily, RoundedP
 using KindUnits = UnitList<CircleKind, GluedKind, CapsuleKind, PolygonKind, RectangleKind, RoundedPolygonKind,
                            RoundedRectangleKind>;
 
-/// fn(Unit{}) for the unit of `id` in the list (the last unit is not asked: every id is one of the list's).
+/// Whether the units' ids are 0 ... n-1, each once, for n = `families` names: then every id has its
+/// unit, and visitUnit below may take the last unit without asking its id.
+template <class... Units>
+constexpr bool everyIdHasOneUnit(int families, UnitList<Units...>) {
+  const int ids[] = {static_cast<int>(Units::kId)...};
+  if (static_cast<int>(sizeof...(Units)) != families) return false;
+  for (int id = 0; id < families; ++id) {
+    int found = 0;
+    for (int u : ids) found += u == id;
+    if (found != 1) return false;
+  }
+  return true;
+}
+static_assert(everyIdHasOneUnit(kShapeFamilies, ShapeUnits{}), "a ShapeFamily without its unit in ShapeUnits (or twice)");
+static_assert(everyIdHasOneUnit(kGrainFamilies, KindUnits{}), "a GrainFamily without its unit in KindUnits (or twice)");
+
+/// fn(Unit{}) for the unit of `id` in the list (the last unit is not asked: every id is one of the
+/// list's, which the static_asserts above hold).
 template <class Id, class F, class First, class... Rest>
 decltype(auto) visitUnit(Id id, F&& fn, UnitList<First, Rest...>) {
   if constexpr (sizeof...(Rest) == 0) {
