@@ -14,13 +14,17 @@ namespace gc {
 /// LIGGGHTS' fix check/timestep/gran reports, printed for comparison.
 double rayleighTime_s(double radius_m, double density_kg_m3, double youngs_Pa, double poisson);
 
+/// The default step: a twentieth of the shortest contact time (docs/accuracy_cost.md: the
+/// restitution of a binary collision within 1.5%).
+inline constexpr double kDefaultStepsPerContact = 20;
+
 struct TimeStepRequest {
   Material grain, wall;
   ContactModel contact;
   MassModel mass_model = MassModel::Sphere;
   double smallest_diameter_m = 0;
   double impact_speed_m_s = 1;  // the largest relative speed the scene can produce
-  double steps_per_contact = 20;
+  double steps_per_contact = kDefaultStepsPerContact;
   double dt_s = 0;              // requested step; 0 = derive it
   bool force_dt = false;        // accept a requested dt beyond the bound
   bool polygons = false;        // polygon grains: their area law's contact time counts too

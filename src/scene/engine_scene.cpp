@@ -59,14 +59,14 @@ GrainKind readGrainKind(TableReader& t) {
 }
 
 EngineScene readEngineScene(TableReader& r) {
-  EngineScene s;
+  EngineScene s;  // its members' initial values are the keys' defaults
   s.file = r.file();
 
   TableReader sim = r.table("simulation");
-  s.duration_s = sim.number("duration_s", 0.01, Range::positive());
+  s.duration_s = sim.number("duration_s", s.duration_s, Range::positive());
   s.output_interval_s = sim.number("output_interval_s", s.duration_s / 100, Range::positive());
   s.dt_s = sim.number("dt_s", 0, Range::nonNegative());
-  s.steps_per_contact = sim.number("steps_per_contact", 20, Range::closed(kMinStepsPerContact, 1e6));
+  s.steps_per_contact = sim.number("steps_per_contact", s.steps_per_contact, Range::closed(kMinStepsPerContact, 1e6));
   s.force_dt = sim.flag("force_dt", false);
   s.impact_speed_m_s = sim.number("impact_speed_m_s", 0, Range::nonNegative());
   s.setGravity_g0(sim.number("gravity_g0", 1.0, Range::closed(0, 1000)));

@@ -33,9 +33,9 @@ struct EngineScene {
   /// Gravity as g / g0, derived from the world's (what a summary reports).
   double gravity_g0() const { return world.gravity_m_s2 / kG0_m_s2; }
   void setGravity_g0(double g_over_g0) { world.gravity_m_s2 = g_over_g0 * kG0_m_s2; }
-  double duration_s = 0;
-  double output_interval_s = 0;
-  double steps_per_contact = 20;
+  double duration_s = 0.01;         // a dem scene's simulated time
+  double output_interval_s = 0;     // 0: duration_s / 100
+  double steps_per_contact = kDefaultStepsPerContact;
   double dt_s = 0;  // 0: derived from the contact time
   bool force_dt = false;
   double impact_speed_m_s = 0;  // 0: estimated from the grains' speeds and heights

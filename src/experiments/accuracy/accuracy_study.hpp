@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/time_step.hpp"
 #include "experiments/column/collapse_summary.hpp"
 #include "experiments/study/study.hpp"
 
@@ -25,7 +26,7 @@ namespace gc {
 /// changes in that column's scene.
 struct AccuracyVariant {
   std::string name, group;
-  double steps_per_contact = 20;
+  double steps_per_contact = kDefaultStepsPerContact;
   std::string column;
   std::function<void(ColumnScene&)> change;
 };
