@@ -55,9 +55,14 @@ struct ContactRecord {
   double ax_m = 0, ay_m = 0, bx_m = 0, by_m = 0;
   // Where it acts and its unit normal from i to j (or into the wall), as the force pass found them
   // (contact_frame.hpp): the normal force on j is fn_N (nx, ny), the tangential force on i
-  // ft_N (-ny, nx).
+  // ft_N (-ny, nx). Only when asked for (ContactDetail::WithFrames); 0 otherwise.
   double px_m = 0, py_m = 0, nx = 0, ny = 0;
 };
+
+/// What World::contacts() reports: each contact's forces and branch, or also its point and normal,
+/// which the narrow phase must run again to find (ParaView frames ask for them; the pictures,
+/// psi6 and the tests that count contacts do not pay for them).
+enum class ContactDetail { Forces, WithFrames };
 
 class World {
  public:
@@ -113,7 +118,7 @@ class World {
   double elasticEnergy_J() const;
 
   /// Touching contacts of the last force evaluation.
-  std::vector<ContactRecord> contacts() const;
+  std::vector<ContactRecord> contacts(ContactDetail detail = ContactDetail::Forces) const;
 
   /// Binds the contact law and computes the forces of the current state without advancing any
   /// contact history (done automatically before the first step).

@@ -52,7 +52,8 @@ void setFrame(bool found, const ContactFrame& f, ContactRecord* r) {
 
 }  // namespace
 
-std::vector<ContactRecord> World::contacts() const {
+std::vector<ContactRecord> World::contacts(ContactDetail detail) const {
+  const bool frames = detail == ContactDetail::WithFrames;
   const GrainStore& g = grains_;
   std::vector<ContactRecord> out;
   ContactFrame frame;
@@ -69,7 +70,7 @@ std::vector<ContactRecord> World::contacts() const {
     r.ay_m = g.shape_y_m[sa];
     r.bx_m = g.shape_x_m[sb];
     r.by_m = g.shape_y_m[sb];
-    setFrame(pairContactFrame(g, pairs_.kind[k], sa, sb, area_grain_, &frame), frame, &r);
+    if (frames) setFrame(pairContactFrame(g, pairs_.kind[k], sa, sb, area_grain_, &frame), frame, &r);
     out.push_back(r);
   }
   for (std::size_t wi = 0; wi < walls_.walls.size(); ++wi) {
@@ -91,7 +92,7 @@ std::vector<ContactRecord> World::contacts() const {
         r.ay_m = p.y;
         r.bx_m = r.ax_m - w.nx * dist;
         r.by_m = r.ay_m - w.ny * dist;
-        setFrame(wallContactFrame(g, w, s, end, area_wall_, &frame), frame, &r);
+        if (frames) setFrame(wallContactFrame(g, w, s, end, area_wall_, &frame), frame, &r);
         out.push_back(r);
       }
   }

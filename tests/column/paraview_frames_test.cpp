@@ -63,7 +63,7 @@ TEST(ParaViewFrames, ContactVectorsOfTwoCirclesAddUpToTheForce) {
   w.addGrain(circleGrain(d), 0, 0);
   w.addGrain(circleGrain(d), 0.999 * d, 0);
   w.prepare();
-  const std::vector<ContactRecord> r = w.contacts();
+  const std::vector<ContactRecord> r = w.contacts(ContactDetail::WithFrames);
   ASSERT_EQ(r.size(), 1u);
   EXPECT_NEAR(r[0].px_m, 0.4995 * d, 1e-12 * d);
   EXPECT_NEAR(r[0].py_m, 0.0, 1e-12 * d);

@@ -80,11 +80,11 @@ class ContactAssembler {
         f.torque_b_N_m += tb;
       }
     };
-    // The contact point of a point: along the normal from a's core, in the middle of the overlap.
+    // The contact point of a point (contact_points.hpp's contactPointOf).
     auto place = [&](const ContactPoint& q, double* px, double* py) {
-      const double reach = ra - 0.5 * q.overlap_m;
-      *px = q.on_a.x + q.normal.x * reach;
-      *py = q.on_a.y + q.normal.y * reach;
+      const Vec2 at = contactPointOf(q, ra);
+      *px = at.x;
+      *py = at.y;
     };
 
     if constexpr (kMax == 1) {
@@ -123,10 +123,8 @@ class ContactAssembler {
         mx += q.weight * q.normal.x;
         my += q.weight * q.normal.y;
       }
-      const double norm = std::sqrt(mx * mx + my * my);
-      const double nx = norm > 0 ? mx / norm : cp.point[0].normal.x;
-      const double ny = norm > 0 ? my / norm : cp.point[0].normal.y;
-      const double tx = -ny, ty = nx;
+      const Vec2 n = meanNormal(mx, my, cp.point[0]);
+      const double nx = n.x, ny = n.y, tx = -ny, ty = nx;
       double rvx, rvy;
       velocityAt(cx, cy, &rvx, &rvy);
       c.slide_m_s = rvx * tx + rvy * ty;

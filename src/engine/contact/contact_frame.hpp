@@ -7,7 +7,6 @@
 // times a run, not once a step.
 #pragma once
 
-#include <cmath>
 
 #include "engine/contact/narrow_phase.hpp"
 #include "engine/contact/polygon_contact.hpp"
@@ -24,19 +23,33 @@ struct ContactFrame {
   Vec2 normal;
 };
 
-/// The weighted point and normal of a set of touching points of shapes of contact radius ra (a's).
+/// The point and normal of a set of touching points of shapes of contact radius ra (a's), reduced
+/// as the force pass reduces them (contact_assembler.hpp): a single point where it acts along its
+/// own normal, several points at their weighted mean along their mean normal.
 template <int kMax>
 bool reduceContactPoints(const ContactPointSet<kMax>& cp, double ra, ContactFrame* out) {
   if (cp.count == 0) return false;
-  Vec2 c, m;
+  if (cp.count == 1) {
+    *out = {contactPointOf(cp.point[0], ra), cp.point[0].normal};
+    return true;
+  }
+  double cx = 0, cy = 0, mx = 0, my = 0;
   for (int i = 0; i < cp.count; ++i) {
     const ContactPoint& q = cp.point[i];
-    c = c + q.weight * (q.on_a + (ra - 0.5 * q.overlap_m) * q.normal);
-    m = m + q.weight * q.normal;
+    const Vec2 at = contactPointOf(q, ra);
+    cx += q.weight * at.x;
+    cy += q.weight * at.y;
+    mx += q.weight * q.normal.x;
+    my += q.weight * q.normal.y;
   }
-  const double norm = std::sqrt(dot(m, m));
-  out->point = c;
-  out->normal = norm > 0 ? (1.0 / norm) * m : cp.point[0].normal;
+  *out = {{cx, cy}, meanNormal(mx, my, cp.point[0])};
+  return true;
+}
+
+/// A polygon contact's frame: its load point along its chord's normal (polygon_contact.hpp).
+inline bool polygonContactFrame(const PolygonGeometry& q, ContactFrame* out) {
+  if (!q.overlap.touching()) return false;
+  *out = {q.overlap.load_point, q.overlap.normal};
   return true;
 }
 
@@ -53,12 +66,8 @@ inline bool pairContactFrame(const GrainStore& g, PairKind kind, int sa, int sb,
       double separation_m = 0;
       return reduceContactPoints(capsulePair(g, sa, sb, &separation_m), g.shape_radius_m[sa], out);
     }
-    case PairKind::WithPolygon: {
-      const PolygonGeometry q = polygonGeometry(g, area, sa, sb, nullptr);
-      if (!q.overlap.touching()) return false;
-      *out = {q.overlap.load_point, q.overlap.normal};
-      return true;
-    }
+    case PairKind::WithPolygon:
+      return polygonContactFrame(polygonGeometry(g, area, sa, sb, nullptr), out);
     case PairKind::WithSegments:
       return reduceContactPoints(segmentCoreContact(g, sa, sb), contactRadius_m(g, sa), out);
   }
@@ -68,12 +77,7 @@ inline bool pairContactFrame(const GrainStore& g, PairKind kind, int sa, int sb,
 /// The frame of end e of shape s against wall w (a polygon: its one slot, e = 0).
 inline bool wallContactFrame(const GrainStore& g, const Wall& w, std::size_t s, int e, const NormalHooke::Params& area,
                              ContactFrame* out) {
-  if (g.isPolygon(s)) {
-    const PolygonGeometry q = polygonGeometry(g, area, s, s, &w);
-    if (!q.overlap.touching()) return false;
-    *out = {q.overlap.load_point, q.overlap.normal};
-    return true;
-  }
+  if (g.isPolygon(s)) return polygonContactFrame(polygonGeometry(g, area, s, s, &w), out);
   SingleContact cp;
   return planeContact(w, g, s, e, &cp) && reduceContactPoints(cp, contactRadius_m(g, s), out);
 }

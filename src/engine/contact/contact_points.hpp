@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 
 #include "engine/geometry/segment_distance.hpp"
 
@@ -41,5 +42,20 @@ struct ContactPointSet {
 
 using SingleContact = ContactPointSet<1>;
 using ContactPoints = ContactPointSet<3>;
+
+/// Where point q acts: along its normal from a's core (ra: a's contact radius), in the middle of
+/// the overlap. The force pass (contact_assembler.hpp) and the contact's frame for output
+/// (contact_frame.hpp) both place a point so.
+inline Vec2 contactPointOf(const ContactPoint& q, double ra) {
+  const double reach = ra - 0.5 * q.overlap_m;
+  return {q.on_a.x + q.normal.x * reach, q.on_a.y + q.normal.y * reach};
+}
+
+/// The unit normal of a contact of several points: the sum (mx, my) of their weighted normals made
+/// unit, or the first point's normal when they cancel.
+inline Vec2 meanNormal(double mx, double my, const ContactPoint& first) {
+  const double norm = std::sqrt(mx * mx + my * my);
+  return norm > 0 ? Vec2{mx / norm, my / norm} : first.normal;
+}
 
 }  // namespace gc

@@ -96,7 +96,7 @@ VtpData contactLines(const World& world) {
   VtpArray fn{"fn_N", 1, {}}, ft{"ft_N", 1, {}}, overlap{"overlap_m", 1, {}}, normal{"normal", 2, {}};
   VtpArray gi{"grain_i", 1, {}, true}, gj{"grain_j", 1, {}, true}, force{"normal_force_N", 2, {}},
       tangential{"tangential_force_N", 2, {}}, point{"contact_point_m", 2, {}}, branch{"branch_m", 2, {}};
-  for (const ContactRecord& r : world.contacts()) {
+  for (const ContactRecord& r : world.contacts(ContactDetail::WithFrames)) {
     const int first = static_cast<int>(d.x_m.size());
     d.x_m.push_back(r.ax_m);
     d.y_m.push_back(r.ay_m);
