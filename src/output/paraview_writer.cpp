@@ -141,15 +141,9 @@ void writePvd(const std::string& path, const std::vector<PvdEntry>& entries) {
   std::ostringstream s;
   s << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
     << "  <Collection>\n";
-  for (std::size_t k = 0; k < entries.size(); ++k) {
-    const PvdEntry& e = entries[k];
-    bool later = false;  // a later entry of the same time and part replaces this one
-    for (std::size_t j = k + 1; j < entries.size() && !later; ++j)
-      later = entries[j].time_s == e.time_s && entries[j].part == e.part;
-    if (later) continue;
+  for (const PvdEntry& e : entries)
     s << "    <DataSet timestep=\"" << shortestNumber(e.time_s) << "\" part=\"" << e.part << "\" file=\"" << e.file
       << "\"/>\n";
-  }
   s << "  </Collection>\n</VTKFile>\n";
   writeFileAtomically(path, s.str());
 }

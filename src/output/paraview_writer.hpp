@@ -43,8 +43,8 @@ struct PvdEntry {
   std::string file;  // relative to the .pvd
 };
 
-/// Writes the collection of frames (atomically), one entry per time and part: of entries sharing a
-/// time and a part, the last written is listed (ParaView would read each as a block of that time).
+/// Writes the collection of frames (atomically). ParaView reads entries sharing a time and a part
+/// as several blocks of that time: the caller lists one per time and part.
 void writePvd(const std::string& path, const std::vector<PvdEntry>& entries);
 
 }  // namespace gc

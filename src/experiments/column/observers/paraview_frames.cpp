@@ -125,29 +125,30 @@ void ParaViewFrames::start(const CollapseContext& c) {
 
 void ParaViewFrames::sample(const CollapseContext& c, const CollapseSample& s) {
   if (interval_tau_ <= 0 || s.tau + 1e-9 < next_tau_) return;
-  // A snapshot frame of this very time already stands for it: one frame per time.
-  if (entries_.empty() || entries_.back().time_s != c.world.time_s()) write(c, "step_" + std::to_string(c.world.steps()));
+  write(c, "step_" + std::to_string(c.world.steps()), /*interval=*/true);
   while (next_tau_ <= s.tau + 1e-9) next_tau_ += interval_tau_;  // frames on a fixed grid of tau
 }
 
-void ParaViewFrames::frame(const CollapseContext& c, const std::string& name) {
-  // An interval frame of this very time (the sample came first) gives way to the named one: its
-  // files, which this run wrote, are removed, so that each time has one frame.
-  if (entries_.size() >= static_cast<std::size_t>(kParts) && entries_.back().time_s == c.world.time_s() &&
-      entries_.back().file.find("_step_") != std::string::npos) {
+void ParaViewFrames::frame(const CollapseContext& c, const std::string& name) { write(c, name, /*interval=*/false); }
+
+void ParaViewFrames::write(const CollapseContext& c, const std::string& name, bool interval) {
+  const std::string dir = c.dir + "/" + schema::kParaViewFolder + "/";
+  // One frame per time in the collection, so that ParaView reads one block per part at every time:
+  // an interval frame is not written where a frame of this time stands; a named frame (a snapshot,
+  // the final one) takes the place of the frame written at its time before it, whose files are
+  // removed when they were an interval frame's (this run wrote them; a snapshot's stay).
+  const bool framed = entries_.size() >= static_cast<std::size_t>(kParts) && entries_.back().time_s == c.world.time_s();
+  if (framed && interval) return;
+  if (framed) {
+    const bool earlier_interval = entries_.back().file.find("_step_") != std::string::npos;
     for (int part = 0; part < kParts; ++part) {
-      removeOwnFile(c.dir + "/" + schema::kParaViewFolder + "/" + entries_.back().file);
+      if (earlier_interval) removeOwnFile(dir + entries_.back().file);
       entries_.pop_back();
     }
   }
-  write(c, name);
-}
-
-void ParaViewFrames::write(const CollapseContext& c, const std::string& name) {
-  const std::string dir = c.dir + "/" + schema::kParaViewFolder + "/";
-  writeVtp(dir + "grains_" + name + ".vtp", grainPoints(c.world));
-  writeVtp(dir + "contacts_" + name + ".vtp", contactLines(c.world));
-  writeVtp(dir + "outlines_" + name + ".vtp", grainBoundaries(c.world));
+  writeVtp(dir + kPartPrefix[0] + name + ".vtp", grainPoints(c.world));
+  writeVtp(dir + kPartPrefix[1] + name + ".vtp", contactLines(c.world));
+  writeVtp(dir + kPartPrefix[2] + name + ".vtp", grainBoundaries(c.world));
   for (int part = 0; part < kParts; ++part) entries_.push_back({c.world.time_s(), part, kPartPrefix[part] + name + ".vtp"});
 }
 

@@ -32,7 +32,7 @@ class ParaViewFrames : public CollapseObserver {
   void resume(const CollapseContext& c, StateReader& r) override;
 
  private:
-  void write(const CollapseContext& c, const std::string& name);
+  void write(const CollapseContext& c, const std::string& name, bool interval);
   double interval_tau_;
   double next_tau_ = 0;
   std::vector<PvdEntry> entries_;
