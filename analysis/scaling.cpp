@@ -589,11 +589,12 @@ void drawPlots(const Inputs& in, const FitMap& fitted, const LinesOfMu& m, doubl
       if (p.law == "beta_of_mu") beta = &p;
       if (p.law == "ln_lambda_of_mu" && p.preferred) ln_lambda = &p;
     }
-    if (beta && ln_lambda && !in.runs.empty()) {
-      const double mu = in.runs.front().mu;
+    const double mu = in.runs.front().mu;
+    const bool one_mu = std::all_of(in.runs.begin(), in.runs.end(),
+                                    [&](const RunResult& r) { return std::fabs(r.mu - mu) <= 1e-9 * mu; });
+    if (beta && ln_lambda && one_mu)
       law = {std::exp(ln_lambda->slope * mu + ln_lambda->intercept), beta->slope * mu + beta->intercept,
              "article Eqs. 9-11"};
-    }
     plotHeightAgainstGravity(out_dir + "/height_vs_gravity.png", out_dir + "/points.csv", in.runs, law);
   }
   if (!m.laws.empty()) {

@@ -228,7 +228,7 @@ void plotHeightAgainstGravity(const std::string& png, const std::string& points_
     // A margin round the points, so that none sits on the frame.
     << "set autoscale fix\nset offsets graph 0.06, graph 0.06, graph 0.08, graph 0.08\n"
     << "set xtics (0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100)\n";
-  const bool law = published.lambda > 0 && mu_hi - mu_lo <= 1e-9 * mu_hi;
+  const bool law = published.lambda > 0;
   if (columns.size() > 12) {
     s << "set cblabel 'a = h0 / x0'\n" << viridisPalette();
     plot << gnuplotString(points_csv)

@@ -46,15 +46,16 @@ std::string timeSeriesScript(const std::vector<RunResult>& runs, const std::vect
                              const std::string& ylabel, bool log_y, bool free_fall,
                              double end_tau = std::numeric_limits<double>::quiet_NaN());
 
-/// The article's law of h_inf/h0 at one mu, lambda(mu) a^beta(mu) (its Eqs. 9-11), independent of g.
+/// The article's law of h_inf/h0 at the study's one mu, lambda(mu) a^beta(mu) (its Eqs. 9-11),
+/// independent of g (none for a study of several mu).
 struct LawAtMu {
   double lambda = 0, beta = 0;  // lambda 0: none
   std::string source;
 };
 
 /// h_inf/h0 against g/g0, one colour per column (runs whose a agree within 3%, named in the key;
-/// a colour bar when there are more than 12), the title naming the mu it holds; with the article's
-/// law at that mu as a dashed line per column in its colour: the gravity article's Fig. 6.
+/// a colour bar when there are more than 12), the title naming the mu it holds; with `published`
+/// (when given) as a dashed line per column in its colour: the gravity article's Fig. 6.
 void plotHeightAgainstGravity(const std::string& png, const std::string& points_csv, const std::vector<RunResult>& runs,
                               const LawAtMu& published);
 
