@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/contact/normal_hertz.hpp"
 #include "engine/families/registry.hpp"
 #include "engine/guard.hpp"
 #include "engine/units.hpp"
@@ -160,7 +161,7 @@ void refuseGrainsTooSoftForTheirWeight(const ColumnScene& scene, double column_h
   const Material& m = scene.engine.world.grain;
   const double g = std::max(c.prepare_gravity_g0, scene.engine.gravity_g0()) * kG0_m_s2;
   const double d = c.diameter_m;
-  const double load_N = m.density_kg_m3 * g * column_height_m * M_PI * d * d / 6;
+  const double load_N = m.density_kg_m3 * g * column_height_m * kPi * d * d / 6;
   const double e_star_Pa = combine(m, m).Ystar_Pa;  // Y / (2 (1 - nu^2)) for two grains alike
   const double overlap_m = std::pow(3 * load_N / (4 * e_star_Pa * std::sqrt(d / 4)), 2.0 / 3.0);
   const double bound_m = 0.25 * 0.5 * d * (1 - c.polydispersity);
@@ -193,10 +194,10 @@ void refuseCornersTooSharpForThePour(const ColumnScene& scene, const std::string
   if (!(r > 0)) return;  // no rounded corners: circles, capsules, sharp polygons
   const Material& m = scene.engine.world.grain;
   const double g = c.prepare_gravity_g0 * kG0_m_s2;
-  const double v2 = 4 * g * c.grain.lengthInDiameters() * d;
+  const double v_m_s = std::sqrt(4 * g * c.grain.lengthInDiameters() * d);
   const double mass = m.density_kg_m3 * c.grain.planeArea_m2(d) * d;
   const double e_star_Pa = combine(m, m).Ystar_Pa;  // Y / (2 (1 - nu^2)) for two grains alike
-  const double overlap_m = std::pow(15 * 0.5 * mass * v2 / (16 * e_star_Pa * std::sqrt(0.5 * r)), 0.4);
+  const double overlap_m = hertzMaxOverlap_m(0.5 * mass, 0.5 * r, e_star_Pa, v_m_s);
   if (overlap_m <= 0.4 * r) return;
   // delta / r goes as r^(-6/5): the rounding at which it is 0.4.
   const double rounding = r / d;
