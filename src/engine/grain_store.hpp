@@ -26,8 +26,8 @@ struct GrainStore {
   std::vector<double> reach_m;  // farthest point of the grain from its centre (a spinning grain's tip)
 
   // Shapes (each of a family: circle, capsule, polygon, rounded polygon; family_names.hpp);
-  // shape_x_m/shape_y_m are their world centres, refreshed after each drift. A capsule's core segment is centre +- (shape_hx_m, shape_hy_m), its half vector;
-  // for a circle the half vector is zero.
+  // shape_x_m/shape_y_m are their world centres, refreshed after each drift. A capsule's core
+  // segment is centre +- (shape_hx_m, shape_hy_m), its half vector; for a circle it is zero.
   std::vector<int> shape_body;
   std::vector<double> shape_lx_m, shape_ly_m, shape_radius_m;
   std::vector<double> shape_half_length_m, shape_axis_rad;  // capsules; 0 for circles
