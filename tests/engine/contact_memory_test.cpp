@@ -5,6 +5,10 @@
 // second contact: their forces agree to the last bit, and a history left over would change them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "engine/families/registry.hpp"
 #include "support/test_world.hpp"
 
@@ -35,6 +39,23 @@ double historySum(const std::vector<double>& h) {
   return s;
 }
 
+// Steps w through a contact and 10 steps apart after it (at most 20000 steps). `stretched` is the
+// largest |history| of `history` (the pairs' or a wall's) while it touched: 0 if it never did.
+struct FirstContact {
+  bool touched = false;
+  double stretched = 0;
+};
+FirstContact touchAndPart(World& w, const std::vector<double>& history) {
+  FirstContact c;
+  int apart_steps = 0;
+  for (int i = 0; i < 20000 && apart_steps < 10; ++i) {
+    w.step();
+    if (!w.contacts().empty()) c.touched = true, c.stretched = std::max(c.stretched, historySum(history));
+    else if (c.touched) ++apart_steps;
+  }
+  return c;
+}
+
 // Steps both worlds until the first touches again, then compares every grain's force.
 void expectSameSecondContact(World& w, World& fresh) {
   for (int i = 0; i < 20000 && w.contacts().empty(); ++i) {
@@ -58,16 +79,9 @@ TEST(ContactMemory, TwoGrainsThatPartWithinTheSkinMeetAgainWithoutHistory) {
   w.addGrain(circleGrain(d), 0, 0, 0, 0.025, 0.02, 0);
   w.addGrain(circleGrain(d), 1.01 * d, 0, 0, -0.025, -0.02, 0);
   w.prepare();
-  bool touched = false;
-  double stretched = 0;
-  int apart_steps = 0;
-  for (int i = 0; i < 20000 && apart_steps < 10; ++i) {
-    w.step();
-    if (!w.contacts().empty()) touched = true, stretched = std::max(stretched, historySum(w.pairs().history));
-    else if (touched) ++apart_steps;
-  }
-  ASSERT_TRUE(touched);
-  ASSERT_GT(stretched, 0.0) << "the collision stretched the spring";
+  const FirstContact first = touchAndPart(w, w.pairs().history);
+  ASSERT_TRUE(first.touched);
+  ASSERT_GT(first.stretched, 0.0) << "the collision stretched the spring";
   ASSERT_EQ(w.pairs().size(), 1u) << "parted by less than the skin: still a listed pair";
   EXPECT_EQ(historySum(w.pairs().history), 0.0) << "a pair that parted holds no history";
   // Sent back towards each other, sliding the other way.
@@ -83,16 +97,9 @@ TEST(ContactMemory, AGrainThatLeavesTheFloorLandsAgainWithoutHistory) {
   // Landing while sliding: the floor slot's spring is stretched, and the grain bounces (e = 0.5).
   w.addGrain(circleGrain(d), 0, 0.5 * d + 1e-5, 0, 0.05, -0.08, 0);
   w.prepare();
-  bool touched = false;
-  int apart_steps = 0;
-  double stretched = 0;
-  for (int i = 0; i < 20000 && apart_steps < 10; ++i) {
-    w.step();
-    if (!w.contacts().empty()) touched = true, stretched = std::max(stretched, historySum(w.walls().history[0]));
-    else if (touched) ++apart_steps;
-  }
-  ASSERT_TRUE(touched);
-  ASSERT_GT(stretched, 0.0);
+  const FirstContact first = touchAndPart(w, w.walls().history[0]);
+  ASSERT_TRUE(first.touched);
+  ASSERT_GT(first.stretched, 0.0);
   EXPECT_EQ(historySum(w.walls().history[0]), 0.0) << "a slot that parted holds no history";
   World fresh = freshCopy(w, true);
   expectSameSecondContact(w, fresh);
